@@ -1,0 +1,20 @@
+#pragma once
+// Each subcommand lives in its own tools/cmd_<name>.cpp and registers itself
+// with `add_<name>_command`. The callback it stores in `run` does the work and
+// throws hexsweep::Error on failure; main() maps errors to exit codes.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hexsweep::cli {
+
+using Runner = std::function<void()>;
+
+// Global options shared by every subcommand.
+struct GlobalOptions {
+  bool quiet = false;
+  int threads = 0;  // 0: all cores
+};
+
+void add_tetmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global);
+
+}  // namespace hexsweep::cli

@@ -1,0 +1,47 @@
+// hexsweep: closed triangle mesh -> structured hex mesh -> multipatch B-spline
+// volumes -> IGA files. Exit codes: docs/exit-codes.md.
+#include <tbb/global_control.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "mesh/error.h"
+
+int main(int argc, char** argv) {
+  using namespace hexsweep;
+  CLI::App app{"hexsweep: structured all-hex meshes and multipatch spline volumes from closed triangle meshes "
+               "by generalized sweeping"};
+  app.set_version_flag("--version", std::string("hexsweep ") + HEXSWEEP_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+  cli::GlobalOptions global;
+  app.add_flag("--quiet", global.quiet, "No progress output on stderr");
+  app.add_option("--threads", global.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+
+  cli::Runner run;
+  cli::add_tetmesh_command(app, run, global);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);  // 0 for --help/--version, 1 (usage) otherwise
+  }
+  std::unique_ptr<tbb::global_control> threads;
+  if (global.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    size_t(global.threads));
+  try {
+    if (run) run();
+    return int(ExitCode::success);
+  } catch (const Error& e) {
+    std::cerr << "hexsweep: " << e.what() << "\n";
+    return int(e.code());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "hexsweep: out of memory\n";
+    return int(ExitCode::internal_error);
+  } catch (const std::exception& e) {
+    std::cerr << "hexsweep: internal error: " << e.what() << "\n";
+    return int(ExitCode::internal_error);
+  }
+}
