@@ -1,0 +1,50 @@
+#pragma once
+// Algorithm 1 (paper §4.1) for one slice: four boundary corners from the
+// simplified medial axis.
+//
+// - Two end points left and lambda >= epsilon: trace from each end point inward
+//   along the axis until the angle between the two foot points of the current
+//   medial vertex (the two ends of the triangle edge the trace leaves through,
+//   one on each side of the axis) exceeds separation_angle; those foot points
+//   are the corners (rule "two-ends").
+// - Otherwise (more end points, a nearly circular slice whose axis is a blob, or
+//   a trace that fails): PCA of the kept medial vertices gives the dominant
+//   direction v; the corners are the boundary points closest to the four corners
+//   of the slice's bounding box in the frame (v, v^perp) (rule "pca-box").
+//   Deviation from the paper, documented in docs/layout.md: for lambda < epsilon
+//   the paper's two-ends rule is replaced later by matching anyway; on the first
+//   slice the box gives four evenly spread corners on round slices.
+// lambda = sqrt(lambda1 / lambda2) of the PCA (1 when the axis is a single point,
+// capped at 1e6).
+//
+//   SliceCorners extract_corners(const BoundaryCurve&, const CornerConfig&, MedialAxis* axis_out)
+//   Output corners are sorted CCW by their boundary parameter s.
+#include <array>
+#include <string>
+
+#include "skeleton2d/boundary_curve.h"
+#include "skeleton2d/medial_axis.h"
+
+namespace hexsweep {
+
+struct CornerConfig {
+  MedialAxisConfig medial;
+  double separation_angle_deg = 120;  // the paper's 120 degrees
+  double epsilon = 1.5;               // lambda below which the slice is "round" (paper: 1.5)
+  double min_gap_ratio = 0.04;        // corners at least this fraction of the perimeter apart
+};
+
+struct SliceCorners {
+  std::array<BoundaryPoint, 4> p;  // CCW
+  double lambda = 1;
+  Vec2 axis = Vec2::UnitX();       // dominant PCA direction (uv)
+  std::string rule;                // "two-ends" or "pca-box"
+  int end_points = 0;              // of the simplified medial axis
+  int branch_points = 0;
+  double max_radius = 0;           // largest inscribed circle radius (uv)
+};
+
+SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& config,
+                             MedialAxis* axis_out = nullptr);
+
+}  // namespace hexsweep
