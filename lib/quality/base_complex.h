@@ -31,6 +31,14 @@ struct BaseComplex {
   int singular_curves = 0;
   Eigen::VectorXi hex_block;  // block id per hex
   std::vector<BaseComplexBlock> blocks;
+
+  // Added fields (compatible): details the check report and the smoother use.
+  std::vector<int> singular_edge_boundary;  // per singular edge: 1 on the boundary, 0 interior
+  std::vector<int> singular_edge_curve;     // per singular edge: its curve id (0..singular_curves-1)
+  Eigen::MatrixX4i sheet_faces;  // interior faces on separatrix sheets (block interfaces), as quads
+  // Extra sheets grown to cut blocks that closed up on themselves (periodic rings
+  // without singularity, docs/base-complex.md); 0 for most meshes.
+  int seam_sheets = 0;
 };
 
 }  // namespace hexsweep
