@@ -1,0 +1,281 @@
+#include "optimize/optimize_hex_mesh.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "optimize/hex_objective.h"
+#include "optimize/hex_structure.h"
+
+namespace hexsweep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Greedy colouring: two vertices of one hex never share a colour, so one colour
+// can be moved in parallel without races on any hex.
+std::vector<std::vector<int>> colour_vertices(const HexMesh& mesh, const HexStructure& s,
+                                              const std::vector<int>& vertices) {
+  const int nv = int(mesh.V.rows());
+  std::vector<int> colour(size_t(nv), -1);
+  std::vector<int> mark;  // mark[c] == v: colour c is taken near v
+  std::vector<std::vector<int>> classes;
+  for (int v : vertices) {
+    for (int h : s.vertex_hexes[size_t(v)])
+      for (int c = 0; c < 8; ++c) {
+        const int w = mesh.H(h, c);
+        const int cw = colour[size_t(w)];
+        if (cw >= 0) {
+          if (int(mark.size()) <= cw) mark.resize(size_t(cw) + 1, -1);
+          mark[size_t(cw)] = v;
+        }
+      }
+    int c = 0;
+    while (c < int(mark.size()) && mark[size_t(c)] == v) ++c;
+    colour[size_t(v)] = c;
+    if (int(classes.size()) <= c) classes.resize(size_t(c) + 1);
+    classes[size_t(c)].push_back(v);
+  }
+  return classes;
+}
+
+struct Context {
+  HexMesh& mesh;
+  const HexStructure& s;
+  const SurfaceProjector* projector;
+  std::vector<std::vector<int>> boundary_quads_of;  // per vertex
+
+  bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
+
+  // Minimum quality of v's hexes with v placed at p.
+  double local_quality(int v, const Vec3& p) const {
+    double q = 1.0;
+    for (int h : s.vertex_hexes[size_t(v)]) {
+      Vec3 c[8];
+      for (int k = 0; k < 8; ++k) {
+        const int w = mesh.H(h, k);
+        c[k] = w == v ? p : Vec3(mesh.V.row(w).transpose());
+      }
+      q = std::min(q, hex_quality(c));
+    }
+    return q;
+  }
+
+  Vec3 curve_tangent(int v) const {
+    const auto& nb = s.curve_neighbours[size_t(v)];
+    const Vec3 t = (mesh.V.row(nb[1]) - mesh.V.row(nb[0])).transpose();
+    const double n = t.norm();
+    return n > 0 ? Vec3(t / n) : Vec3::Zero();
+  }
+
+  Vec3 boundary_normal(int v) const {
+    Vec3 n = Vec3::Zero();
+    for (int q : boundary_quads_of[size_t(v)]) {
+      const Vec3 p0 = mesh.V.row(s.boundary_quads(q, 0)), p1 = mesh.V.row(s.boundary_quads(q, 1));
+      const Vec3 p2 = mesh.V.row(s.boundary_quads(q, 2)), p3 = mesh.V.row(s.boundary_quads(q, 3));
+      n += (p2 - p0).cross(p3 - p1);
+    }
+    const double len = n.norm();
+    return len > 0 ? Vec3(n / len) : Vec3::UnitZ();
+  }
+
+  // Where v may go when asked to go to p.
+  Vec3 constrain(int v, const Vec3& p) const {
+    const Vec3 cur = mesh.V.row(v).transpose();
+    switch (s.mobility[size_t(v)]) {
+      case VertexMobility::fixed:
+        return cur;
+      case VertexMobility::free:
+        return p;
+      case VertexMobility::surface:
+        return projector ? projector->closest(p).point : cur;
+      case VertexMobility::curve: {
+        const Vec3 t = curve_tangent(v);
+        const Vec3 q = cur + (p - cur).dot(t) * t;
+        if (!on_boundary(v)) return q;
+        return projector ? projector->closest(q).point : cur;
+      }
+    }
+    return cur;
+  }
+
+  Vec3 laplacian_target(int v) const {
+    const Vec3 cur = mesh.V.row(v).transpose();
+    const std::vector<int>* nb = &s.neighbours[size_t(v)];
+    std::vector<int> curve;
+    if (s.mobility[size_t(v)] == VertexMobility::surface) nb = &s.boundary_neighbours[size_t(v)];
+    if (s.mobility[size_t(v)] == VertexMobility::curve) {
+      curve = {s.curve_neighbours[size_t(v)][0], s.curve_neighbours[size_t(v)][1]};
+      nb = &curve;
+    }
+    if (nb->empty()) return cur;
+    Vec3 m = Vec3::Zero();
+    for (int w : *nb) m += mesh.V.row(w).transpose();
+    return m / double(nb->size());
+  }
+
+  double mean_edge(int v) const {
+    double sum = 0;
+    for (int w : s.neighbours[size_t(v)]) sum += (mesh.V.row(w) - mesh.V.row(v)).norm();
+    return s.neighbours[size_t(v)].empty() ? 0.0 : sum / double(s.neighbours[size_t(v)].size());
+  }
+
+  // Pattern search raising v's local minimum quality.
+  void optimize_vertex(int v) const {
+    if (s.mobility[size_t(v)] == VertexMobility::fixed) return;
+    Vec3 cur = mesh.V.row(v).transpose();
+    double best = local_quality(v, cur);
+    std::vector<Vec3> dirs;
+    switch (s.mobility[size_t(v)]) {
+      case VertexMobility::free:
+        for (int a = 0; a < 3; ++a) {
+          dirs.push_back(Vec3::Unit(a));
+          dirs.push_back(-Vec3::Unit(a));
+        }
+        break;
+      case VertexMobility::surface: {
+        const Vec3 n = boundary_normal(v);
+        const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+        for (const Vec3& d : {t1, t2, Vec3((t1 + t2).normalized()), Vec3((t1 - t2).normalized())}) {
+          dirs.push_back(d);
+          dirs.push_back(-d);
+        }
+        break;
+      }
+      case VertexMobility::curve: {
+        const Vec3 t = curve_tangent(v);
+        dirs = {t, -t};
+        break;
+      }
+      default:
+        return;
+    }
+    const double edge = mean_edge(v);
+    double h = 0.2 * edge;
+    for (int it = 0; it < 40 && h > 1e-3 * edge; ++it) {
+      double step_best = best;
+      Vec3 step_p = cur;
+      for (const Vec3& d : dirs) {
+        const Vec3 p = constrain(v, cur + h * d);
+        const double q = local_quality(v, p);
+        if (q > step_best) {
+          step_best = q;
+          step_p = p;
+        }
+      }
+      if (step_best > best + 1e-12) {
+        best = step_best;
+        cur = step_p;
+        mesh.V.row(v) = cur.transpose();
+      } else {
+        h *= 0.5;
+      }
+    }
+  }
+};
+
+Eigen::VectorXd all_quality(const HexMesh& mesh) {
+  Eigen::VectorXd q(mesh.H.rows());
+  tbb::parallel_for(0, int(mesh.H.rows()), [&](int h) { q[h] = hex_quality(mesh, h); });
+  return q;
+}
+
+}  // namespace
+
+OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config,
+                                 const std::vector<char>* locked) {
+  OptimizeResult r;
+  const int nv = int(mesh.V.rows()), nh = int(mesh.H.rows());
+  if (nh == 0) return r;
+  const HexStructure s = hex_structure(mesh, config.feature_angle, locked);
+  r.singular_edges = s.singular_edge_count;
+  r.feature_edges = s.feature_edge_count;
+  for (int v = 0; v < nv; ++v) {
+    switch (s.mobility[size_t(v)]) {
+      case VertexMobility::fixed: ++r.fixed_vertices; break;
+      case VertexMobility::curve: ++r.curve_vertices; break;
+      case VertexMobility::surface: ++r.surface_vertices; break;
+      case VertexMobility::free: ++r.free_vertices; break;
+    }
+  }
+  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv))};
+  for (int q = 0; q < s.boundary_quads.rows(); ++q)
+    for (int c = 0; c < 4; ++c) ctx.boundary_quads_of[size_t(s.boundary_quads(q, c))].push_back(q);
+
+  {
+    const Eigen::VectorXd q0 = all_quality(mesh);
+    r.initial_min_quality = q0.minCoeff();
+    r.initial_mean_quality = q0.mean();
+    r.initial_inverted = int((q0.array() <= 0).count());
+  }
+  std::vector<int> movable;
+  for (int v = 0; v < nv; ++v)
+    if (s.mobility[size_t(v)] != VertexMobility::fixed) movable.push_back(v);
+  const std::vector<std::vector<int>> colours = colour_vertices(mesh, s, movable);
+
+  auto t0 = Clock::now();
+  // Boundary vertices start on the surface (layouts may sit slightly off it).
+  if (config.project_boundary && projector)
+    tbb::parallel_for(0, nv, [&](int v) {
+      if (ctx.on_boundary(v) && s.mobility[size_t(v)] != VertexMobility::fixed)
+        mesh.V.row(v) = projector->closest(mesh.V.row(v).transpose()).point.transpose();
+    });
+  for (int it = 0; it < config.smoothing_iterations; ++it)
+    for (const auto& cls : colours)
+      tbb::parallel_for(0, int(cls.size()), [&](int i) {
+        const int v = cls[size_t(i)];
+        const Vec3 cur = mesh.V.row(v).transpose();
+        const Vec3 p = ctx.constrain(v, cur + config.relaxation * (ctx.laplacian_target(v) - cur));
+        if (config.smart) {
+          const double before = ctx.local_quality(v, cur), after = ctx.local_quality(v, p);
+          if (after < std::min(before, config.smart_floor)) return;
+        }
+        mesh.V.row(v) = p.transpose();
+      });
+  auto t1 = Clock::now();
+
+  for (int pass = 0; pass < config.optimization_passes; ++pass) {
+    const Eigen::VectorXd q = all_quality(mesh);
+    std::vector<char> active(size_t(nv), 0);
+    int count = 0;
+    for (int h = 0; h < nh; ++h)
+      if (q[h] < config.target)
+        for (int c = 0; c < 8; ++c) active[size_t(mesh.H(h, c))] = 1;
+    for (int v = 0; v < nv; ++v) count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
+    if (count == 0) break;
+    const double before = q.minCoeff();
+    for (const auto& cls : colours)
+      tbb::parallel_for(0, int(cls.size()), [&](int i) {
+        const int v = cls[size_t(i)];
+        if (active[size_t(v)]) ctx.optimize_vertex(v);
+      });
+    const double after = all_quality(mesh).minCoeff();
+    if (after <= before + 1e-6 && pass > 1) break;
+  }
+  auto t2 = Clock::now();
+
+  const Eigen::VectorXd q = all_quality(mesh);
+  r.min_quality = q.minCoeff();
+  r.mean_quality = q.mean();
+  for (int h = 0; h < nh; ++h)
+    if (q[h] <= 0) r.inverted_hexes.push_back(h);
+  r.inverted = int(r.inverted_hexes.size());
+  if (projector)
+    r.max_boundary_distance = tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, nv), 0.0,
+        [&](const tbb::blocked_range<int>& range, double m) {
+          for (int v = range.begin(); v < range.end(); ++v)
+            if (ctx.on_boundary(v)) m = std::max(m, std::sqrt(projector->squared_distance(mesh.V.row(v).transpose())));
+          return m;
+        },
+        [](double a, double b) { return std::max(a, b); });
+  r.seconds_smoothing = std::chrono::duration<double>(t1 - t0).count();
+  r.seconds_optimization = std::chrono::duration<double>(t2 - t1).count();
+  return r;
+}
+
+}  // namespace hexsweep

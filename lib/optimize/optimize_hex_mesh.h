@@ -1,0 +1,55 @@
+#pragma once
+// Smoothing and quality optimisation of a hex mesh whose boundary should lie on
+// a given surface (paper §6: Laplacian smoothing, then a Knupp-style
+// optimisation of the worst elements).
+//
+// 1. Laplacian smoothing, Gauss-Seidel over a vertex colouring (vertices of one
+//    colour share no hex, so each colour runs in parallel with TBB): free
+//    vertices move to the mean of their edge neighbours, surface vertices to the
+//    mean of their boundary neighbours and then onto the surface, curve vertices
+//    along their curve (and onto the surface when on the boundary), fixed
+//    vertices stay. "Smart" acceptance: a move may not push its hexes' minimum
+//    scaled Jacobian below min(previous, smart_floor).
+// 2. Untangling and optimisation: every vertex of a hex with scaled Jacobian
+//    below `target` does a pattern search (within its mobility) maximising the
+//    minimum scaled Jacobian of its hexes; inverted hexes are below any target,
+//    so they are untangled first by the same rule.
+// 3. The result names every hex that is still inverted (scaled Jacobian <= 0);
+//    nothing is hidden.
+#include <vector>
+
+#include "geometry/surface_projector.h"
+#include "mesh/meshes.h"
+
+namespace hexsweep {
+
+struct OptimizeConfig {
+  int smoothing_iterations = 10;
+  double relaxation = 0.7;        // fraction of the Laplacian step taken
+  bool smart = true;              // reject moves that lower local quality (see above)
+  double smart_floor = 0.8;
+  int optimization_passes = 8;
+  double target = 0.85;           // optimise vertices of hexes below this quality
+  double feature_angle = 50.0;    // degrees; boundary dihedral angle that makes a feature curve
+  bool project_boundary = true;   // project surface/curve vertices onto the surface first
+};
+
+struct OptimizeResult {
+  int inverted = 0;               // hexes with scaled Jacobian <= 0 after optimisation
+  std::vector<int> inverted_hexes;
+  double min_quality = 0, mean_quality = 0;          // after
+  double initial_min_quality = 0, initial_mean_quality = 0;
+  int initial_inverted = 0;
+  int fixed_vertices = 0, curve_vertices = 0, surface_vertices = 0, free_vertices = 0;
+  int singular_edges = 0, feature_edges = 0;
+  double max_boundary_distance = 0;  // max distance of a boundary vertex to the surface, after
+  double seconds_smoothing = 0, seconds_optimization = 0;
+};
+
+// Moves mesh.V in place. `locked` (optional, per vertex) keeps vertices fixed.
+// Preconditions: conforming hex mesh; projector on the surface the boundary
+// should follow (nullptr: boundary vertices stay where they are).
+OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config = {},
+                                 const std::vector<char>* locked = nullptr);
+
+}  // namespace hexsweep
