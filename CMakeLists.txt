@@ -60,7 +60,7 @@ endfunction()
 # The stage graph (DESIGN.md). Each module may use only what it lists.
 hexsweep_module(NAME mesh DEPS Eigen3::Eigen TBB::tbb)
 hexsweep_module(NAME shapes DEPS hexsweep_mesh)
-hexsweep_module(NAME io DEPS hexsweep_mesh OpenMeshCore pugixml::pugixml)
+hexsweep_module(NAME io DEPS hexsweep_mesh OpenMeshCore pugixml::pugixml z)
 hexsweep_module(NAME validate DEPS hexsweep_mesh CGAL::CGAL)
 hexsweep_module(NAME tetra DEPS hexsweep_mesh ${TETGEN_LIBRARY})
 target_compile_definitions(hexsweep_tetra PRIVATE TETLIBRARY)
