@@ -1,0 +1,72 @@
+#include "spline/spline_eval.h"
+
+#include "mesh/error.h"
+#include "spline/knot_vector.h"
+
+namespace hexsweep {
+
+Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d& J) {
+  std::vector<std::vector<double>> D[3];
+  int s[3], p[3];
+  for (int d = 0; d < 3; ++d) {
+    p[d] = vol.basis[size_t(d)].degree;
+    s[d] = basis_derivatives(vol.basis[size_t(d)], uvw[d], 1, D[d]);
+  }
+  // Homogeneous sums: value and the three first derivatives of (w x, w).
+  Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
+  const bool rat = vol.rational();
+  for (int k = 0; k <= p[2]; ++k)
+    for (int j = 0; j <= p[1]; ++j)
+      for (int i = 0; i <= p[0]; ++i) {
+        const int id = vol.index(s[0] - p[0] + i, s[1] - p[1] + j, s[2] - p[2] + k);
+        const double wt = rat ? vol.weights[id] : 1.0;
+        Eigen::Vector4d c;
+        c << wt * vol.control_points.row(id).transpose(), wt;
+        const double n0 = D[0][0][size_t(i)], n1 = D[1][0][size_t(j)], n2 = D[2][0][size_t(k)];
+        const double d0 = D[0][1][size_t(i)], d1 = D[1][1][size_t(j)], d2 = D[2][1][size_t(k)];
+        A += (n0 * n1 * n2) * c;
+        Au += (d0 * n1 * n2) * c;
+        Av += (n0 * d1 * n2) * c;
+        Aw += (n0 * n1 * d2) * c;
+      }
+  const double w = A[3];
+  const Vec3 x = A.head<3>() / w;
+  J.col(0) = (Au.head<3>() - Au[3] * x) / w;
+  J.col(1) = (Av.head<3>() - Av[3] * x) / w;
+  J.col(2) = (Aw.head<3>() - Aw[3] * x) / w;
+  return x;
+}
+
+Vec3 evaluate(const SplineVolume& vol, const Vec3& uvw) {
+  std::vector<double> N[3];
+  int s[3], p[3];
+  for (int d = 0; d < 3; ++d) {
+    p[d] = vol.basis[size_t(d)].degree;
+    s[d] = basis_functions(vol.basis[size_t(d)], uvw[d], N[d]);
+  }
+  Eigen::Vector4d A = Eigen::Vector4d::Zero();
+  const bool rat = vol.rational();
+  for (int k = 0; k <= p[2]; ++k)
+    for (int j = 0; j <= p[1]; ++j)
+      for (int i = 0; i <= p[0]; ++i) {
+        const int id = vol.index(s[0] - p[0] + i, s[1] - p[1] + j, s[2] - p[2] + k);
+        const double wt = rat ? vol.weights[id] : 1.0;
+        const double b = N[0][size_t(i)] * N[1][size_t(j)] * N[2][size_t(k)] * wt;
+        A.head<3>() += b * vol.control_points.row(id).transpose();
+        A[3] += b;
+      }
+  return A.head<3>() / A[3];
+}
+
+void check_volume(const SplineVolume& vol) {
+  for (int d = 0; d < 3; ++d) check_knot_vector(vol.basis[size_t(d)]);
+  const Eigen::Index n = Eigen::Index(vol.count(0)) * vol.count(1) * vol.count(2);
+  if (vol.control_points.rows() != n) throw ConfigError("spline volume: control point count does not match knots");
+  if (vol.rational()) {
+    if (vol.weights.size() != n) throw ConfigError("spline volume: weight count does not match control points");
+    if (!(vol.weights.array() > 0).all()) throw ConfigError("spline volume: non-positive weight");
+  }
+  if (!vol.control_points.allFinite()) throw ConfigError("spline volume: non-finite control point");
+}
+
+}  // namespace hexsweep

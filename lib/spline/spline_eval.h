@@ -1,0 +1,28 @@
+#pragma once
+// Evaluation of tensor-product B-spline / NURBS volumes (multipatch.h):
+// points, first derivatives and the Jacobian matrix.
+#include "spline/multipatch.h"
+
+namespace hexsweep {
+
+// x(u, v, w). Parameters outside the domain are clamped.
+Vec3 evaluate(const SplineVolume& volume, const Vec3& uvw);
+
+// x(u, v, w) and J = [dx/du dx/dv dx/dw] (columns), rational when weights are set.
+Vec3 evaluate_jacobian(const SplineVolume& volume, const Vec3& uvw, Eigen::Matrix3d& J);
+
+// Parameter domain [lo, hi] of direction d.
+inline double domain_lo(const SplineVolume& v, int d) {
+  const auto& kv = v.basis[size_t(d)];
+  return kv.knots[size_t(kv.degree)];
+}
+inline double domain_hi(const SplineVolume& v, int d) {
+  const auto& kv = v.basis[size_t(d)];
+  return kv.knots[size_t(kv.size())];
+}
+
+// Throws ConfigError unless knots, control point and weight counts are consistent
+// and weights (if any) are positive.
+void check_volume(const SplineVolume& volume);
+
+}  // namespace hexsweep
