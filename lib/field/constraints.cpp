@@ -1,0 +1,205 @@
+#include "field/constraints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+
+#include "mesh/error.h"
+
+namespace hexsweep {
+namespace {
+
+std::vector<std::vector<std::pair<int, double>>> edge_graph(const SurfaceMesh& s) {
+  std::vector<std::vector<std::pair<int, double>>> g(s.V.rows());
+  for (int f = 0; f < s.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.F(f, k), b = s.F(f, (k + 1) % 3);
+      const double w = (s.V.row(a) - s.V.row(b)).norm();
+      // Each undirected edge appears once per incident triangle; duplicates are harmless.
+      g[a].push_back({b, w});
+      g[b].push_back({a, w});
+    }
+  return g;
+}
+
+std::vector<double> dijkstra(const std::vector<std::vector<std::pair<int, double>>>& g,
+                             const std::vector<int>& sources) {
+  std::vector<double> d(g.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  for (int s : sources) {
+    d[s] = 0;
+    q.push({0.0, s});
+  }
+  while (!q.empty()) {
+    auto [dv, v] = q.top();
+    q.pop();
+    if (dv > d[v]) continue;
+    for (auto [w, len] : g[v])
+      if (dv + len < d[w]) {
+        d[w] = dv + len;
+        q.push({d[w], w});
+      }
+  }
+  return d;
+}
+
+void sort_unique(std::vector<int>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// Connected components of the tet mesh (tets sharing a vertex), per vertex.
+std::vector<int> volume_components(const TetMesh& tet, int& count) {
+  std::vector<int> parent(tet.V.rows());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (int t = 0; t < tet.T.rows(); ++t)
+    for (int k = 1; k < 4; ++k) parent[find(tet.T(t, k))] = find(tet.T(t, 0));
+  std::vector<char> used(tet.V.rows(), 0);
+  for (int t = 0; t < tet.T.rows(); ++t)
+    for (int k = 0; k < 4; ++k) used[tet.T(t, k)] = 1;
+  std::vector<int> label(tet.V.rows(), -1), comp(tet.V.rows(), -1);
+  count = 0;
+  for (int v = 0; v < int(tet.V.rows()); ++v) {
+    if (!used[v]) continue;  // a vertex in no tet carries no volume
+    int r = find(v);
+    if (label[r] < 0) label[r] = count++;
+    comp[v] = label[r];
+  }
+  return comp;
+}
+
+}  // namespace
+
+std::vector<double> surface_edge_distances(const SurfaceMesh& surface, const std::vector<int>& sources) {
+  return dijkstra(edge_graph(surface), sources);
+}
+
+std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surface, const TetMesh& tet,
+                                     const std::string& source) {
+  std::vector<int> out;
+  const int nv = int(surface.V.rows());
+  auto in_region = [&](const Vec3& x) {
+    return s.kind == Selector::Kind::ball ? (x - s.center).norm() <= s.radius : s.normal.dot(x) <= s.offset;
+  };
+  switch (s.kind) {
+    case Selector::Kind::vertices:
+      for (int i : s.vertices) {
+        if (i >= nv)
+          throw ConfigError(source + ": " + s.where + ": vertex index " + std::to_string(i) +
+                            " is out of range (the input has " + std::to_string(nv) + " vertices)");
+        out.push_back(tet.input_vertex(i));
+      }
+      break;
+    case Selector::Kind::ball:
+    case Selector::Kind::halfspace:
+      for (int i = 0; i < nv; ++i)
+        if (in_region(surface.V.row(i))) out.push_back(tet.input_vertex(i));
+      for (int v = 0; v < int(tet.V.rows()); ++v)
+        if (tet.vertex_surface_triangle(v) >= 0 && in_region(tet.V.row(v))) out.push_back(v);
+      break;
+    case Selector::Kind::nearest: {
+      if (nv == 0) break;
+      int best = 0;
+      double bd = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < nv; ++i) {
+        const double d = (Vec3(surface.V.row(i)) - s.center).squaredNorm();
+        if (d < bd) bd = d, best = i;  // ties: lowest index
+      }
+      out.push_back(tet.input_vertex(best));
+      break;
+    }
+    case Selector::Kind::all: {
+      out = select_tet_vertices(s.children[0], surface, tet, source);
+      for (size_t c = 1; c < s.children.size(); ++c) {
+        std::vector<int> other = select_tet_vertices(s.children[c], surface, tet, source), both;
+        std::set_intersection(out.begin(), out.end(), other.begin(), other.end(), std::back_inserter(both));
+        out.swap(both);
+      }
+      break;
+    }
+  }
+  sort_unique(out);
+  return out;
+}
+
+SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface, const TetMesh& tet) {
+  SweepConstraints c;
+  const std::string& src = config.source;
+  if (config.automatic()) {
+    const auto g = edge_graph(surface);
+    const double radius = 0.02 * bounding_box_diagonal(surface.V);
+    std::vector<char> seen(surface.V.rows(), 0);
+    for (int seed = 0; seed < int(surface.V.rows()); ++seed) {
+      if (seen[seed] || g[seed].empty()) continue;
+      const auto d0 = dijkstra(g, {seed});
+      int a = seed;
+      for (int v = 0; v < int(d0.size()); ++v)
+        if (std::isfinite(d0[v])) {
+          seen[v] = 1;
+          if (d0[v] > d0[a]) a = v;
+        }
+      const auto da = dijkstra(g, {a});
+      int b = a;
+      for (int v = 0; v < int(da.size()); ++v)
+        if (std::isfinite(da[v]) && da[v] > da[b]) b = v;
+      const auto db = dijkstra(g, {b});
+      for (int v = 0; v < int(da.size()); ++v) {
+        // Ties (a vertex equidistant within both radii on tiny shapes) go to the min side only.
+        if (da[v] <= radius) c.min_vertices.push_back(tet.input_vertex(v));
+        else if (db[v] <= radius) c.max_vertices.push_back(tet.input_vertex(v));
+      }
+      c.max_vertices.push_back(tet.input_vertex(b));
+      c.diameter_ends.push_back(a);
+      c.diameter_ends.push_back(b);
+    }
+    c.description = "automatic: geodesic diameter ends, regions of radius 2% of the diagonal";
+  } else {
+    auto collect = [&](const std::vector<Selector>& list, std::vector<int>& out) {
+      for (const Selector& s : list) {
+        std::vector<int> sel = select_tet_vertices(s, surface, tet, src);
+        if (sel.empty()) throw ConfigError(src + ": " + s.where + ": the selection catches no vertex");
+        out.insert(out.end(), sel.begin(), sel.end());
+      }
+    };
+    collect(config.min, c.min_vertices);
+    collect(config.max, c.max_vertices);
+    c.description = "config " + src;
+  }
+  sort_unique(c.min_vertices);
+  sort_unique(c.max_vertices);
+  std::vector<int> both;
+  std::set_intersection(c.min_vertices.begin(), c.min_vertices.end(), c.max_vertices.begin(),
+                        c.max_vertices.end(), std::back_inserter(both));
+  if (!both.empty()) {
+    const Vec3 p = tet.V.row(both[0]);
+    throw ConfigError(src + ": min and max overlap in " + std::to_string(both.size()) +
+                      " vertices (e.g. at " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+                      std::to_string(p.z()) + "); make the regions disjoint");
+  }
+  int ncomp = 0;
+  const std::vector<int> comp = volume_components(tet, ncomp);
+  std::vector<char> has_min(ncomp, 0), has_max(ncomp, 0);
+  for (int v : c.min_vertices)
+    if (comp[v] >= 0) has_min[comp[v]] = 1;
+  for (int v : c.max_vertices)
+    if (comp[v] >= 0) has_max[comp[v]] = 1;
+  for (int k = 0; k < ncomp; ++k)
+    if (!has_min[k] || !has_max[k]) {
+      int v0 = int(std::find(comp.begin(), comp.end(), k) - comp.begin());
+      const Vec3 p = tet.V.row(v0);
+      throw ConfigError(src + ": the volume component containing the point " + std::to_string(p.x()) + " " +
+                        std::to_string(p.y()) + " " + std::to_string(p.z()) + " has no " +
+                        (has_min[k] ? "max" : "min") + " constraint (each component needs both)");
+    }
+  return c;
+}
+
+}  // namespace hexsweep

@@ -1,0 +1,45 @@
+#pragma once
+// Resolves the sweep config's selectors to Dirichlet vertex sets of the tet mesh.
+#include <string>
+#include <vector>
+
+#include "field/sweep_config.h"
+#include "mesh/meshes.h"
+
+namespace hexsweep {
+
+struct SweepConstraints {
+  std::vector<int> min_vertices, max_vertices;  // tet-vertex ids, sorted, disjoint
+  // Automatic default only: the input-surface vertices at the two ends of the
+  // geodesic diameter of each surface component (else empty).
+  std::vector<int> diameter_ends;
+  std::string description;  // one line for logs/summary
+};
+
+// Selects tet-mesh vertices for one selector. Input-surface vertices are chosen
+// by the selector's rule (input numbering) and mapped by tet.input_vertex; for
+// ball and halfspace, tet-mesh boundary vertices (vertex_surface_triangle >= 0,
+// e.g. TetGen's surface Steiner points) in the region are added too, so a
+// region is resolved at tet resolution. "all" intersects its children's tet
+// vertex sets. Throws ConfigError (naming config.source and the selector path)
+// for out-of-range vertex indices. Result sorted and unique.
+std::vector<int> select_tet_vertices(const Selector& selector, const SurfaceMesh& surface,
+                                     const TetMesh& tet, const std::string& source);
+
+// Resolves the whole config. Automatic default (config.automatic()): on every
+// connected component of the input surface's edge graph, two Dijkstra passes
+// (from the component's first vertex to the farthest vertex a, from a to the
+// farthest vertex b) give the geodesic diameter a-b; the minimum is the set of
+// surface vertices within geodesic distance 2% of the bounding-box diagonal of
+// a (always including a), the maximum likewise around b.
+// Throws ConfigError when a selector selects no vertex, when min and max share a
+// vertex, or when a connected component of the tet mesh lacks a min or a max
+// vertex (u would be constant or undefined there).
+SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface,
+                                     const TetMesh& tet);
+
+// Geodesic distances along the edges of `surface` from `sources` (Dijkstra);
+// unreachable vertices get +infinity.
+std::vector<double> surface_edge_distances(const SurfaceMesh& surface, const std::vector<int>& sources);
+
+}  // namespace hexsweep

@@ -1,0 +1,59 @@
+#pragma once
+// The user's design of the sweep: where the harmonic field u is 0 (minimum) and
+// 1 (maximum), read from a JSON config (schema: docs/config.md).
+//
+//   { "min": [ SELECTOR, ... ], "max": [ SELECTOR, ... ], "slices": 200 }
+//
+// A SELECTOR picks INPUT-surface vertices (input file numbering):
+//   {"vertices": [i, j, ...]}                          the listed vertices
+//   {"ball": {"center": [x, y, z], "radius": r}}        |x - center| <= r
+//   {"halfspace": {"normal": [nx, ny, nz], "offset": c}} n . x <= c
+//   {"nearest": [x, y, z]}                              the one closest vertex
+//   {"all": [SELECTOR, ...]}                            intersection
+// Several selectors in one list are a union. Parsing checks syntax only; the
+// mesh-dependent checks (empty selections, overlap, unconstrained volume
+// components) happen in resolve_constraints (field/constraints.h).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "mesh/meshes.h"
+
+namespace hexsweep {
+
+struct Selector {
+  enum class Kind { vertices, ball, halfspace, nearest, all };
+  Kind kind = Kind::vertices;
+  std::vector<int> vertices;  // Kind::vertices
+  Vec3 center = Vec3::Zero();  // ball, nearest
+  double radius = 0;           // ball
+  Vec3 normal = Vec3::UnitZ();  // halfspace (normalised)
+  double offset = 0;            // halfspace
+  std::vector<Selector> children;  // all
+  std::string where;  // JSON path for messages, e.g. "max[1].all[0]"
+};
+
+struct SweepConfig {
+  // Both empty: the automatic default (geodesic diameter, field/constraints.h).
+  std::vector<Selector> min, max;
+  int slices = 200;          // number of level sets
+  bool allow_holes = false;  // keep non-disk slices instead of failing
+  // Optional tet size for the tetrahedralization stage (0: its default).
+  double tet_size = 0;
+  std::string source = "<config>";  // file name used in error messages
+  bool automatic() const { return min.empty() && max.empty(); }
+};
+
+// Parses a sweep config. Throws ConfigError "<source_name>: <path>: <problem>"
+// on unknown keys, wrong types, non-finite numbers, negative indices, a
+// non-positive radius, a zero normal, slices outside [1, 100000], or only one of
+// "min"/"max" given. Allowed top-level keys: min, max, slices, allow_holes,
+// tet_size, description, model.
+SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
+
+// Reads and parses a JSON file; InputError-free: a missing or malformed file is a
+// ConfigError naming the file.
+SweepConfig read_sweep_config(const std::string& path);
+
+}  // namespace hexsweep
