@@ -1,0 +1,261 @@
+#include "iga_export/mfem_nurbs.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "iga_export/patch_topology.h"
+#include "iga_export/text_scan.h"
+#include "iga_export/volume_check.h"
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
+
+namespace hexsweep {
+namespace {
+
+using iga::format_double;
+
+// MFEM's CUBE (fem/geom.cpp): vertex m sits at these (u,v,w); we store corners
+// lexicographically (c = i + 2j + 4k).
+constexpr int mfem_to_lex[8] = {0, 1, 3, 2, 4, 5, 7, 6};
+// CUBE edges (MFEM vertex pairs), each running in increasing local parameter.
+constexpr int cube_edges[12][2] = {{0, 1}, {1, 2}, {3, 2}, {0, 3}, {4, 5}, {5, 6},
+                                   {7, 6}, {4, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+constexpr int cube_edge_direction[12] = {0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2};
+// CUBE faces (outward), indexed by our side number 0..5.
+constexpr int cube_face_of_side[6][4] = {{3, 0, 4, 7}, {1, 2, 6, 5}, {0, 1, 5, 4},
+                                         {2, 3, 7, 6}, {3, 2, 1, 0}, {4, 5, 6, 7}};
+
+struct EdgeUse {
+  int node;  // patch * 3 + direction
+  int sign;  // +1 when the local direction runs from the lower to the higher global vertex
+};
+
+}  // namespace
+
+std::string mfem_nurbs_string(const Multipatch& mp, const std::string& path) {
+  const int n = int(mp.patches.size());
+  const std::vector<iga::CornerIds> ids = iga::corner_ids_from_interfaces(mp);
+  int nv = 0;
+  for (int p = 0; p < n; ++p) {
+    iga::CornerIds s = ids[size_t(p)];
+    std::sort(s.begin(), s.end());
+    if (std::adjacent_find(s.begin(), s.end()) != s.end())
+      throw OutputError(path, "patch " + std::to_string(p) +
+                                  ": two of its corners are glued together by the interfaces; MFEM needs 8 distinct patch vertices");
+    nv = std::max(nv, s.back() + 1);
+  }
+  // Global edges by vertex pair, and the patch directions using each.
+  std::map<std::pair<int, int>, std::vector<EdgeUse>> edges;
+  for (int p = 0; p < n; ++p)
+    for (int e = 0; e < 12; ++e) {
+      const int a = ids[size_t(p)][size_t(mfem_to_lex[cube_edges[e][0]])];
+      const int b = ids[size_t(p)][size_t(mfem_to_lex[cube_edges[e][1]])];
+      edges[{std::min(a, b), std::max(a, b)}].push_back({3 * p + cube_edge_direction[e], a < b ? 1 : -1});
+    }
+  // Knot-vector classes with orientation: o[node] = +1 if the patch direction
+  // runs along the class's direction. Breadth-first over shared edges.
+  std::vector<std::vector<std::pair<int, int>>> adj(size_t(3 * n));  // (other node, relative sign)
+  for (const auto& [key, uses] : edges)
+    for (size_t i = 1; i < uses.size(); ++i) {
+      const int rel = uses[0].sign * uses[i].sign;
+      adj[size_t(uses[0].node)].push_back({uses[i].node, rel});
+      adj[size_t(uses[i].node)].push_back({uses[0].node, rel});
+    }
+  std::vector<int> cls(size_t(3 * n), -1), orient(size_t(3 * n), 0);
+  int nk = 0;
+  std::vector<int> representative;
+  for (int start = 0; start < 3 * n; ++start) {
+    if (cls[size_t(start)] >= 0) continue;
+    cls[size_t(start)] = nk, orient[size_t(start)] = 1;
+    representative.push_back(start);
+    std::vector<int> queue{start};
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int x = queue[q];
+      for (const auto& [y, rel] : adj[size_t(x)]) {
+        const int want = orient[size_t(x)] * rel;
+        if (cls[size_t(y)] < 0) {
+          cls[size_t(y)] = nk, orient[size_t(y)] = want;
+          queue.push_back(y);
+        } else if (orient[size_t(y)] != want) {
+          throw OutputError(path, "patch directions around a shared edge cannot be oriented consistently for MFEM");
+        }
+      }
+    }
+    ++nk;
+  }
+  // Patches sharing a knot vector must agree on degree and control-point count.
+  for (int x = 0; x < 3 * n; ++x) {
+    const int r = representative[size_t(cls[size_t(x)])];
+    const KnotVector& a = mp.patches[size_t(x / 3)].basis[size_t(x % 3)];
+    const KnotVector& b = mp.patches[size_t(r / 3)].basis[size_t(r % 3)];
+    if (a.degree != b.degree || a.size() != b.size())
+      throw OutputError(path, "patches " + std::to_string(x / 3) + " and " + std::to_string(r / 3) +
+                                  " share an edge but their knot vectors differ (degree or count); MFEM needs conforming patches");
+  }
+
+  std::ostringstream out;
+  out << "MFEM NURBS mesh v1.0\n\n# written by hexsweep: " << n << " patches\n\ndimension\n3\n\nelements\n" << n << "\n";
+  for (int p = 0; p < n; ++p) {
+    out << "1 5";
+    for (int m = 0; m < 8; ++m) out << " " << ids[size_t(p)][size_t(mfem_to_lex[m])];
+    out << "\n";
+  }
+  out << "\nboundary\n" << mp.boundary.size() << "\n";
+  for (const PatchBoundary& b : mp.boundary) {
+    out << "1 3";
+    for (int q = 0; q < 4; ++q) out << " " << ids[size_t(b.patch)][size_t(mfem_to_lex[cube_face_of_side[b.side][q]])];
+    out << "\n";
+  }
+  out << "\nedges\n" << edges.size() << "\n";
+  for (const auto& [key, uses] : edges) {
+    // Listed from->to along the knot vector's own direction.
+    const int dir = orient[size_t(uses[0].node)] * uses[0].sign;  // +1: kv runs low -> high
+    out << cls[size_t(uses[0].node)] << " " << (dir > 0 ? key.first : key.second) << " "
+        << (dir > 0 ? key.second : key.first) << "\n";
+  }
+  out << "\nvertices\n" << nv << "\n\npatches\n";
+  for (int p = 0; p < n; ++p) {
+    const SplineVolume& v = mp.patches[size_t(p)];
+    out << "\n# patch " << p << "\nknotvectors\n3\n";
+    for (int d = 0; d < 3; ++d) {
+      const KnotVector& kv = v.basis[size_t(d)];
+      out << kv.degree << " " << kv.size();
+      for (double t : kv.knots) out << " " << format_double(t);
+      out << "\n";
+    }
+    out << "\ndimension\n3\n\ncontrolpoints_cartesian\n";
+    for (Eigen::Index i = 0; i < v.control_points.rows(); ++i)
+      out << format_double(v.control_points(i, 0)) << " " << format_double(v.control_points(i, 1)) << " "
+          << format_double(v.control_points(i, 2)) << " " << format_double(v.rational() ? v.weights[i] : 1.0) << "\n";
+  }
+  return out.str();
+}
+
+void write_mfem_nurbs_file(const std::string& path, const Multipatch& mp) {
+  iga::check_multipatch_for_output(path, mp);
+  const std::string text = mfem_nurbs_string(mp, path);
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+namespace {
+
+KnotVector read_mfem_knot_vector(iga::TextScanner& in) {
+  KnotVector kv;
+  kv.degree = int(in.next_int("knot vector order", 1, iga::max_degree));
+  const long long ncp = in.next_int("knot vector control-point count", kv.degree + 1, iga::max_control_points);
+  if ((long long)in.remaining() < ncp + kv.degree + 1) in.fail("knot vector shorter than order + ncp + 1 knots");
+  for (long long i = 0; i < ncp + kv.degree + 1; ++i) kv.knots.push_back(in.next_double("knot"));
+  const std::string problem = iga::knot_vector_problem(kv);
+  if (!problem.empty()) in.fail(problem);
+  return kv;
+}
+
+}  // namespace
+
+Multipatch read_mfem_nurbs(const std::string& text, const std::string& name) {
+  iga::TextScanner in(text, name, '#');
+  {
+    const std::string a = in.next("header"), b = in.next("header"), c = in.next("header"), d = in.next("header");
+    if (a != "MFEM" || b != "NURBS" || c != "mesh") in.fail("not an MFEM NURBS mesh (header 'MFEM NURBS mesh v1.0')");
+    if (d != "v1.0" && d != "v1.1") in.fail("unsupported MFEM NURBS mesh version '" + d.substr(0, 20) + "'");
+  }
+  in.expect("dimension");
+  if (in.next_int("dimension", 1, 3) != 3) in.fail("only 3D NURBS meshes (volumes) are supported");
+  in.expect("elements");
+  const long long ne = in.next_int("element count", 1, (long long)in.remaining() / 10 + 1);
+  std::vector<iga::CornerIds> ids(static_cast<size_t>(ne));
+  for (long long e = 0; e < ne; ++e) {
+    in.next_int("element attribute", -1000000000, 1000000000);
+    if (in.next_int("element geometry", 0, 100) != 5) in.fail("element is not a CUBE (geometry 5)");
+    for (int m = 0; m < 8; ++m) ids[size_t(e)][size_t(mfem_to_lex[m])] = int(in.next_int("vertex", 0, 1000000000));
+  }
+  in.expect("boundary");
+  const long long nb = in.next_int("boundary count", 0, (long long)in.remaining() / 6 + 1);
+  std::vector<std::array<int, 4>> bdr(static_cast<size_t>(nb));
+  for (long long b = 0; b < nb; ++b) {
+    in.next_int("boundary attribute", -1000000000, 1000000000);
+    if (in.next_int("boundary geometry", 0, 100) != 3) in.fail("boundary element is not a SQUARE (geometry 3)");
+    for (int q = 0; q < 4; ++q) bdr[size_t(b)][size_t(q)] = int(in.next_int("vertex", 0, 1000000000));
+  }
+  in.expect("edges");
+  const long long nedges = in.next_int("edge count", 0, (long long)in.remaining() / 3 + 1);
+  for (long long e = 0; e < nedges; ++e) {
+    in.next_int("edge knot-vector index", 0, 1000000000);
+    in.next_int("edge vertex", 0, 1000000000);
+    in.next_int("edge vertex", 0, 1000000000);
+  }
+  in.expect("vertices");
+  const long long nv = in.next_int("vertex count", 1, 1000000000);
+  for (const auto& c : ids)
+    for (int v : c)
+      if (v >= nv) in.fail("element vertex " + std::to_string(v) + " not below the vertex count " + std::to_string(nv));
+  for (const auto& q : bdr)
+    for (int v : q)
+      if (v >= nv) in.fail("boundary vertex " + std::to_string(v) + " not below the vertex count " + std::to_string(nv));
+  Multipatch mp;
+  const std::string form = in.next("patches or knotvectors");
+  if (form == "knotvectors")
+    in.fail("the global 'knotvectors/weights/FiniteElementSpace' form is not supported yet; "
+            "convert the mesh to the per-patch 'patches' form (MFEM: mesh.Print with NURBS patches)");
+  if (form != "patches") in.fail("expected 'patches', found '" + form.substr(0, 40) + "'");
+  for (long long p = 0; p < ne; ++p) {
+    SplineVolume v;
+    in.expect("knotvectors");
+    if (in.next_int("patch knot-vector count", 1, 3) != 3) in.fail("a volume patch needs 3 knot vectors");
+    long long total = 1;
+    for (int d = 0; d < 3; ++d) {
+      v.basis[size_t(d)] = read_mfem_knot_vector(in);
+      total *= v.count(d);
+      if (total > iga::max_control_points) in.fail("too many control points");
+    }
+    in.expect("dimension");
+    if (in.next_int("patch dimension", 1, 3) != 3) in.fail("patch space dimension must be 3");
+    const std::string kind = in.next("controlpoints");
+    const bool cartesian = kind == "controlpoints_cartesian";
+    if (!cartesian && kind != "controlpoints" && kind != "controlpoints_homogeneous")
+      in.fail("expected controlpoints, controlpoints_homogeneous or controlpoints_cartesian");
+    if ((long long)in.remaining() < 4 * total) in.fail("file ends before all " + std::to_string(total) + " control points");
+    v.control_points.resize(total, 3);
+    Eigen::VectorXd w(total);
+    for (long long i = 0; i < total; ++i) {
+      double c[4];
+      for (double& x : c) x = in.next_double("control point coordinate");
+      if (!(c[3] > 0)) in.fail("control point weight is not positive");
+      for (int k = 0; k < 3; ++k) v.control_points(i, k) = cartesian ? c[k] : c[k] / c[3];
+      w[i] = c[3];
+    }
+    if (!v.control_points.allFinite()) in.fail("control point overflow");
+    if (!(w.array() == 1.0).all()) v.weights = w;
+    mp.patches.push_back(std::move(v));
+  }
+  if (!in.done()) in.fail("unexpected data after the last patch: '" + in.peek().substr(0, 40) + "'");
+  std::vector<PatchBoundary> unshared;
+  if (!iga::topology_from_corner_ids(ids, mp.interfaces, unshared))
+    throw InputError(name, "patch topology is not conforming (repeated corner vertices or a face shared by more than two patches)");
+  if (nb == 0) {
+    mp.boundary = unshared;
+  } else {
+    std::map<std::array<int, 4>, PatchBoundary> face_of;
+    for (const PatchBoundary& b : unshared) {
+      std::array<int, 4> key;
+      for (int q = 0; q < 4; ++q) key[size_t(q)] = ids[size_t(b.patch)][size_t(iga::face_corner(b.side, q & 1, q >> 1))];
+      std::sort(key.begin(), key.end());
+      face_of[key] = b;
+    }
+    for (size_t b = 0; b < bdr.size(); ++b) {
+      std::array<int, 4> key = bdr[b];
+      std::sort(key.begin(), key.end());
+      const auto it = face_of.find(key);
+      if (it == face_of.end())
+        throw InputError(name, "boundary element " + std::to_string(b) + " is not an unshared patch face");
+      mp.boundary.push_back(it->second);
+    }
+  }
+  iga::check_multipatch(name, mp);
+  return mp;
+}
+
+Multipatch read_mfem_nurbs_file(const std::string& path) { return read_mfem_nurbs(iga::read_text_file(path), path); }
+
+}  // namespace hexsweep
