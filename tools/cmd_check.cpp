@@ -1,0 +1,173 @@
+// `hexsweep check FILE [--json OUT]`: quality and structure of a hex mesh made by
+// any tool (.mesh, .vtk, .vtu): Verdict scaled Jacobian (min, mean, histogram,
+// inverted elements) and the base complex (blocks, singular edges, curves and
+// nodes). Spline files (.xml .mfem .txt .h5) go to check_spline_file().
+// Exit codes: 5 (quality_failure) when any hex has scaled Jacobian <= 0;
+// otherwise the code of a base-complex failure (2: non-conforming mesh,
+// 4: a block that is not a structured cuboid); 0 when all is well. The report
+// is printed (and written) in every one of these cases before exiting.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "commands.h"
+#include "io/volume_mesh_io.h"
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
+#include "quality/compute_base_complex.h"
+#include "quality/scaled_jacobian.h"
+
+namespace hexsweep::cli {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+std::string fmt(double v, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void check_hex_file(const std::string& path, const std::string& json_out) {
+  const HexMesh mesh = read_hex_mesh(path);
+  const Eigen::VectorXd sj = scaled_jacobians(mesh);
+  const QualitySummary q = summarize_quality(sj);
+
+  nlohmann::json j;
+  j["file"] = path;
+  j["hexes"] = mesh.H.rows();
+  j["vertices"] = mesh.V.rows();
+  nlohmann::json& js = j["scaled_jacobian"];
+  js["definition"] = "Verdict hex scaled Jacobian (vtkMeshQuality HexScaledJacobian); <= 0 inverted or degenerate";
+  js["min"] = q.min;
+  js["mean"] = q.mean;
+  js["inverted"] = q.inverted;
+  js["histogram"] = {{"bin_edges", q.bin_edges}, {"counts", q.histogram}};
+  js["worst"] = nlohmann::json::array();
+  for (int h : q.worst) js["worst"].push_back({{"hex", h}, {"value", sj[h]}});
+
+  std::ostringstream out;
+  out << "file: " << path << "\n";
+  out << "elements: " << mesh.H.rows() << " hexes, " << mesh.V.rows() << " vertices\n";
+  out << "scaled Jacobian (Verdict): min " << fmt(q.min) << ", mean " << fmt(q.mean) << "\n";
+  for (size_t b = 0; b < q.histogram.size(); ++b)
+    out << "  " << (b == 0 ? "[" : "(") << fmt(q.bin_edges[b], 1) << ", " << fmt(q.bin_edges[b + 1], 1) << "]  "
+        << q.histogram[b] << "\n";
+  out << "inverted or degenerate (scaled Jacobian <= 0): " << q.inverted;
+  if (q.inverted > 0) {
+    out << "; worst:";
+    for (int h : q.worst)
+      if (sj[h] <= 0) out << " " << h << " (" << fmt(sj[h]) << ")";
+  }
+  out << "\n";
+
+  std::unique_ptr<Error> failure;
+  try {
+    const BaseComplex bc = compute_base_complex(mesh);
+    std::map<int, int> interior, boundary;
+    std::set<int> interior_curves, boundary_curves;
+    for (size_t s = 0; s < bc.singular_edges.size(); ++s) {
+      const bool on_boundary = bc.singular_edge_boundary[s] != 0;
+      ++(on_boundary ? boundary : interior)[bc.singular_edge_valence[s]];
+      (on_boundary ? boundary_curves : interior_curves).insert(bc.singular_edge_curve[s]);
+    }
+    auto total = [](const std::map<int, int>& m) {
+      int n = 0;
+      for (const auto& kv : m) n += kv.second;
+      return n;
+    };
+    auto by_valence = [](const std::map<int, int>& m) {
+      std::string s;
+      for (const auto& kv : m) s += (s.empty() ? "" : ", ") + std::string("valence ") + std::to_string(kv.first) +
+                                    ": " + std::to_string(kv.second);
+      return s.empty() ? std::string() : " (" + s + ")";
+    };
+    nlohmann::json& jb = j["base_complex"];
+    jb["blocks"] = bc.blocks.size();
+    jb["block_sizes"] = nlohmann::json::array();
+    for (const auto& b : bc.blocks) jb["block_sizes"].push_back({b.a, b.b, b.c});
+    jb["singular_edges"] = bc.singular_edges.size();
+    nlohmann::json vi = nlohmann::json::object(), vb = nlohmann::json::object();
+    for (const auto& kv : interior) vi[std::to_string(kv.first)] = kv.second;
+    for (const auto& kv : boundary) vb[std::to_string(kv.first)] = kv.second;
+    jb["interior_singular_edges"] = {{"count", total(interior)}, {"by_valence", vi},
+                                     {"curves", interior_curves.size()}};
+    jb["boundary_singular_edges"] = {{"count", total(boundary)}, {"by_valence", vb},
+                                     {"curves", boundary_curves.size()}};
+    jb["singular_curves"] = bc.singular_curves;
+    jb["singular_nodes"] = bc.singular_nodes.size();
+    jb["seam_sheets"] = bc.seam_sheets;
+    jb["definition"] = "docs/base-complex.md";
+
+    out << "base complex: " << bc.blocks.size() << " blocks";
+    if (bc.seam_sheets > 0) out << " (" << bc.seam_sheets << " seam sheets cut closed rings)";
+    out << "\n";
+    out << "  interior singular edges (valence != 4): " << total(interior) << by_valence(interior) << " in "
+        << interior_curves.size() << " curves\n";
+    out << "  boundary singular edges (valence != 2): " << total(boundary) << by_valence(boundary) << " in "
+        << boundary_curves.size() << " curves\n";
+    out << "  singular curves: " << bc.singular_curves << ", singular nodes: " << bc.singular_nodes.size() << "\n";
+    const size_t shown = std::min<size_t>(bc.blocks.size(), 20);
+    for (size_t b = 0; b < shown; ++b)
+      out << "  block " << b << ": " << bc.blocks[b].a << " x " << bc.blocks[b].b << " x " << bc.blocks[b].c
+          << " hexes\n";
+    if (shown < bc.blocks.size()) out << "  ... (" << bc.blocks.size() - shown << " more blocks)\n";
+  } catch (const Error& e) {
+    failure = std::make_unique<Error>(e.code(), e.what());
+    j["base_complex"] = {{"error", e.what()}};
+    out << "base complex: not computed: " << e.what() << "\n";
+  }
+
+  ExitCode code = ExitCode::success;
+  if (q.inverted > 0)
+    code = ExitCode::quality_failure;
+  else if (failure)
+    code = failure->code();
+  j["exit_code"] = int(code);
+  out << "exit code: " << int(code)
+      << (code == ExitCode::quality_failure ? " (inverted or degenerate hexes)"
+                                            : code == ExitCode::success ? " (valid)" : " (base complex failed)")
+      << "\n";
+  std::cout << out.str() << std::flush;
+  if (!json_out.empty())
+    write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  if (code == ExitCode::quality_failure)
+    throw QualityError(path + ": " + std::to_string(q.inverted) + " hexes with scaled Jacobian <= 0");
+  if (failure) throw Error(failure->code(), failure->what());
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, Runner& run, const GlobalOptions&) {
+  auto* cmd = app.add_subcommand(
+      "check", "Quality (Verdict scaled Jacobian) and base complex of a hex mesh (.mesh .vtk .vtu), or a spline file");
+  auto input = std::make_shared<std::string>();
+  auto json = std::make_shared<std::string>();
+  cmd->add_option("FILE", *input, "Hex mesh (.mesh .vtk .vtu) or spline file (.xml .mfem .txt .h5)")->required();
+  cmd->add_option("--json", *json, "Also write the report as JSON");
+  cmd->callback([&run, input, json] {
+    run = [input, json] {
+      const std::string ext = lower_extension(*input);
+      if (ext == ".xml" || ext == ".mfem" || ext == ".txt" || ext == ".h5")
+        check_spline_file(*input, *json);
+      else
+        check_hex_file(*input, *json);
+    };
+  });
+}
+
+}  // namespace hexsweep::cli
