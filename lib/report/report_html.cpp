@@ -1,0 +1,369 @@
+#include "report/report_html.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
+#include "report/html_text.h"
+#include "report/report_page_assets.h"
+#include "report/svg_charts.h"
+#include "report/svg_mesh_view.h"
+
+namespace hexsweep {
+namespace {
+
+using html::escape;
+using html::format_number;
+
+const char* kNotComputed = "<span class=\"nc\">not computed</span>";
+
+// A headline or table value that the page script checks against the embedded JSON.
+std::string checked(const std::string& id, const std::string& key, double value, const std::string& shown,
+                    const std::string& cls = "") {
+  std::ostringstream s;
+  s << "<span";
+  if (!id.empty()) s << " id=\"" << escape(id) << '"';
+  if (!cls.empty()) s << " class=\"" << escape(cls) << '"';
+  s << " data-key=\"" << escape(key) << "\" data-value=\"" << html::exact_number(value) << "\">" << escape(shown)
+    << "</span>";
+  return s.str();
+}
+
+std::string not_computed(const std::string& id) {
+  return "<span id=\"" + escape(id) + "\" class=\"nc\">not computed</span>";
+}
+
+std::string card(const std::string& label, const std::string& value_html, const std::string& note = "",
+                 const std::string& cls = "") {
+  std::string s = "<div class=\"card" + (cls.empty() ? "" : " " + cls) + "\"><div class=\"label\">" + escape(label) +
+                  "</div><div class=\"value\">" + value_html + "</div>";
+  if (!note.empty()) s += "<div class=\"note\">" + note + "</div>";
+  return s + "</div>";
+}
+
+std::string percent(double rel) { return format_number(100.0 * rel, 3) + " %"; }
+
+std::string row(const std::string& name, const std::string& value_html) {
+  return "<tr><th scope=\"row\">" + escape(name) + "</th><td>" + value_html + "</td></tr>";
+}
+
+std::string count_text(long long v) { return html::format_count(v); }
+
+std::string status_badge(const std::string& status) {
+  std::string cls = "badge";
+  if (status == "certified") cls += " good";
+  else if (status == "negative") cls += " bad";
+  else if (status == "undecided") cls += " warn";
+  return "<span class=\"" + cls + "\">" + escape(status) + "</span>";
+}
+
+// Relative deviation as a percentage cell; patches without an outer face have none.
+std::string deviation_cell(const std::optional<double>& v) {
+  if (!v) return "<td data-sort=\"\" class=\"muted\">no outer face</td>";
+  return "<td data-sort=\"" + html::exact_number(*v) + "\">" + percent(*v) + "</td>";
+}
+
+void headline(std::ostringstream& out, const RunReport& r) {
+  out << "<section class=\"cards\" aria-label=\"headline numbers\">";
+  out << card("blocks", r.base_complex ? checked("hl-blocks", "base_complex.components", r.base_complex->components,
+                                                 count_text(r.base_complex->components))
+                                       : not_computed("hl-blocks"),
+              "base-complex components");
+  if (r.hex) {
+    const HexReport& h = *r.hex;
+    out << card("hexes", checked("hl-hexes", "hex.elements", double(h.elements), count_text(h.elements)));
+    out << card("min scaled Jacobian",
+                checked("hl-sj-min", "hex.scaled_jacobian.min", h.scaled_jacobian.min, format_number(h.scaled_jacobian.min)),
+                "hex mesh, Verdict definition", h.scaled_jacobian.min > 0 ? "" : "bad");
+    out << card("mean scaled Jacobian", checked("hl-sj-mean", "hex.scaled_jacobian.mean", h.scaled_jacobian.mean,
+                                                format_number(h.scaled_jacobian.mean)));
+    out << card("inverted hexes", checked("hl-inverted", "hex.inverted", double(h.inverted), count_text(h.inverted)),
+                "scaled Jacobian &le; 0", h.inverted == 0 ? "good" : "bad");
+  } else {
+    out << card("hexes", not_computed("hl-hexes")) << card("min scaled Jacobian", not_computed("hl-sj-min"))
+        << card("mean scaled Jacobian", not_computed("hl-sj-mean")) << card("inverted hexes", not_computed("hl-inverted"));
+  }
+  if (r.patches) {
+    const PatchesReport& p = *r.patches;
+    const int k = certified_patch_count(p);
+    const bool all = p.jacobian.certified_positive && k == p.count && p.count > 0;
+    std::string note;
+    if (all) note = "det J &gt; 0 proved on every patch (Bernstein bound)";
+    else if (p.jacobian.certified_positive) note = "report says certified, but only " + std::to_string(k) + " entries are";
+    else note = "not every patch is proved valid";
+    out << card("patches certified",
+                checked("hl-patches-certified", "patches.certified", k, std::to_string(k)) + " / " +
+                    checked("hl-patches-count", "patches.count", p.count, std::to_string(p.count)),
+                note, all ? "good" : "bad");
+    if (p.surface_deviation)
+      out << card("surface deviation",
+                  checked("hl-deviation-max", "patches.surface_deviation.max_rel", p.surface_deviation->max_rel,
+                          percent(p.surface_deviation->max_rel)),
+                  "max; rms " + checked("hl-deviation-rms", "patches.surface_deviation.rms_rel",
+                                        p.surface_deviation->rms_rel, percent(p.surface_deviation->rms_rel)) +
+                      " of the bounding-box diagonal");
+    else
+      out << card("surface deviation", not_computed("hl-deviation-max"));
+  } else {
+    out << card("patches certified", not_computed("hl-patches-certified"))
+        << card("surface deviation", not_computed("hl-deviation-max"));
+  }
+  out << card("total time",
+              r.total_s ? checked("hl-total-time", "timings_s.total", *r.total_s, format_number(*r.total_s) + " s")
+                        : not_computed("hl-total-time"));
+  out << card("peak memory", r.peak_memory_mb ? checked("hl-peak-memory", "peak_memory_mb", *r.peak_memory_mb,
+                                                        format_number(*r.peak_memory_mb) + " MiB")
+                                              : not_computed("hl-peak-memory"));
+  out << "</section>";
+}
+
+void pictures_section(std::ostringstream& out, const ReportPictures& pictures,
+                      const ReportHtmlOptions& options) {
+  out << "<section><h2>Result</h2>";
+  if (pictures.empty()) {
+    out << "<p>" << kNotComputed << " (no hex mesh)</p></section>";
+    return;
+  }
+  const DisplayMesh mesh = reduce_for_display(pictures, options.max_display_faces);
+  std::set<int> blocks;
+  for (Eigen::Index i = 0; i < pictures.quad_block.size(); ++i) blocks.insert(pictures.quad_block(i));
+  struct View {
+    double az, el;
+    const char* name;
+  };
+  const View views[] = {{35, 25, "front"}, {215, -20, "back, from below"}};
+  out << "<div class=\"figure-row\">";
+  for (const View& v : views) {
+    SvgViewOptions o;
+    o.azimuth_deg = v.az;
+    o.elevation_deg = v.el;
+    o.style = SvgViewOptions::Style::blocks;
+    o.title = std::string("hex mesh boundary coloured by block, ") + v.name;
+    out << "<figure>" << render_mesh_svg(mesh, o) << "<figcaption>hex mesh boundary by block (" << v.name
+        << ")</figcaption></figure>";
+  }
+  for (const View& v : views) {
+    SvgViewOptions o;
+    o.azimuth_deg = v.az;
+    o.elevation_deg = v.el;
+    o.style = SvgViewOptions::Style::base_complex;
+    o.title = std::string("base complex edges, ") + v.name;
+    out << "<figure>" << render_mesh_svg(mesh, o) << "<figcaption>base complex: <span class=\"key-block\">block "
+        << "edges</span>, <span class=\"key-singular\">singular edges</span>, hidden ones faint (" << v.name
+        << ")</figcaption></figure>";
+  }
+  out << "</div><p class=\"muted\">" << pictures.quads.rows() << " boundary quads of " << blocks.size()
+      << " block(s) reaching the boundary, " << pictures.block_edges.size() << " block-edge polylines, " << pictures.singular_edges.size()
+      << " singular polylines";
+  if (mesh.source_faces > (long long)mesh.polygons.size() && pictures.quads.rows() > options.max_display_faces)
+    out << "; drawn with " << mesh.polygons.size() << " polygons (reduced by vertex clustering for display)";
+  out << ". Orthographic views; the longest bounding-box axis runs left to right.</p>";
+  out << "</section>";
+}
+
+void quality_section(std::ostringstream& out, const RunReport& r) {
+  out << "<section><h2>Element quality</h2><div class=\"figure-row\">";
+  if (r.hex)
+    out << "<figure>"
+        << histogram_svg(r.hex->scaled_jacobian.histogram, "hex scaled Jacobian (" + count_text(r.hex->elements) + " hexes)",
+                         "scaled Jacobian")
+        << "</figure>";
+  else
+    out << "<figure><p>hex scaled Jacobian: " << kNotComputed << "</p></figure>";
+  if (r.patches && r.patches->scaled_jacobian_histogram) {
+    out << "<figure>"
+        << histogram_svg(*r.patches->scaled_jacobian_histogram, "patch scaled Jacobian at Gauss points",
+                         "scaled Jacobian")
+        << "</figure>";
+  } else if (r.patches && !r.patches->per_patch.empty()) {
+    std::vector<double> minima, edges;
+    for (const PatchEntry& p : r.patches->per_patch) minima.push_back(p.scaled_min);
+    for (int i = -10; i <= 10; ++i) edges.push_back(i / 10.0);
+    out << "<figure>"
+        << histogram_svg(make_histogram(minima, edges),
+                         "per-patch minimum scaled Jacobian (" + std::to_string(minima.size()) + " patches)",
+                         "minimum scaled Jacobian of a patch")
+        << "</figure>";
+  } else {
+    out << "<figure><p>patch scaled Jacobian: " << kNotComputed << "</p></figure>";
+  }
+  out << "</div>";
+  if (r.hex && !r.hex->inverted_ids.empty()) {
+    out << "<p>Inverted hexes (first " << r.hex->inverted_ids.size() << " ids in hex.vtu): <code>";
+    for (size_t i = 0; i < r.hex->inverted_ids.size(); ++i) out << (i ? ", " : "") << r.hex->inverted_ids[i];
+    out << "</code></p>";
+  }
+  out << "</section>";
+}
+
+void patch_table(std::ostringstream& out, const RunReport& r) {
+  out << "<section><h2>Patches</h2>";
+  if (!r.patches) {
+    out << "<p>" << kNotComputed << "</p></section>";
+    return;
+  }
+  const PatchesReport& p = *r.patches;
+  out << "<table class=\"summary\"><tbody>";
+  out << row("patches", checked("", "patches.count", p.count, std::to_string(p.count)));
+  out << row("degree", checked("", "patches.degree", p.degree, std::to_string(p.degree)));
+  out << row("every patch certified (det J > 0 proved)",
+             p.jacobian.certified_positive ? "<span class=\"badge good\">yes</span>" : "<span class=\"badge bad\">no</span>");
+  out << row("min det J lower bound", checked("", "patches.jacobian.min_det_bound", p.jacobian.min_det_bound,
+                                              format_number(p.jacobian.min_det_bound)));
+  out << row("scaled Jacobian min / mean (Gauss points)",
+             checked("", "patches.jacobian.scaled_min", p.jacobian.scaled_min, format_number(p.jacobian.scaled_min)) +
+                 " / " +
+                 checked("", "patches.jacobian.scaled_mean", p.jacobian.scaled_mean, format_number(p.jacobian.scaled_mean)));
+  out << row("max interface gap", p.interface_gap_max ? checked("", "patches.interface_gap_max", *p.interface_gap_max,
+                                                                 format_number(*p.interface_gap_max) + " model units")
+                                                       : kNotComputed);
+  out << "</tbody></table>";
+  if (p.per_patch.empty()) {
+    out << "<p>per-patch results: " << kNotComputed << "</p></section>";
+    return;
+  }
+  out << "<p class=\"muted\">Click a column heading to sort.</p><table id=\"patch-table\" class=\"data sortable\"><thead><tr>"
+         "<th data-type=\"num\">patch</th><th>status</th><th data-type=\"num\">min det J bound</th>"
+         "<th data-type=\"num\">min SJ</th><th data-type=\"num\">mean SJ</th><th data-type=\"num\">max deviation</th>"
+         "<th data-type=\"num\">rms deviation</th><th>remedy</th></tr></thead><tbody>";
+  for (const PatchEntry& e : p.per_patch) {
+    out << "<tr data-status=\"" << escape(e.status) << "\"><td data-sort=\"" << e.id << "\">" << e.id << "</td><td>"
+        << status_badge(e.status) << "</td>";
+    out << "<td data-sort=\"" << html::exact_number(e.min_det_bound) << "\">" << format_number(e.min_det_bound) << "</td>";
+    out << "<td data-sort=\"" << html::exact_number(e.scaled_min) << "\"" << (e.scaled_min > 0 ? "" : " class=\"bad\"")
+        << ">" << format_number(e.scaled_min) << "</td>";
+    out << "<td data-sort=\"" << html::exact_number(e.scaled_mean) << "\">" << format_number(e.scaled_mean) << "</td>";
+    out << deviation_cell(e.deviation_max_rel) << deviation_cell(e.deviation_rms_rel);
+    out << "<td>" << escape(e.remedy) << "</td></tr>";
+  }
+  out << "</tbody></table></section>";
+}
+
+void details_section(std::ostringstream& out, const RunReport& r) {
+  out << "<section><h2>Run details</h2><div class=\"two-col\"><table class=\"summary\"><tbody>";
+  if (r.input) {
+    out << row("input file", r.input->file.empty() ? "built-in example" : "<code>" + escape(r.input->file) + "</code>");
+    out << row("input vertices / faces", checked("", "input.vertices", double(r.input->vertices), count_text(r.input->vertices)) +
+                                             " / " +
+                                             checked("", "input.faces", double(r.input->faces), count_text(r.input->faces)));
+    out << row("genus", checked("", "input.genus", r.input->genus, std::to_string(r.input->genus)));
+    out << row("bounding-box diagonal", checked("", "input.bbox_diagonal", r.input->bbox_diagonal,
+                                                format_number(r.input->bbox_diagonal, 4) + " model units"));
+  } else {
+    out << row("input", kNotComputed);
+  }
+  out << row("tet mesh vertices / tets",
+             r.tet ? checked("", "tet.vertices", double(r.tet->vertices), count_text(r.tet->vertices)) + " / " +
+                         checked("", "tet.tets", double(r.tet->tets), count_text(r.tet->tets))
+                   : std::string(kNotComputed));
+  out << row("slices", r.slices ? checked("", "slices.count", r.slices->count, std::to_string(r.slices->count)) +
+                                      " (" + std::to_string(r.slices->saddles.size()) + " saddles)"
+                                : std::string(kNotComputed));
+  if (r.base_complex) {
+    const BaseComplexReport& b = *r.base_complex;
+    out << row("base complex blocks", checked("", "base_complex.components", b.components, std::to_string(b.components)));
+    out << row("singular edges / curves / nodes",
+               checked("", "base_complex.singular_edges", b.singular_edges, std::to_string(b.singular_edges)) + " / " +
+                   checked("", "base_complex.singular_curves", b.singular_curves, std::to_string(b.singular_curves)) +
+                   " / " + checked("", "base_complex.singular_nodes", b.singular_nodes, std::to_string(b.singular_nodes)));
+  } else {
+    out << row("base complex", kNotComputed);
+  }
+  out << row("resolution U, V, W",
+             r.resolution ? std::to_string((*r.resolution)[0]) + ", " + std::to_string((*r.resolution)[1]) + ", " +
+                                std::to_string((*r.resolution)[2])
+                          : std::string(kNotComputed));
+  out << row("spline degree", r.degree ? std::to_string(*r.degree) : std::string(kNotComputed));
+  out << row("hexsweep version", escape(r.tool_version.empty() ? "unknown" : r.tool_version));
+  std::string cmd;
+  for (size_t i = 0; i < r.command_line.size(); ++i) cmd += (i ? " " : "") + r.command_line[i];
+  out << row("command line", "<code>" + escape(cmd) + "</code>");
+  out << "</tbody></table>";
+
+  if (r.slices && !r.slices->saddles.empty()) {
+    out << "<table class=\"data\"><caption>saddles of the sweep field</caption><thead><tr><th>u</th><th>x</th><th>y</th>"
+           "<th>z</th></tr></thead><tbody>";
+    for (const SaddleReport& s : r.slices->saddles)
+      out << "<tr><td>" << format_number(s.u, 4) << "</td><td>" << format_number(s.position[0], 4) << "</td><td>"
+          << format_number(s.position[1], 4) << "</td><td>" << format_number(s.position[2], 4) << "</td></tr>";
+    out << "</tbody></table>";
+  }
+  out << "</div></section>";
+}
+
+void timings_section(std::ostringstream& out, const RunReport& r) {
+  out << "<section><h2>Timings</h2>";
+  if (r.timings_s.empty() && !r.total_s) {
+    out << "<p>" << kNotComputed << "</p></section>";
+    return;
+  }
+  out << "<div class=\"two-col\"><table id=\"timings-table\" class=\"data\"><thead><tr><th>stage</th><th>seconds</th>"
+         "<th>share</th></tr></thead><tbody>";
+  for (const auto& [name, seconds] : r.timings_s) {
+    out << "<tr><td>" << escape(name) << "</td><td>" << checked("", "timings_s." + name, seconds, format_number(seconds))
+        << "</td><td>" << (r.total_s && *r.total_s > 0 ? format_number(100.0 * seconds / *r.total_s, 2) + " %" : "")
+        << "</td></tr>";
+  }
+  out << "<tr class=\"total\"><td>total</td><td>"
+      << (r.total_s ? checked("", "timings_s.total", *r.total_s, format_number(*r.total_s)) : std::string(kNotComputed))
+      << "</td><td></td></tr></tbody></table>";
+  out << bar_chart_svg(r.timings_s, "seconds per stage", "s") << "</div></section>";
+}
+
+void list_section(std::ostringstream& out, const char* title, const std::vector<std::string>& items, bool code,
+                  const char* cls) {
+  out << "<section class=\"" << cls << "\"><h2>" << title << "</h2><ul>";
+  for (const std::string& s : items) out << "<li>" << (code ? "<code>" : "") << escape(s) << (code ? "</code>" : "") << "</li>";
+  out << "</ul></section>";
+}
+
+std::string dump_json(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
+
+std::string render_report_html(const RunReport& r, const ReportPictures& pictures, const ReportHtmlOptions& options) {
+  std::ostringstream out;
+  const std::string name = r.input ? (r.input->file.empty() ? "built-in example" : r.input->file) : "hexsweep run";
+  out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+         "<title>hexsweep report: "
+      << escape(name) << "</title><style>" << report_page_css() << "</style></head><body>";
+  out << "<header><h1>hexsweep report</h1><p class=\"subtitle\">" << escape(name) << " &middot; hexsweep "
+      << escape(r.tool_version.empty() ? "unknown version" : r.tool_version) << "</p></header><main>";
+  headline(out, r);
+  if (!r.warnings.empty()) list_section(out, "Warnings", r.warnings, false, "warnings");
+  pictures_section(out, pictures, options);
+  quality_section(out, r);
+  patch_table(out, r);
+  timings_section(out, r);
+  details_section(out, r);
+  if (!r.output_files.empty()) list_section(out, "Output files", r.output_files, true, "files");
+  out << "</main><footer>Generated by hexsweep. All numbers on this page come from report.json, embedded below; "
+         "sections marked &ldquo;not computed&rdquo; were not run.</footer>";
+  // Embedded report: "<" escaped so no string can close the script element.
+  std::string data = dump_json(to_json(r), -1);
+  std::string safe;
+  safe.reserve(data.size());
+  for (char c : data) safe += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  out << "<script type=\"application/json\" id=\"report-data\">" << safe << "</script>";
+  out << "<script>" << report_page_script() << "</script></body></html>\n";
+  return out.str();
+}
+
+void write_report_files(const std::string& dir, const RunReport& report, const ReportPictures& pictures,
+                        const ReportHtmlOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw OutputError(dir, "output folder does not exist");
+  const std::string json_text = dump_json(to_json(report), 2) + "\n";
+  const std::string page = render_report_html(report, pictures, options);
+  write_file_atomically((fs::path(dir) / "report.json").string(), [&](std::ostream& os) { os << json_text; });
+  write_file_atomically((fs::path(dir) / "report.html").string(), [&](std::ostream& os) { os << page; });
+}
+
+}  // namespace hexsweep

@@ -1,0 +1,35 @@
+#pragma once
+// report.html: one self-contained page (inline CSS, SVG and a few lines of JS;
+// no network, opens from disk) showing a RunReport: headline numbers,
+// histograms, the per-patch table, timings and pictures of the result.
+//
+// Every number on the page comes from the RunReport (the page also embeds
+// to_json(report) and its script checks that the shown values match it);
+// sections the run did not compute say "not computed".
+//
+// Headline values carry stable ids and data attributes for tests and tools:
+//   <span id="hl-sj-min" data-key="hex.scaled_jacobian.min" data-value="0.41234">0.412</span>
+// ids: hl-blocks, hl-hexes, hl-sj-min, hl-sj-mean, hl-inverted, hl-patches-certified,
+// hl-patches-count, hl-deviation-max, hl-deviation-rms, hl-total-time, hl-peak-memory.
+// After the script ran, <body data-check="ok:N"> (N values verified against the
+// embedded JSON) or data-check="mismatch:..." plus a console error.
+#include <string>
+
+#include "report/report_pictures.h"
+#include "report/run_report.h"
+
+namespace hexsweep {
+
+struct ReportHtmlOptions {
+  int max_display_faces = 4000;  // picture reduction target (vertex clustering)
+};
+
+std::string render_report_html(const RunReport& report, const ReportPictures& pictures,
+                               const ReportHtmlOptions& options = {});
+
+// Writes dir/report.json (2-space indented) and dir/report.html, each atomically
+// (lib/mesh/atomic_file.h). `dir` must exist; throws OutputError otherwise.
+void write_report_files(const std::string& dir, const RunReport& report, const ReportPictures& pictures,
+                        const ReportHtmlOptions& options = {});
+
+}  // namespace hexsweep

@@ -1,0 +1,144 @@
+#include "report/report_pictures.h"
+
+#include <algorithm>
+#include <tuple>
+#include <unordered_map>
+
+#include "mesh/error.h"
+
+namespace hexsweep {
+namespace {
+
+using Edge = std::array<int, 2>;
+
+Edge edge_key(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+
+}  // namespace
+
+std::vector<Eigen::MatrixX3d> chain_edges(const Eigen::MatrixX3d& V, const std::vector<Edge>& edges_in) {
+  std::vector<Edge> edges;
+  edges.reserve(edges_in.size());
+  for (const Edge& e : edges_in) {
+    if (e[0] == e[1]) continue;
+    if (e[0] < 0 || e[1] < 0 || e[0] >= V.rows() || e[1] >= V.rows())
+      throw InternalError("chain_edges: vertex id out of range");
+    edges.push_back(edge_key(e[0], e[1]));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+  std::unordered_map<int, std::vector<std::pair<int, int>>> adj;  // vertex -> (neighbour, edge id)
+  for (int i = 0; i < int(edges.size()); ++i) {
+    adj[edges[size_t(i)][0]].push_back({edges[size_t(i)][1], i});
+    adj[edges[size_t(i)][1]].push_back({edges[size_t(i)][0], i});
+  }
+  std::vector<char> used(edges.size(), 0);
+  std::vector<Eigen::MatrixX3d> out;
+
+  auto walk = [&](int start, int first_edge) {
+    std::vector<int> chain{start};
+    int v = start, e = first_edge;
+    while (true) {
+      used[size_t(e)] = 1;
+      const Edge& ed = edges[size_t(e)];
+      v = ed[0] == v ? ed[1] : ed[0];
+      chain.push_back(v);
+      const auto& nb = adj[v];
+      if (nb.size() != 2 || v == start) break;
+      const int next = used[size_t(nb[0].second)] ? nb[1].second : nb[0].second;
+      if (used[size_t(next)]) break;
+      e = next;
+    }
+    Eigen::MatrixX3d P(Eigen::Index(chain.size()), 3);
+    for (size_t i = 0; i < chain.size(); ++i) P.row(Eigen::Index(i)) = V.row(chain[i]);
+    out.push_back(std::move(P));
+  };
+
+  // Open chains start at vertices of degree != 2 (iterate in sorted order: deterministic output).
+  std::vector<int> vertices;
+  for (const auto& [v, nb] : adj) vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end());
+  for (int v : vertices) {
+    const auto& nb = adj[v];
+    if (nb.size() == 2) continue;
+    for (const auto& [w, e] : nb)
+      if (!used[size_t(e)]) walk(v, e);
+  }
+  // What is left are closed loops.
+  for (int i = 0; i < int(edges.size()); ++i)
+    if (!used[size_t(i)]) walk(edges[size_t(i)][0], i);
+  return out;
+}
+
+ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::VectorXi& hex_block,
+                                        const std::vector<Edge>& singular_edges) {
+  const Eigen::Index nh = mesh.H.rows();
+  if (hex_block.size() != 0 && hex_block.size() != nh)
+    throw InternalError("report_pictures_from_hex: hex_block has " + std::to_string(hex_block.size()) +
+                        " entries for " + std::to_string(nh) + " hexes");
+  auto block_of = [&](Eigen::Index h) { return hex_block.size() ? hex_block(h) : 0; };
+
+  // Boundary faces: the faces whose sorted vertex set occurs exactly once.
+  struct FaceRef {
+    std::array<int, 4> key;
+    int hex, face;
+  };
+  std::vector<FaceRef> faces;
+  faces.reserve(size_t(nh) * 6);
+  for (Eigen::Index h = 0; h < nh; ++h)
+    for (int f = 0; f < 6; ++f) {
+      std::array<int, 4> key;
+      for (int k = 0; k < 4; ++k) key[size_t(k)] = mesh.H(h, hex_topology::faces[f][k]);
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, int(h), f});
+    }
+  std::sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
+    return std::tie(a.key, a.hex, a.face) < std::tie(b.key, b.hex, b.face);
+  });
+  std::vector<const FaceRef*> boundary;
+  for (size_t i = 0; i < faces.size();) {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    if (j - i == 1) boundary.push_back(&faces[i]);
+    i = j;
+  }
+
+  ReportPictures pic;
+  pic.V = mesh.V;
+  pic.quads.resize(Eigen::Index(boundary.size()), 4);
+  pic.quad_block.resize(Eigen::Index(boundary.size()));
+  for (size_t q = 0; q < boundary.size(); ++q) {
+    for (int k = 0; k < 4; ++k)
+      pic.quads(Eigen::Index(q), k) = mesh.H(boundary[q]->hex, hex_topology::faces[boundary[q]->face][k]);
+    pic.quad_block(Eigen::Index(q)) = block_of(boundary[q]->hex);
+  }
+
+  // A mesh edge lies on a block's boundary curve iff some block has an odd
+  // number of hexes around it (1: convex block edge, 3: concave; an even count
+  // means the edge is inside a block or inside a flat sheet between two blocks).
+  // On the mesh boundary the same rule covers edges where two blocks meet.
+  std::vector<std::pair<Edge, int>> edge_blocks;  // (edge, block)
+  edge_blocks.reserve(size_t(nh) * 12);
+  for (Eigen::Index h = 0; h < nh; ++h)
+    for (const auto& e : hex_topology::edges)
+      edge_blocks.push_back({edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
+  std::sort(edge_blocks.begin(), edge_blocks.end());
+  std::vector<Edge> block_edges;
+  for (size_t i = 0; i < edge_blocks.size();) {
+    size_t j = i;
+    bool odd = false;
+    while (j < edge_blocks.size() && edge_blocks[j].first == edge_blocks[i].first) {
+      size_t k = j;
+      while (k < edge_blocks.size() && edge_blocks[k] == edge_blocks[j]) ++k;
+      odd = odd || (k - j) % 2 == 1;
+      j = k;
+    }
+    if (odd) block_edges.push_back(edge_blocks[i].first);
+    i = j;
+  }
+  pic.block_edges = chain_edges(mesh.V, block_edges);
+  pic.singular_edges = chain_edges(mesh.V, singular_edges);
+  return pic;
+}
+
+}  // namespace hexsweep

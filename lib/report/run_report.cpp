@@ -1,0 +1,360 @@
+#include "report/run_report.h"
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "mesh/error.h"
+
+namespace hexsweep {
+namespace {
+
+using json = nlohmann::json;
+
+// nlohmann writes NaN/inf as null anyway; being explicit keeps the intent visible.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+template <class T>
+json optional_number(const std::optional<T>& v) {
+  return v ? number(double(*v)) : json(nullptr);
+}
+
+json histogram_json(const ReportHistogram& h) { return {{"edges", h.edges}, {"counts", h.counts}}; }
+
+// Reading: every accessor names the full key path in its error.
+struct Reader {
+  std::string source;
+
+  static std::string join(const std::string& path, const char* key) {
+    return path.empty() ? std::string(key) : path + "." + key;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw InputError(source, "key '" + key + "' " + problem);
+  }
+  const json& need(const json& obj, const std::string& path, const char* key) const {
+    if (!obj.is_object()) fail(path, "is not an object");
+    auto it = obj.find(key);
+    if (it == obj.end()) fail(join(path, key), "is missing");
+    return *it;
+  }
+  // nullptr when absent or null.
+  const json* maybe(const json& obj, const char* key) const {
+    if (!obj.is_object()) return nullptr;
+    auto it = obj.find(key);
+    if (it == obj.end() || it->is_null()) return nullptr;
+    return &*it;
+  }
+  double real(const json& j, const std::string& path) const {
+    if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!j.is_number()) fail(path, "must be a number or null");
+    return j.get<double>();
+  }
+  double real(const json& obj, const std::string& path, const char* key) const {
+    return real(need(obj, path, key), join(path, key));
+  }
+  long long integer(const json& obj, const std::string& path, const char* key) const {
+    const json& j = need(obj, path, key);
+    if (!j.is_number_integer()) fail(join(path, key), "must be an integer");
+    return j.get<long long>();
+  }
+  std::string text(const json& obj, const std::string& path, const char* key) const {
+    const json& j = need(obj, path, key);
+    if (!j.is_string()) fail(join(path, key), "must be a string");
+    return j.get<std::string>();
+  }
+  bool boolean(const json& obj, const std::string& path, const char* key) const {
+    const json& j = need(obj, path, key);
+    if (!j.is_boolean()) fail(join(path, key), "must be true or false");
+    return j.get<bool>();
+  }
+  std::optional<double> opt_real(const json& obj, const std::string& path, const char* key) const {
+    const json* j = maybe(obj, key);
+    if (!j) return std::nullopt;
+    return real(*j, join(path, key));
+  }
+  const json& array(const json& obj, const std::string& path, const char* key) const {
+    const json& j = need(obj, path, key);
+    if (!j.is_array()) fail(join(path, key), "must be an array");
+    return j;
+  }
+  std::vector<std::string> strings(const json& obj, const std::string& path, const char* key) const {
+    std::vector<std::string> out;
+    const json* j = maybe(obj, key);
+    if (!j) return out;
+    if (!j->is_array()) fail(join(path, key), "must be an array of strings");
+    for (const json& s : *j) {
+      if (!s.is_string()) fail(join(path, key), "must be an array of strings");
+      out.push_back(s.get<std::string>());
+    }
+    return out;
+  }
+  ReportHistogram histogram(const json& j, const std::string& path) const {
+    ReportHistogram h;
+    for (const json& e : array(j, path, "edges")) h.edges.push_back(real(e, path + ".edges"));
+    for (const json& c : array(j, path, "counts")) {
+      if (!c.is_number_integer() || c.get<long long>() < 0)
+        fail(path + ".counts", "must hold non-negative integers");
+      h.counts.push_back(c.get<long long>());
+    }
+    if (h.edges.size() != h.counts.size() + 1 && !(h.edges.empty() && h.counts.empty()))
+      fail(path, "must have one more edge than counts");
+    for (size_t i = 1; i < h.edges.size(); ++i)
+      if (!(h.edges[i] > h.edges[i - 1])) fail(path + ".edges", "must increase strictly");
+    return h;
+  }
+};
+
+}  // namespace
+
+int certified_patch_count(const PatchesReport& patches) {
+  int n = 0;
+  for (const PatchEntry& p : patches.per_patch) n += p.status == "certified";
+  return n;
+}
+
+nlohmann::json to_json(const RunReport& r) {
+  json j;
+  j["schema"] = "hexsweep-report";
+  j["schema_version"] = report_schema_version;
+  j["tool"] = {{"name", "hexsweep"}, {"version", r.tool_version}};
+  j["command_line"] = r.command_line;
+  j["resolution"] = r.resolution ? json(*r.resolution) : json(nullptr);
+  j["degree"] = r.degree ? json(*r.degree) : json(nullptr);
+
+  if (r.input)
+    j["input"] = {{"file", r.input->file},
+                  {"vertices", r.input->vertices},
+                  {"faces", r.input->faces},
+                  {"genus", r.input->genus},
+                  {"bbox_diagonal", number(r.input->bbox_diagonal)}};
+  else
+    j["input"] = nullptr;
+
+  if (r.tet)
+    j["tet"] = {{"vertices", r.tet->vertices}, {"tets", r.tet->tets}};
+  else
+    j["tet"] = nullptr;
+
+  if (r.slices) {
+    json saddles = json::array();
+    for (const SaddleReport& s : r.slices->saddles)
+      saddles.push_back({{"u", number(s.u)},
+                         {"position", {number(s.position[0]), number(s.position[1]), number(s.position[2])}}});
+    j["slices"] = {{"count", r.slices->count}, {"saddles", saddles}};
+  } else {
+    j["slices"] = nullptr;
+  }
+
+  if (r.hex) {
+    const ScaledJacobianReport& sj = r.hex->scaled_jacobian;
+    j["hex"] = {{"elements", r.hex->elements},
+                {"scaled_jacobian",
+                 {{"min", number(sj.min)}, {"mean", number(sj.mean)}, {"histogram", histogram_json(sj.histogram)}}},
+                {"inverted", r.hex->inverted},
+                {"inverted_ids", r.hex->inverted_ids}};
+  } else {
+    j["hex"] = nullptr;
+  }
+
+  if (r.base_complex)
+    j["base_complex"] = {{"components", r.base_complex->components},
+                         {"singular_edges", r.base_complex->singular_edges},
+                         {"singular_curves", r.base_complex->singular_curves},
+                         {"singular_nodes", r.base_complex->singular_nodes}};
+  else
+    j["base_complex"] = nullptr;
+
+  if (r.patches) {
+    const PatchesReport& p = *r.patches;
+    json per = json::array();
+    for (const PatchEntry& e : p.per_patch)
+      per.push_back({{"id", e.id},
+                     {"status", e.status},
+                     {"min_det_bound", number(e.min_det_bound)},
+                     {"scaled_min", number(e.scaled_min)},
+                     {"scaled_mean", number(e.scaled_mean)},
+                     {"deviation_max_rel", optional_number(e.deviation_max_rel)},
+                     {"deviation_rms_rel", optional_number(e.deviation_rms_rel)},
+                     {"remedy", e.remedy}});
+    j["patches"] = {
+        {"count", p.count},
+        {"degree", p.degree},
+        {"certified", certified_patch_count(p)},
+        {"jacobian",
+         {{"certified_positive", p.jacobian.certified_positive},
+          {"min_det_bound", number(p.jacobian.min_det_bound)},
+          {"scaled_min", number(p.jacobian.scaled_min)},
+          {"scaled_mean", number(p.jacobian.scaled_mean)}}},
+        {"interface_gap_max", optional_number(p.interface_gap_max)},
+        {"surface_deviation",
+         p.surface_deviation
+             ? json{{"max_rel", number(p.surface_deviation->max_rel)}, {"rms_rel", number(p.surface_deviation->rms_rel)}}
+             : json(nullptr)},
+        {"scaled_jacobian_histogram",
+         p.scaled_jacobian_histogram ? histogram_json(*p.scaled_jacobian_histogram) : json(nullptr)},
+        {"per_patch", per}};
+  } else {
+    j["patches"] = nullptr;
+  }
+
+  // JSON objects are unordered (and nlohmann sorts keys), so the stage order is kept in "stages".
+  json timings = json::object();
+  json stages = json::array();
+  for (const auto& [name, seconds] : r.timings_s) {
+    timings[name] = number(seconds);
+    stages.push_back(name);
+  }
+  timings["total"] = optional_number(r.total_s);
+  j["timings_s"] = timings;
+  j["stages"] = stages;
+  j["peak_memory_mb"] = optional_number(r.peak_memory_mb);
+  j["warnings"] = r.warnings;
+  j["output_files"] = r.output_files;
+  return j;
+}
+
+RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
+  Reader rd{source};
+  if (!j.is_object()) throw InputError(source, "is not a JSON object");
+  if (const json* s = rd.maybe(j, "schema"); s && *s != "hexsweep-report")
+    rd.fail("schema", "is not \"hexsweep-report\"");
+  if (const json* v = rd.maybe(j, "schema_version");
+      v && (!v->is_number_integer() || v->get<int>() > report_schema_version))
+    rd.fail("schema_version", "is newer than this reader (" + std::to_string(report_schema_version) + ")");
+
+  RunReport r;
+  if (const json* t = rd.maybe(j, "tool")) r.tool_version = rd.text(*t, "tool", "version");
+  r.command_line = rd.strings(j, "", "command_line");
+  if (const json* res = rd.maybe(j, "resolution")) {
+    if (!res->is_array() || res->size() != 3) rd.fail("resolution", "must be [U, V, W] or null");
+    std::array<int, 3> a{};
+    for (int i = 0; i < 3; ++i) {
+      if (!(*res)[i].is_number_integer()) rd.fail("resolution", "must hold integers");
+      a[i] = (*res)[i].get<int>();
+    }
+    r.resolution = a;
+  }
+  if (const json* d = rd.maybe(j, "degree")) {
+    if (!d->is_number_integer()) rd.fail("degree", "must be an integer or null");
+    r.degree = d->get<int>();
+  }
+
+  if (const json* in = rd.maybe(j, "input")) {
+    InputReport x;
+    x.file = rd.text(*in, "input", "file");
+    x.vertices = rd.integer(*in, "input", "vertices");
+    x.faces = rd.integer(*in, "input", "faces");
+    x.genus = int(rd.integer(*in, "input", "genus"));
+    x.bbox_diagonal = rd.real(*in, "input", "bbox_diagonal");
+    r.input = x;
+  }
+  if (const json* t = rd.maybe(j, "tet")) r.tet = TetReport{rd.integer(*t, "tet", "vertices"), rd.integer(*t, "tet", "tets")};
+  if (const json* s = rd.maybe(j, "slices")) {
+    SlicesReport x;
+    x.count = int(rd.integer(*s, "slices", "count"));
+    for (const json& sd : rd.array(*s, "slices", "saddles")) {
+      SaddleReport q;
+      q.u = rd.real(sd, "slices.saddles[]", "u");
+      const json& p = rd.need(sd, "slices.saddles[]", "position");
+      if (!p.is_array() || p.size() != 3) rd.fail("slices.saddles[].position", "must be [x, y, z]");
+      for (int i = 0; i < 3; ++i) q.position[size_t(i)] = rd.real(p[size_t(i)], "slices.saddles[].position");
+      x.saddles.push_back(q);
+    }
+    r.slices = x;
+  }
+  if (const json* h = rd.maybe(j, "hex")) {
+    HexReport x;
+    x.elements = rd.integer(*h, "hex", "elements");
+    const json& sj = rd.need(*h, "hex", "scaled_jacobian");
+    x.scaled_jacobian.min = rd.real(sj, "hex.scaled_jacobian", "min");
+    x.scaled_jacobian.mean = rd.real(sj, "hex.scaled_jacobian", "mean");
+    x.scaled_jacobian.histogram =
+        rd.histogram(rd.need(sj, "hex.scaled_jacobian", "histogram"), "hex.scaled_jacobian.histogram");
+    x.inverted = rd.integer(*h, "hex", "inverted");
+    if (const json* ids = rd.maybe(*h, "inverted_ids")) {
+      if (!ids->is_array()) rd.fail("hex.inverted_ids", "must be an array");
+      for (const json& id : *ids) {
+        if (!id.is_number_integer()) rd.fail("hex.inverted_ids", "must hold integers");
+        x.inverted_ids.push_back(id.get<long long>());
+      }
+    }
+    r.hex = x;
+  }
+  if (const json* b = rd.maybe(j, "base_complex")) {
+    BaseComplexReport x;
+    x.components = int(rd.integer(*b, "base_complex", "components"));
+    x.singular_edges = int(rd.integer(*b, "base_complex", "singular_edges"));
+    x.singular_curves = int(rd.integer(*b, "base_complex", "singular_curves"));
+    x.singular_nodes = int(rd.integer(*b, "base_complex", "singular_nodes"));
+    r.base_complex = x;
+  }
+  if (const json* p = rd.maybe(j, "patches")) {
+    PatchesReport x;
+    x.count = int(rd.integer(*p, "patches", "count"));
+    x.degree = int(rd.integer(*p, "patches", "degree"));
+    const json& jac = rd.need(*p, "patches", "jacobian");
+    x.jacobian.certified_positive = rd.boolean(jac, "patches.jacobian", "certified_positive");
+    x.jacobian.min_det_bound = rd.real(jac, "patches.jacobian", "min_det_bound");
+    x.jacobian.scaled_min = rd.real(jac, "patches.jacobian", "scaled_min");
+    x.jacobian.scaled_mean = rd.real(jac, "patches.jacobian", "scaled_mean");
+    x.interface_gap_max = rd.opt_real(*p, "patches", "interface_gap_max");
+    if (const json* d = rd.maybe(*p, "surface_deviation"))
+      x.surface_deviation = SurfaceDeviationReport{rd.real(*d, "patches.surface_deviation", "max_rel"),
+                                                   rd.real(*d, "patches.surface_deviation", "rms_rel")};
+    if (const json* hh = rd.maybe(*p, "scaled_jacobian_histogram"))
+      x.scaled_jacobian_histogram = rd.histogram(*hh, "patches.scaled_jacobian_histogram");
+    for (const json& e : rd.array(*p, "patches", "per_patch")) {
+      const std::string path = "patches.per_patch[]";
+      PatchEntry q;
+      q.id = int(rd.integer(e, path, "id"));
+      q.status = rd.text(e, path, "status");
+      q.min_det_bound = rd.real(e, path, "min_det_bound");
+      q.scaled_min = rd.real(e, path, "scaled_min");
+      q.scaled_mean = rd.real(e, path, "scaled_mean");
+      q.deviation_max_rel = rd.opt_real(e, path, "deviation_max_rel");
+      q.deviation_rms_rel = rd.opt_real(e, path, "deviation_rms_rel");
+      q.remedy = rd.text(e, path, "remedy");
+      x.per_patch.push_back(q);
+    }
+    r.patches = x;
+  }
+
+  if (const json* t = rd.maybe(j, "timings_s")) {
+    if (!t->is_object()) rd.fail("timings_s", "must be an object");
+    std::vector<std::string> order = rd.strings(j, "", "stages");
+    std::set<std::string> listed(order.begin(), order.end());
+    for (auto it = t->begin(); it != t->end(); ++it)  // stages missing from "stages": alphabetical, after
+      if (it.key() != "total" && !listed.count(it.key())) order.push_back(it.key());
+    for (const std::string& name : order) {
+      auto it = t->find(name);
+      if (it == t->end()) rd.fail("stages", "names '" + name + "' which timings_s lacks");
+      r.timings_s.emplace_back(name, rd.real(*it, "timings_s." + name));
+    }
+    r.total_s = rd.opt_real(*t, "timings_s", "total");
+  }
+  r.peak_memory_mb = rd.opt_real(j, "", "peak_memory_mb");
+  r.warnings = rd.strings(j, "", "warnings");
+  r.output_files = rd.strings(j, "", "output_files");
+  return r;
+}
+
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      double kb = 0;
+      if (in >> kb) return kb / 1024.0;
+    }
+  }
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0 && usage.ru_maxrss > 0) return double(usage.ru_maxrss) / 1024.0;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace hexsweep

@@ -1,0 +1,138 @@
+#pragma once
+// RunReport: everything report.json holds about one `hexsweep run`, as a plain
+// struct tree (schema: docs/report-schema.md). Sections a run did not compute
+// are empty std::optionals and appear as null in the JSON, so a report never
+// shows a number nobody measured. Doubles that are not finite (e.g. a minimum
+// over zero elements) are written as null and read back as NaN.
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace hexsweep {
+
+// Version of the report.json layout; bump on incompatible changes.
+inline constexpr int report_schema_version = 1;
+
+// Histogram with counts[i] values in [edges[i], edges[i+1]); edges.size() == counts.size() + 1.
+struct ReportHistogram {
+  std::vector<double> edges;
+  std::vector<long long> counts;
+};
+
+struct InputReport {
+  std::string file;           // as given on the command line ("" for the built-in example)
+  long long vertices = 0;
+  long long faces = 0;
+  int genus = 0;
+  double bbox_diagonal = 0;   // model units
+};
+
+struct TetReport {
+  long long vertices = 0;
+  long long tets = 0;
+};
+
+// A critical point of the sweep field (a split or merge of the slices).
+struct SaddleReport {
+  double u = 0;                    // field value, in [0, 1]
+  std::array<double, 3> position{};  // model units
+};
+
+struct SlicesReport {
+  int count = 0;
+  std::vector<SaddleReport> saddles;
+};
+
+struct ScaledJacobianReport {
+  double min = 0;
+  double mean = 0;
+  ReportHistogram histogram;
+};
+
+struct HexReport {
+  long long elements = 0;
+  ScaledJacobianReport scaled_jacobian;
+  long long inverted = 0;                // elements with scaled Jacobian <= 0
+  std::vector<long long> inverted_ids;   // the first few of them (ids into hex.vtu)
+};
+
+struct BaseComplexReport {
+  int components = 0;        // blocks (the paper's #Comp)
+  int singular_edges = 0;    // mesh edges
+  int singular_curves = 0;   // chains of singular edges between singular nodes
+  int singular_nodes = 0;
+};
+
+struct PatchJacobianReport {
+  bool certified_positive = false;  // true only if EVERY patch was certified (Bernstein bound > 0)
+  double min_det_bound = 0;         // min over patches of the proved lower bound of det J
+  double scaled_min = 0;            // min over Gauss points of all patches
+  double scaled_mean = 0;           // mean over Gauss points of all patches
+};
+
+struct SurfaceDeviationReport {
+  double max_rel = 0;  // max distance / input bbox diagonal
+  double rms_rel = 0;
+};
+
+struct PatchEntry {
+  int id = 0;
+  std::string status = "unchecked";  // "certified", "negative", "undecided", "unchecked"
+  double min_det_bound = 0;
+  double scaled_min = 0;
+  double scaled_mean = 0;
+  std::optional<double> deviation_max_rel;  // empty: the patch has no face on the outer surface
+  std::optional<double> deviation_rms_rel;
+  std::string remedy = "none";
+};
+
+struct PatchesReport {
+  int count = 0;
+  int degree = 0;
+  PatchJacobianReport jacobian;
+  std::optional<double> interface_gap_max;  // model units; max distance between glued faces
+  std::optional<SurfaceDeviationReport> surface_deviation;
+  // Optional histogram of the scaled Jacobian at all Gauss points of all patches.
+  std::optional<ReportHistogram> scaled_jacobian_histogram;
+  std::vector<PatchEntry> per_patch;
+};
+
+struct RunReport {
+  std::string tool_version;                 // e.g. "0.1.0"
+  std::vector<std::string> command_line;    // argv as given
+  std::optional<std::array<int, 3>> resolution;  // U, V, W
+  std::optional<int> degree;
+  std::optional<InputReport> input;
+  std::optional<TetReport> tet;
+  std::optional<SlicesReport> slices;
+  std::optional<HexReport> hex;
+  std::optional<BaseComplexReport> base_complex;
+  std::optional<PatchesReport> patches;
+  // Seconds per stage in execution order (names are unique) and the wall time of the run.
+  std::vector<std::pair<std::string, double>> timings_s;
+  std::optional<double> total_s;
+  std::optional<double> peak_memory_mb;
+  std::vector<std::string> warnings;
+  std::vector<std::string> output_files;  // file names relative to the output folder
+};
+
+// Number of per-patch entries whose status is "certified".
+int certified_patch_count(const PatchesReport& patches);
+
+// The report as JSON (layout: docs/report-schema.md).
+nlohmann::json to_json(const RunReport& report);
+
+// Inverse of to_json. Missing or null sections become empty optionals.
+// Throws InputError(source, "...") naming the offending key when the JSON does
+// not follow the schema (wrong type, missing required key, bad histogram).
+RunReport report_from_json(const nlohmann::json& json, const std::string& source = "report.json");
+
+// Peak resident set size of this process so far, in MiB (VmHWM from
+// /proc/self/status, falling back to getrusage's ru_maxrss); NaN if neither is available.
+double peak_memory_mb();
+
+}  // namespace hexsweep

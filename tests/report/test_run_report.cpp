@@ -1,0 +1,129 @@
+// report.json: round trip, nulls for what was not computed, schema errors, peak memory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "mesh/error.h"
+#include "report/run_report.h"
+#include "sample_report.h"
+
+namespace hexsweep {
+namespace {
+
+RunReport sample() {
+  Eigen::VectorXi blocks;
+  const HexMesh mesh = test::swept_u_tube(2, 2, 12, &blocks);
+  return test::sample_report(mesh, 15, 120);
+}
+
+TEST(RunReport, RoundTripIsExact) {
+  const RunReport r = sample();
+  const nlohmann::json j = to_json(r);
+  // Through text, as a file would go.
+  const RunReport back = report_from_json(nlohmann::json::parse(j.dump(2)));
+  EXPECT_EQ(to_json(back), j);
+
+  ASSERT_TRUE(back.hex && back.patches && back.input && back.slices);
+  EXPECT_EQ(back.hex->elements, r.hex->elements);
+  EXPECT_EQ(back.hex->scaled_jacobian.min, 0.5432);
+  EXPECT_EQ(back.hex->scaled_jacobian.histogram.counts, r.hex->scaled_jacobian.histogram.counts);
+  EXPECT_EQ(back.input->file, "models/u_tube & <friends>.off");
+  EXPECT_EQ(back.slices->saddles.size(), 1u);
+  EXPECT_EQ(back.slices->saddles[0].position[1], 4.6);
+  EXPECT_EQ(back.patches->per_patch.size(), 15u);
+  EXPECT_FALSE(back.patches->per_patch[0].deviation_max_rel.has_value());  // inner patch: no outer face
+  EXPECT_EQ(*back.patches->per_patch[1].deviation_max_rel, 0.0013);
+  EXPECT_EQ(back.patches->per_patch[7].status, "undecided");
+  // Stage order survives although JSON objects are unordered.
+  ASSERT_EQ(back.timings_s.size(), r.timings_s.size());
+  for (size_t i = 0; i < r.timings_s.size(); ++i) EXPECT_EQ(back.timings_s[i], r.timings_s[i]);
+  EXPECT_EQ(*back.total_s, 7.52);
+}
+
+TEST(RunReport, SchemaKeys) {
+  const nlohmann::json j = to_json(sample());
+  EXPECT_EQ(j["schema"], "hexsweep-report");
+  EXPECT_EQ(j["schema_version"], report_schema_version);
+  EXPECT_EQ(j["hex"]["scaled_jacobian"]["histogram"]["edges"].size(),
+            j["hex"]["scaled_jacobian"]["histogram"]["counts"].size() + 1);
+  EXPECT_EQ(j["patches"]["jacobian"]["certified_positive"], false);
+  EXPECT_EQ(j["patches"]["certified"], 14);  // 14 of 15 sample patches are certified
+  EXPECT_EQ(j["base_complex"]["components"], 15);
+  EXPECT_EQ(j["timings_s"]["certify"], 2.3);
+  EXPECT_EQ(j["timings_s"]["total"], 7.52);
+  EXPECT_TRUE(j["patches"]["per_patch"][0]["deviation_max_rel"].is_null());
+  EXPECT_EQ(j["resolution"], nlohmann::json({8, 4, 60}));
+}
+
+TEST(RunReport, NotComputedIsNullNeverZero) {
+  RunReport r;
+  r.tool_version = "x";
+  r.timings_s = {{"validate", 0.5}};
+  const nlohmann::json j = to_json(r);
+  for (const char* key : {"input", "tet", "slices", "hex", "base_complex", "patches", "peak_memory_mb", "resolution",
+                          "degree"})
+    EXPECT_TRUE(j.at(key).is_null()) << key;
+  EXPECT_TRUE(j["timings_s"]["total"].is_null());
+  const RunReport back = report_from_json(j);
+  EXPECT_FALSE(back.hex || back.patches || back.input || back.total_s || back.peak_memory_mb);
+  EXPECT_EQ(back.timings_s.size(), 1u);
+}
+
+TEST(RunReport, NonFiniteBecomesNullAndReadsBackAsNaN) {
+  RunReport r = sample();
+  r.hex->scaled_jacobian.min = std::numeric_limits<double>::quiet_NaN();
+  const nlohmann::json j = to_json(r);
+  EXPECT_TRUE(j["hex"]["scaled_jacobian"]["min"].is_null());
+  EXPECT_TRUE(std::isnan(report_from_json(j).hex->scaled_jacobian.min));
+}
+
+TEST(RunReport, SchemaErrorsNameTheKey) {
+  nlohmann::json j = to_json(sample());
+  auto message = [](const nlohmann::json& bad) -> std::string {
+    try {
+      report_from_json(bad, "out/report.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  nlohmann::json a = j;
+  a["hex"]["elements"] = "many";
+  EXPECT_NE(message(a).find("hex.elements"), std::string::npos) << message(a);
+  EXPECT_NE(message(a).find("out/report.json"), std::string::npos);
+  nlohmann::json b = j;
+  b["hex"]["scaled_jacobian"]["histogram"]["counts"].push_back(3);
+  EXPECT_NE(message(b).find("hex.scaled_jacobian.histogram"), std::string::npos) << message(b);
+  nlohmann::json c = j;
+  c["patches"]["per_patch"][2].erase("status");
+  EXPECT_NE(message(c).find("patches.per_patch[].status"), std::string::npos) << message(c);
+  nlohmann::json d = j;
+  d["schema_version"] = report_schema_version + 1;
+  EXPECT_NE(message(d).find("schema_version"), std::string::npos);
+  EXPECT_NE(message(nlohmann::json::array()).find("not a JSON object"), std::string::npos);
+}
+
+TEST(RunReport, CertifiedCount) {
+  PatchesReport p;
+  EXPECT_EQ(certified_patch_count(p), 0);
+  p.per_patch.resize(3);
+  p.per_patch[0].status = "certified";
+  p.per_patch[2].status = "certified";
+  EXPECT_EQ(certified_patch_count(p), 2);
+}
+
+TEST(PeakMemory, GrowsWhenMemoryIsTouched) {
+  const double before = peak_memory_mb();
+  ASSERT_TRUE(std::isfinite(before));
+  EXPECT_GT(before, 1.0);
+  // Touch 96 MiB: the high-water mark must rise by most of it.
+  std::vector<char> block(size_t(96) << 20);
+  std::memset(block.data(), 1, block.size());
+  const double after = peak_memory_mb();
+  EXPECT_GE(after, before + 80.0) << before << " -> " << after << " (block[7]=" << int(block[7]) << ")";
+}
+
+}  // namespace
+}  // namespace hexsweep
