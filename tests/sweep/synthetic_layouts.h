@@ -3,13 +3,10 @@
 // assembly, caps, resolution and optimisation are tested without the upstream
 // field / slice / skeleton2d stages. Each cross-section of a tube (curve c(t),
 // rotation-minimising frame N, B, elliptic twisted section) gets the five-patch
-// layout of a unit-disk O-grid: the inner quad Q is the square [-s, s]^2, ring
-// vertex k at depth r blends the square's perimeter point k with its radial
-// projection onto the unit circle; the disk point (x, y) maps to
-// c + a x' N + b y' B with (x', y') = (x, y) rotated by the section's twist,
-// exactly like shapes::tube parameterises the surface. Quads counter-clockwise
-// in (x, y) have normals along N x B = T, the sweep direction, as the
-// SliceLayout contract demands.
+// layout of an O-grid of the section ellipse (ellipse_ogrid below); the section
+// point (x, y) maps to c + x N + y B like shapes::tube places its surface.
+// Quads counter-clockwise in (x, y) have normals along N x B = T, the sweep
+// direction, as the SliceLayout contract demands.
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -53,19 +50,38 @@ inline TubeSpec twisted_u_tube_spec(double R = 2.0, double r = 0.8, double leg =
           [=](double t) { return shapes::TubeSection{r, aspect * r, twist * t}; }};
 }
 
-// Unit-disk position of every layout vertex (see file comment); s = half size of Q.
-inline Eigen::MatrixX2d disk_ogrid(const LayoutTopology& topo, double s = 0.5) {
+// Section-plane position (units of the section, x along N, y along B) of every
+// layout vertex of an ellipse with semi-axes a, b: Q is the rectangle
+// [-s a, s a] x [-s b, s b]; perimeter vertex k sends a ray outwards whose angle
+// turns linearly from one corner's bisector to the next along each side (so the
+// ring cells at the inner corners q_c split the exterior 270 degrees evenly, as
+// a good O-grid does); ring vertices blend the perimeter point with the ray's
+// hit on the ellipse.
+inline Eigen::MatrixX2d ellipse_ogrid(const LayoutTopology& topo, double a, double b, double s = 0.5) {
   const auto& res = topo.resolution;
   Eigen::MatrixX2d D(topo.vertex_count, 2);
   for (int j = 0; j <= res.n_v; ++j)
     for (int i = 0; i <= res.n_u; ++i)
-      D.row(topo.inner_id(i, j)) << s * (2.0 * i / res.n_u - 1), s * (2.0 * j / res.n_v - 1);
-  for (int k = 0; k < topo.loop_length(); ++k) {
-    const Vec2 sq = D.row(topo.ring_id(0, k)).transpose();
-    const Vec2 circ = sq.normalized();
-    for (int r = 1; r <= res.n_ring; ++r) {
-      const double w = double(r) / res.n_ring;
-      D.row(topo.ring_id(r, k)) = ((1 - w) * sq + w * circ).transpose();
+      D.row(topo.inner_id(i, j)) << s * a * (2.0 * i / res.n_u - 1), s * b * (2.0 * j / res.n_v - 1);
+  const double bisector[4] = {1.25 * M_PI, 1.75 * M_PI, 2.25 * M_PI, 2.75 * M_PI};
+  for (int c = 0; c < 4; ++c) {
+    const int k0 = topo.corner_offset[size_t(c)];
+    const int len = (c % 2 == 0) ? res.n_u : res.n_v;
+    for (int m = 0; m < len; ++m) {
+      const int k = k0 + m;
+      const double theta = bisector[c] + 0.5 * M_PI * double(m) / len;
+      const Vec2 d(std::cos(theta), std::sin(theta));
+      const Vec2 o = D.row(topo.ring_id(0, k)).transpose();
+      // (o + t d) on the ellipse: quadratic in t, the positive root.
+      const double A = d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b);
+      const double B = 2 * (o.x() * d.x() / (a * a) + o.y() * d.y() / (b * b));
+      const double C = o.x() * o.x() / (a * a) + o.y() * o.y() / (b * b) - 1;
+      const double t = (-B + std::sqrt(B * B - 4 * A * C)) / (2 * A);
+      const Vec2 e = o + t * d;
+      for (int r = 1; r <= res.n_ring; ++r) {
+        const double w = double(r) / res.n_ring;
+        D.row(topo.ring_id(r, k)) = ((1 - w) * o + w * e).transpose();
+      }
     }
   }
   return D;
@@ -110,7 +126,6 @@ inline Frames rmf(const std::function<Vec3(double)>& curve, int samples = 4000) 
 inline std::vector<SliceLayout> tube_layouts(const TubeSpec& spec, const LayoutResolution& res, int count,
                                              double t0 = 0.01, double t1 = 0.99) {
   const LayoutTopology topo = layout_topology(res);
-  const Eigen::MatrixX2d D = disk_ogrid(topo);
   const Frames f = rmf(spec.curve);
   std::vector<SliceLayout> out;
   for (int s = 0; s < count; ++s) {
@@ -119,6 +134,9 @@ inline std::vector<SliceLayout> tube_layouts(const TubeSpec& spec, const LayoutR
     const Vec3 P = spec.curve(t), T = f.T[size_t(i)];
     const Vec3 N = (f.N[size_t(i)] - f.N[size_t(i)].dot(T) * T).normalized(), B = T.cross(N);
     const shapes::TubeSection sec = spec.section(t);
+    // shapes::tube's twist only shifts where its surface vertices sit on the
+    // ellipse (angle phi + twist); the ellipse itself keeps its axes along N, B.
+    const Eigen::MatrixX2d D = ellipse_ogrid(topo, sec.a, sec.b);
     SliceLayout L;
     L.level = s;
     L.component = 0;
@@ -126,12 +144,7 @@ inline std::vector<SliceLayout> tube_layouts(const TubeSpec& spec, const LayoutR
     L.resolution = res;
     L.uv = D;
     L.V.resize(topo.vertex_count, 3);
-    const double c = std::cos(sec.twist), sn = std::sin(sec.twist);
-    for (int v = 0; v < topo.vertex_count; ++v) {
-      const double x = D(v, 0), y = D(v, 1);
-      const double xr = c * x - sn * y, yr = sn * x + c * y;
-      L.V.row(v) = (P + sec.a * xr * N + sec.b * yr * B).transpose();
-    }
+    for (int v = 0; v < topo.vertex_count; ++v) L.V.row(v) = (P + D(v, 0) * N + D(v, 1) * B).transpose();
     for (size_t k = 0; k < 4; ++k) {
       L.boundary_corners[k] = L.V.row(topo.boundary_corner[k]).transpose();
       L.inner_corners[k] = L.V.row(topo.inner_corner[k]).transpose();

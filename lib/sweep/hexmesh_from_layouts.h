@@ -1,0 +1,44 @@
+#pragma once
+// Stages 9-11 of the pipeline on their own: slice layouts -> capped hex mesh ->
+// smoothed and optimised mesh -> quality, base complex and fidelity. The full
+// pipeline (hexmesh_pipeline.h) calls this after computing the layouts; tests
+// call it with analytic layouts.
+#include <vector>
+
+#include "geometry/surface_projector.h"
+#include "optimize/optimize_hex_mesh.h"
+#include "quality/base_complex.h"
+#include "quality/scaled_jacobian.h"
+#include "sweep/assemble_hexes.h"
+#include "sweep/hex_fidelity.h"
+
+namespace hexsweep {
+
+struct HexStageConfig {
+  AssembleConfig assemble;
+  OptimizeConfig optimize;
+  bool optimize_mesh = true;
+};
+
+struct HexStageResult {
+  SweepHexes sweep;          // as assembled (before optimisation): labels, layers, caps
+  HexMesh mesh;              // final (optimised) mesh
+  OptimizeResult optimization;
+  Eigen::VectorXd scaled_jacobian;  // per hex, lib/quality (Verdict)
+  QualitySummary quality;
+  BaseComplex base_complex;
+  HexFidelity fidelity;
+  double seconds_assemble = 0, seconds_optimize = 0, seconds_quality = 0;
+};
+
+// Preconditions: `surface` closed and outward oriented, `projector` built on it,
+// graph layouts on that surface's interior slices (SliceLayout contract).
+HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& surface,
+                                    const SurfaceProjector& projector, const HexStageConfig& config = {});
+
+// Vertices the optimiser must keep: the boundary corners p_c of the first and
+// last layer (the base-complex corners on the cap rims; the singular curves'
+// end points are found fixed from the mesh alone).
+std::vector<char> sweep_locked_vertices(const SweepHexes& sweep);
+
+}  // namespace hexsweep

@@ -1,0 +1,131 @@
+// Smoothing and quality optimisation on hand-built hex meshes with known answers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "optimize/hex_objective.h"
+#include "optimize/hex_structure.h"
+#include "optimize/optimize_hex_mesh.h"
+#include "quality/scaled_jacobian.h"
+#include "shapes/procedural.h"
+
+namespace hexsweep {
+namespace {
+
+// Structured n x n x n hex grid of the box [0, size]^3.
+HexMesh box_grid(int n, double size = 1.0) {
+  HexMesh m;
+  auto id = [n](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
+  m.V.resize((n + 1) * (n + 1) * (n + 1), 3);
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.V.row(id(i, j, k)) << size * i / n, size * j / n, size * k / n;
+  m.H.resize(n * n * n, 8);
+  int h = 0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        m.H.row(h++) << id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+            id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1);
+  return m;
+}
+
+TEST(HexObjective, MatchesVerdictScaledJacobian) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  const HexMesh cube = box_grid(1);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::array<Vec3, 8> p;
+    for (int c = 0; c < 8; ++c) p[size_t(c)] = cube.V.row(cube.H(0, c)).transpose() + Vec3(d(rng), d(rng), d(rng));
+    EXPECT_NEAR(hex_quality(p.data()), hex_scaled_jacobian(p), 1e-12);
+  }
+  std::array<Vec3, 8> p;
+  for (int c = 0; c < 8; ++c) p[size_t(c)] = cube.V.row(cube.H(0, c)).transpose();
+  EXPECT_NEAR(hex_quality(p.data()), 1.0, 1e-15);
+  // Shear by 45 degrees in x along z: every frame has determinant sin(45).
+  for (int c = 4; c < 8; ++c) p[size_t(c)].x() += 1.0;
+  EXPECT_NEAR(hex_quality(p.data()), std::sqrt(0.5), 1e-12);
+}
+
+TEST(HexStructure, BoxGridClassification) {
+  const int n = 3;
+  const HexStructure s = hex_structure(box_grid(n));
+  EXPECT_EQ(s.boundary_quads.rows(), 6 * n * n);
+  EXPECT_EQ(s.singular_edge_count, 0);
+  EXPECT_EQ(s.feature_edge_count, 12 * n);  // the box edges (valence 1)
+  int fixed = 0, curve = 0, surface = 0, free = 0;
+  for (auto m : s.mobility) {
+    fixed += m == VertexMobility::fixed;
+    curve += m == VertexMobility::curve;
+    surface += m == VertexMobility::surface;
+    free += m == VertexMobility::free;
+  }
+  EXPECT_EQ(fixed, 8);
+  EXPECT_EQ(curve, 12 * (n - 1));
+  EXPECT_EQ(surface, 6 * (n - 1) * (n - 1));
+  EXPECT_EQ(free, (n - 1) * (n - 1) * (n - 1));
+}
+
+TEST(OptimizeHexMesh, RestoresPerturbedBoxAndKeepsItsShape) {
+  const int n = 6;
+  HexMesh m = box_grid(n);
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
+  const SurfaceProjector projector(box);
+  const HexStructure s = hex_structure(m);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-0.35 / n, 0.35 / n);
+  // Perturb every vertex within its mobility (surface ones stay on their face).
+  for (int v = 0; v < m.V.rows(); ++v) {
+    if (s.mobility[size_t(v)] == VertexMobility::fixed) continue;
+    for (int a = 0; a < 3; ++a) {
+      const double x = m.V(v, a);
+      if (x > 1e-9 && x < 1 - 1e-9) m.V(v, a) = x + d(rng);
+    }
+  }
+  const double before = scaled_jacobians(m).minCoeff();
+  const OptimizeResult r = optimize_hex_mesh(m, &projector);
+  const Eigen::VectorXd sj = scaled_jacobians(m);
+  EXPECT_EQ(r.inverted, 0);
+  EXPECT_NEAR(r.min_quality, sj.minCoeff(), 1e-12);
+  EXPECT_GT(sj.minCoeff(), std::max(0.9, before));
+  EXPECT_LT(r.max_boundary_distance, 1e-9);
+  // Box corners stay, edge vertices stay on their edges.
+  for (int v = 0; v < m.V.rows(); ++v) {
+    int on_side = 0;
+    for (int a = 0; a < 3; ++a) on_side += std::abs(m.V(v, a)) < 1e-9 || std::abs(m.V(v, a) - 1) < 1e-9;
+    const int expected = s.mobility[size_t(v)] == VertexMobility::fixed   ? 3
+                         : s.mobility[size_t(v)] == VertexMobility::curve ? 2
+                         : s.mobility[size_t(v)] == VertexMobility::surface ? 1 : 0;
+    EXPECT_GE(on_side, expected) << "vertex " << v;
+  }
+}
+
+TEST(OptimizeHexMesh, UntanglesAnInvertedHex) {
+  const int n = 4;
+  HexMesh m = box_grid(n);
+  // Push one interior vertex through the opposite face of its cell: 2+ hexes invert.
+  const int v = 2 + (n + 1) * (2 + (n + 1) * 2);
+  m.V.row(v) += Vec3(0.4, 0.35, 0.3) / n * 3.0;
+  EXPECT_GT((scaled_jacobians(m).array() <= 0).count(), 0);
+  const OptimizeResult r = optimize_hex_mesh(m, nullptr);
+  EXPECT_GT(r.initial_inverted, 0);
+  EXPECT_EQ(r.inverted, 0);
+  EXPECT_TRUE(r.inverted_hexes.empty());
+  EXPECT_GT(scaled_jacobians(m).minCoeff(), 0.8);
+}
+
+TEST(OptimizeHexMesh, ReportsWhatItCannotFix) {
+  // A hex whose corners are all fixed (a single cube turned inside out) stays
+  // inverted, and the result names it.
+  HexMesh m = box_grid(1);
+  Eigen::MatrixX4i low = m.H.leftCols(4);
+  m.H.leftCols(4) = m.H.rightCols(4);
+  m.H.rightCols(4) = low;
+  const OptimizeResult r = optimize_hex_mesh(m, nullptr);
+  EXPECT_EQ(r.inverted, 1);
+  ASSERT_EQ(r.inverted_hexes.size(), 1u);
+  EXPECT_EQ(r.inverted_hexes[0], 0);
+}
+
+}  // namespace
+}  // namespace hexsweep
