@@ -19,16 +19,6 @@ void write_row(std::ostream& out, const Eigen::VectorXd& values) {
   out << "\n";
 }
 
-// GeoPDEs face orientation (flag, ornt1, ornt2) of an interface (see the
-// format notes in docs/formats.md): flag -1 when face 1's first parameter runs
-// along face 2's second one; ornt_k -1 when face 1's k-th parameter runs
-// against its partner on face 2.
-std::array<int, 3> geopdes_orientation(const PatchInterface& f) {
-  const auto ta = iga::face_tangents(f.side_a), tb = iga::face_tangents(f.side_b);
-  const int flag = f.direction_map[size_t(ta[0])] == tb[0] ? 1 : -1;
-  return {flag, f.direction_same[size_t(ta[0])] ? 1 : -1, f.direction_same[size_t(ta[1])] ? 1 : -1};
-}
-
 // Line-oriented reader: mp_geo_read_nurbs reads one record per line and skips
 // lines starting with '#'; we also skip blank lines.
 class LineReader {
@@ -110,6 +100,26 @@ class LineReader {
 };
 
 }  // namespace
+
+std::array<int, 3> geopdes_orientation(const PatchInterface& f) {
+  const auto ta = iga::face_tangents(f.side_a), tb = iga::face_tangents(f.side_b);
+  const int flag = f.direction_map[size_t(ta[0])] == tb[0] ? 1 : -1;
+  return {flag, f.direction_same[size_t(ta[0])] ? 1 : -1, f.direction_same[size_t(ta[1])] ? 1 : -1};
+}
+
+PatchInterface interface_from_geopdes(int patch1, int side1, int patch2, int side2, int flag, int ornt1, int ornt2) {
+  PatchInterface f;
+  f.patch_a = patch1, f.side_a = side1, f.patch_b = patch2, f.side_b = side2;
+  const auto ta = iga::face_tangents(side1), tb = iga::face_tangents(side2);
+  const int na = side_direction(side1), nb = side_direction(side2);
+  f.direction_map[size_t(na)] = nb;
+  f.direction_same[size_t(na)] = side_is_max(side1) != side_is_max(side2);
+  f.direction_map[size_t(ta[0])] = flag == 1 ? tb[0] : tb[1];
+  f.direction_map[size_t(ta[1])] = flag == 1 ? tb[1] : tb[0];
+  f.direction_same[size_t(ta[0])] = ornt1 == 1;
+  f.direction_same[size_t(ta[1])] = ornt2 == 1;
+  return f;
+}
 
 void write_geopdes_txt(std::ostream& out, const Multipatch& mp) {
   out << "# nurbs mesh v.2.1\n#\n# written by hexsweep\n#\n";
@@ -210,17 +220,7 @@ Multipatch read_geopdes_txt(const std::string& text, const std::string& name) {
     if (a[0] > np || b[0] > np) throw InputError(name, "interface " + std::to_string(i + 1) + ": patch index above " + std::to_string(np));
     const std::vector<int> o = in.integers("flag ornt1 ornt2", 3, -1, 1);
     if (o[0] == 0 || o[1] == 0 || o[2] == 0) in.fail("flag/ornt must be 1 or -1");
-    PatchInterface f;
-    f.patch_a = a[0] - 1, f.side_a = a[1] - 1, f.patch_b = b[0] - 1, f.side_b = b[1] - 1;
-    const auto ta = iga::face_tangents(f.side_a), tb = iga::face_tangents(f.side_b);
-    const int na = side_direction(f.side_a), nb = side_direction(f.side_b);
-    f.direction_map[size_t(na)] = nb;
-    f.direction_same[size_t(na)] = side_is_max(f.side_a) != side_is_max(f.side_b);
-    f.direction_map[size_t(ta[0])] = o[0] == 1 ? tb[0] : tb[1];
-    f.direction_map[size_t(ta[1])] = o[0] == 1 ? tb[1] : tb[0];
-    f.direction_same[size_t(ta[0])] = o[1] == 1;
-    f.direction_same[size_t(ta[1])] = o[2] == 1;
-    mp.interfaces.push_back(f);
+    mp.interfaces.push_back(interface_from_geopdes(a[0] - 1, a[1] - 1, b[0] - 1, b[1] - 1, o[0], o[1], o[2]));
   }
   for (int s = 0; s < ns; ++s) {
     in.next("subdomain name");
