@@ -1,0 +1,167 @@
+// The TetMesh contract of issue 2, checked on procedural shapes and (when
+// fetched) real models: positive tets, boundary faces inside their input
+// triangles and covering them, input vertices kept, volume preserved,
+// vertex_surface_triangle correct, boundary = faces used by one tet only.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <map>
+
+#include "io/read_surface.h"
+#include "shapes/procedural.h"
+#include "tetra/tetrahedralize.h"
+
+using namespace hexsweep;
+
+namespace {
+
+double area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); }
+
+// Distance from p to triangle (a,b,c) is tiny and p's barycentric coordinates lie in [0,1] (with tol).
+::testing::AssertionResult inside_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double tol) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double dist = std::abs((p - a).dot(n.normalized()));
+  if (dist > tol) return ::testing::AssertionFailure() << "off the plane by " << dist;
+  const double w = n.squaredNorm();
+  const double la = (c - b).cross(p - b).dot(n) / w, lb = (a - c).cross(p - c).dot(n) / w, lc = 1.0 - la - lb;
+  // Barycentric tolerance: tol measured against the triangle's size.
+  const double eps = tol / std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()})) * 4;
+  if (la < -eps || lb < -eps || lc < -eps) return ::testing::AssertionFailure() << "outside: " << la << " " << lb << " " << lc;
+  return ::testing::AssertionSuccess();
+}
+
+void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& what) {
+  SCOPED_TRACE(what);
+  const double diag = bounding_box_diagonal(s.V);
+  const double tol = 1e-12 * diag;
+  ASSERT_GT(m.T.rows(), 0);
+  ASSERT_EQ(m.vertex_surface_triangle.size(), m.V.rows());
+  ASSERT_EQ(m.boundary_face_triangle.size(), m.boundary_faces.rows());
+  ASSERT_EQ(m.input_vertex.size(), s.V.rows());
+
+  // Positive tets, volume.
+  double vol = 0;
+  long nonpositive = 0;
+  for (Eigen::Index t = 0; t < m.T.rows(); ++t) {
+    const double v = tet_volume(m.V.row(m.T(t, 0)), m.V.row(m.T(t, 1)), m.V.row(m.T(t, 2)), m.V.row(m.T(t, 3)));
+    if (!(v > 0)) ++nonpositive;
+    vol += v;
+  }
+  EXPECT_EQ(nonpositive, 0);
+  const double enclosed = enclosed_volume(s);
+  EXPECT_NEAR(vol, enclosed, 1e-9 * enclosed);
+
+  // Input vertices are tet vertices, at exactly the same position, on a triangle using them.
+  for (Eigen::Index i = 0; i < s.V.rows(); ++i) {
+    ASSERT_GE(m.input_vertex[i], 0);
+    ASSERT_LT(m.input_vertex[i], m.V.rows());
+    EXPECT_EQ(m.V.row(m.input_vertex[i]), s.V.row(i));
+  }
+
+  // Boundary faces = tet faces used exactly once, as vertex sets.
+  std::map<std::array<int, 3>, int> uses;
+  for (Eigen::Index t = 0; t < m.T.rows(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      for (int k = 0, n = 0; k < 4; ++k)
+        if (k != skip) f[size_t(n++)] = m.T(t, k);
+      std::sort(f.begin(), f.end());
+      ++uses[f];
+    }
+  long once = 0, more = 0;
+  for (const auto& [f, n] : uses) {
+    (void)f;
+    if (n == 1) ++once;
+    if (n > 2) ++more;
+  }
+  EXPECT_EQ(more, 0);
+  EXPECT_EQ(once, m.boundary_faces.rows());
+  for (Eigen::Index b = 0; b < m.boundary_faces.rows(); ++b) {
+    std::array<int, 3> f{m.boundary_faces(b, 0), m.boundary_faces(b, 1), m.boundary_faces(b, 2)};
+    std::sort(f.begin(), f.end());
+    const auto it = uses.find(f);
+    ASSERT_TRUE(it != uses.end() && it->second == 1) << "boundary face " << b << " is not a tet face used once";
+  }
+
+  // Each boundary face lies inside its input triangle, oriented like it, and
+  // the faces in a triangle add up to its area (coverage).
+  Eigen::VectorXd covered = Eigen::VectorXd::Zero(s.F.rows());
+  long outside = 0, flipped = 0;
+  for (Eigen::Index b = 0; b < m.boundary_faces.rows(); ++b) {
+    const int tri = m.boundary_face_triangle[b];
+    ASSERT_GE(tri, 0);
+    ASSERT_LT(tri, s.F.rows());
+    const Vec3 a = s.V.row(s.F(tri, 0)), bb = s.V.row(s.F(tri, 1)), c = s.V.row(s.F(tri, 2));
+    const Vec3 p0 = m.V.row(m.boundary_faces(b, 0)), p1 = m.V.row(m.boundary_faces(b, 1)), p2 = m.V.row(m.boundary_faces(b, 2));
+    for (const Vec3& p : {p0, p1, p2})
+      if (!inside_triangle(p, a, bb, c, tol)) ++outside;
+    if ((p1 - p0).cross(p2 - p0).dot((bb - a).cross(c - a)) <= 0) ++flipped;
+    covered[tri] += area(p0, p1, p2);
+  }
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(flipped, 0);
+  double input_area = 0, max_rel = 0;
+  for (Eigen::Index f = 0; f < s.F.rows(); ++f) {
+    const double A = area(s.V.row(s.F(f, 0)), s.V.row(s.F(f, 1)), s.V.row(s.F(f, 2)));
+    input_area += A;
+    max_rel = std::max(max_rel, std::abs(covered[f] - A) / A);
+  }
+  EXPECT_LT(max_rel, 1e-9) << "some input triangle is not covered exactly by its boundary faces";
+  EXPECT_NEAR(covered.sum(), input_area, 1e-12 * input_area);
+
+  // vertex_surface_triangle: boundary vertices name a triangle containing them; others are -1.
+  std::vector<char> on_boundary(size_t(m.V.rows()), 0);
+  for (Eigen::Index b = 0; b < m.boundary_faces.rows(); ++b)
+    for (int k = 0; k < 3; ++k) on_boundary[size_t(m.boundary_faces(b, k))] = 1;
+  long wrong = 0;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    const int tri = m.vertex_surface_triangle[v];
+    if (!on_boundary[size_t(v)]) {
+      if (tri != -1) ++wrong;
+      continue;
+    }
+    if (tri < 0 || tri >= s.F.rows() ||
+        !inside_triangle(m.V.row(v), s.V.row(s.F(tri, 0)), s.V.row(s.F(tri, 1)), s.V.row(s.F(tri, 2)), tol))
+      ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
+}  // namespace
+
+TEST(TetContract, ProceduralShapes) {
+  const std::pair<const char*, SurfaceMesh> shapes_list[] = {{"cylinder", shapes::cylinder(1.0, 4.0, 24)},
+                                                            {"torus", shapes::torus(3.0, 1.0, 16)},
+                                                            {"twisted_u_tube", shapes::twisted_u_tube(24)},
+                                                            {"box", shapes::box(Vec3(0, 0, 0), Vec3(1, 2, 3), 3)}};
+  for (const auto& [name, s] : shapes_list) {
+    TetrahedralizeConfig cfg;
+    cfg.tet_size = 0.05;
+    check_contract(s, tetrahedralize(s, cfg), name);
+  }
+}
+
+TEST(TetContract, PreserveSurfaceKeepsInputTriangles) {
+  const SurfaceMesh s = shapes::bent_tube(3.0, 1.0, 16);
+  TetrahedralizeConfig cfg;
+  cfg.tet_size = 0.06;
+  cfg.preserve_surface = true;
+  const TetMesh m = tetrahedralize(s, cfg);
+  check_contract(s, m, "bent_tube -Y");
+  EXPECT_EQ(m.boundary_faces.rows(), s.F.rows());  // -Y: no Steiner points on the surface
+}
+
+TEST(TetContract, CgalModels) {
+  const std::string dir = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/";
+  int checked = 0;
+  for (const char* name : {"elephant.off", "sphere.off"}) {
+    if (!std::filesystem::exists(dir + name)) continue;
+    // Both are valid closed surfaces (tests/validate checks elephant.off).
+    const SurfaceMesh s = read_surface(dir + name);
+    check_contract(s, tetrahedralize(s), name);  // default size
+    ++checked;
+  }
+  if (checked == 0) GTEST_SKIP() << "fetched data missing";
+}
