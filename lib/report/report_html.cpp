@@ -226,18 +226,18 @@ void patch_table(std::ostringstream& out, const RunReport& r) {
     return;
   }
   out << "<p class=\"muted\">Click a column heading to sort.</p><table id=\"patch-table\" class=\"data sortable\"><thead><tr>"
-         "<th data-type=\"num\">patch</th><th>status</th><th data-type=\"num\">min det J bound</th>"
+         "<th data-type=\"num\">patch</th><th class=\"l\">status</th><th data-type=\"num\">min det J bound</th>"
          "<th data-type=\"num\">min SJ</th><th data-type=\"num\">mean SJ</th><th data-type=\"num\">max deviation</th>"
-         "<th data-type=\"num\">rms deviation</th><th>remedy</th></tr></thead><tbody>";
+         "<th data-type=\"num\">rms deviation</th><th class=\"l\">remedy</th></tr></thead><tbody>";
   for (const PatchEntry& e : p.per_patch) {
-    out << "<tr data-status=\"" << escape(e.status) << "\"><td data-sort=\"" << e.id << "\">" << e.id << "</td><td>"
-        << status_badge(e.status) << "</td>";
+    out << "<tr data-status=\"" << escape(e.status) << "\"><td data-sort=\"" << e.id << "\">" << e.id
+        << "</td><td class=\"l\">" << status_badge(e.status) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.min_det_bound) << "\">" << format_number(e.min_det_bound) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.scaled_min) << "\"" << (e.scaled_min > 0 ? "" : " class=\"bad\"")
         << ">" << format_number(e.scaled_min) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.scaled_mean) << "\">" << format_number(e.scaled_mean) << "</td>";
     out << deviation_cell(e.deviation_max_rel) << deviation_cell(e.deviation_rms_rel);
-    out << "<td>" << escape(e.remedy) << "</td></tr>";
+    out << "<td class=\"l\">" << escape(e.remedy) << "</td></tr>";
   }
   out << "</tbody></table></section>";
 }
@@ -300,14 +300,14 @@ void timings_section(std::ostringstream& out, const RunReport& r) {
     out << "<p>" << kNotComputed << "</p></section>";
     return;
   }
-  out << "<div class=\"two-col\"><table id=\"timings-table\" class=\"data\"><thead><tr><th>stage</th><th>seconds</th>"
+  out << "<div class=\"two-col\"><table id=\"timings-table\" class=\"data\"><thead><tr><th class=\"l\">stage</th><th>seconds</th>"
          "<th>share</th></tr></thead><tbody>";
   for (const auto& [name, seconds] : r.timings_s) {
-    out << "<tr><td>" << escape(name) << "</td><td>" << checked("", "timings_s." + name, seconds, format_number(seconds))
+    out << "<tr><td class=\"l\">" << escape(name) << "</td><td>" << checked("", "timings_s." + name, seconds, format_number(seconds))
         << "</td><td>" << (r.total_s && *r.total_s > 0 ? format_number(100.0 * seconds / *r.total_s, 2) + " %" : "")
         << "</td></tr>";
   }
-  out << "<tr class=\"total\"><td>total</td><td>"
+  out << "<tr class=\"total\"><td class=\"l\">total</td><td>"
       << (r.total_s ? checked("", "timings_s.total", *r.total_s, format_number(*r.total_s)) : std::string(kNotComputed))
       << "</td><td></td></tr></tbody></table>";
   out << bar_chart_svg(r.timings_s, "seconds per stage", "s") << "</div></section>";

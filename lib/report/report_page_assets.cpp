@@ -42,7 +42,7 @@ svg .hidden{stroke-width:.8;stroke-opacity:.3;stroke-dasharray:3 2}
 table{border-collapse:collapse;font-variant-numeric:tabular-nums}
 table.data{width:100%;max-width:1000px}
 table.data th,table.data td{border-bottom:1px solid var(--line);padding:4px 8px;text-align:right}
-table.data th:nth-child(2),table.data td:nth-child(2),table.data td:last-child,table.data th:last-child{text-align:left}
+table.data .l{text-align:left}
 table.data thead th{background:#f0f3f8;position:sticky;top:0}
 table.sortable thead th{cursor:pointer;user-select:none}
 table.sortable thead th[aria-sort=ascending]::after{content:" \25B2"}

@@ -61,13 +61,13 @@ TEST(ReportHtml, HeadlineShowsTheReportNumbers) {
   for (size_t at = page.find("<tr data-status="); at != std::string::npos; at = page.find("<tr data-status=", at + 1))
     ++rows;
   EXPECT_EQ(rows, 15u);
-  EXPECT_NE(page.find("<tr data-status=\"undecided\"><td data-sort=\"7\">7</td>"), std::string::npos);
+  EXPECT_NE(page.find("<tr data-status=\"undecided\"><td data-sort=\"7\">7</td><td class=\"l\">"), std::string::npos);
   EXPECT_NE(page.find("knot insertion x2"), std::string::npos);
   EXPECT_NE(page.find("no outer face"), std::string::npos);
   // Every stage is listed, in order.
   size_t last = 0;
   for (const auto& [name, seconds] : r.timings_s) {
-    const size_t at = page.find("<tr><td>" + html::escape(name) + "</td>");
+    const size_t at = page.find("<tr><td class=\"l\">" + html::escape(name) + "</td>");
     ASSERT_NE(at, std::string::npos) << name;
     EXPECT_GT(at, last) << name;
     last = at;
