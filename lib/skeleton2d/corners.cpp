@@ -82,10 +82,10 @@ SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& cfg
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
   const double l1 = std::max(es.eigenvalues()(1), 0.0), l2 = std::max(es.eigenvalues()(0), 0.0);
   out.axis = es.eigenvectors().col(1).normalized();
-  const double scale2 = curve.length() * curve.length();
-  if (l1 <= 1e-16 * scale2) out.lambda = 1;
-  else if (l2 <= l1 * 1e-12) out.lambda = 1e6;
-  else out.lambda = std::min(1e6, std::sqrt(l1 / l2));
+  // Regularised ratio: an axis that collapsed to a few points near the centre
+  // (round slice) must read as round, not as a perfect line.
+  const double sigma2 = std::pow(cfg.lambda_regularisation * out.max_radius, 2);
+  out.lambda = (l1 + sigma2) > 0 ? std::min(1e6, std::sqrt((l1 + sigma2) / std::max(l2 + sigma2, 1e-300))) : 1.0;
 
   const double min_gap = cfg.min_gap_ratio * curve.length();
   const double angle = cfg.separation_angle_deg * M_PI / 180.0;

@@ -2,7 +2,8 @@
 // Synthetic flattened disk slices for skeleton2d tests: a star-shaped polygon
 // r(theta) triangulated on a polar grid (centre fan + quads split in two), uv =
 // the 2D coordinates, V = lift(uv) (a smooth graph over the plane), boundary
-// loop = the outer ring, counter-clockwise.
+// loop = the outer ring, counter-clockwise. `rotate` shifts the angular
+// sampling (a different triangulation of the same shape).
 #include <cmath>
 #include <functional>
 
@@ -22,9 +23,9 @@ inline SliceComponent star_slice(const std::function<double(double)>& radius, in
   s.uv.row(0) = centre.transpose();
   for (int r = 1; r <= rings; ++r)
     for (int k = 0; k < around; ++k) {
-      const double th = 2 * M_PI * k / around;
-      const double rr = radius(th) * double(r) / rings;
-      const double ph = th + rotate;
+      // `rotate` only moves where the boundary is sampled, not the shape.
+      const double ph = 2 * M_PI * k / around + rotate;
+      const double rr = radius(ph) * double(r) / rings;
       s.uv.row(1 + (r - 1) * around + k) = (centre + rr * Vec2(std::cos(ph), std::sin(ph))).transpose();
     }
   auto id = [&](int r, int k) { return r == 0 ? 0 : 1 + (r - 1) * around + ((k % around) + around) % around; };

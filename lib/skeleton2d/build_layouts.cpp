@@ -1,0 +1,142 @@
+#include "skeleton2d/build_layouts.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+
+#include "mesh/error.h"
+
+namespace hexsweep {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+std::string slice_name(const SliceComponent& s) {
+  return "slice " + std::to_string(s.level) + " (component " + std::to_string(s.component) + ")";
+}
+
+// Runs f(i) for i in [0, n) in parallel; rethrows the first error (lowest index).
+template <class F>
+void parallel_each(size_t n, const std::vector<SliceComponent>& slices, F f) {
+  std::vector<std::exception_ptr> err(n);
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    try {
+      f(i);
+    } catch (...) {
+      err[i] = std::current_exception();
+    }
+  });
+  for (size_t i = 0; i < n; ++i)
+    if (err[i]) {
+      try {
+        std::rethrow_exception(err[i]);
+      } catch (const Error& e) {
+        if (e.code() == ExitCode::unsupported_topology) throw TopologyError(slice_name(slices[i]) + ": " + e.what());
+        throw;
+      }
+    }
+}
+
+}  // namespace
+
+LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double h) {
+  std::vector<double> as, bs, areas;
+  for (const auto& s : slices) {
+    if (s.boundary_loops.empty()) continue;
+    double P = 0, A = 0;
+    const auto& loop = s.boundary_loops[0];
+    for (size_t i = 0; i < loop.size(); ++i)
+      P += (s.V.row(loop[(i + 1) % loop.size()]) - s.V.row(loop[i])).norm();
+    for (int f = 0; f < s.F.rows(); ++f) {
+      const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
+      A += 0.5 * (b - a).cross(c - a).norm();
+    }
+    const double disc = P * P / 16 - A;
+    const double r = disc > 0 ? std::sqrt(disc) : 0;
+    as.push_back(P / 4 + r);
+    bs.push_back(P / 4 - r);
+    areas.push_back(A);
+  }
+  if (as.empty()) throw TopologyError("layout resolution: no slices");
+  const double a = median(as), b = median(bs);
+  if (h <= 0) h = std::sqrt(median(areas)) / 8;
+  if (!(h > 0)) throw TopologyError("layout resolution: slices have no area");
+  const double d = b / 6;
+  LayoutResolution res;
+  res.n_u = std::max(1, int(std::lround((a - d) / h)));
+  res.n_v = std::max(1, int(std::lround((b - d) / h)));
+  res.n_ring = std::max(1, int(std::lround(d / h)));
+  if (res.n_v > res.n_u) std::swap(res.n_u, res.n_v);
+  return res;
+}
+
+std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg,
+                                       LayoutStats* stats) {
+  if (sweep.empty()) throw TopologyError("build_layouts: no slices");
+  if (!(cfg.chains.epsilon > 0)) throw ConfigError("corner matching epsilon must be > 0");
+  const size_t N = sweep.size();
+  LayoutStats st;
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<BoundaryCurve> curves(N);
+  st.corners.resize(N);
+  if (cfg.keep_diagnostics) st.medial.resize(N);
+  CornerConfig ccfg = cfg.corners;
+  ccfg.epsilon = cfg.chains.epsilon;
+  parallel_each(N, sweep, [&](size_t i) {
+    curves[i] = boundary_curve(sweep[i]);
+    st.corners[i] = extract_corners(curves[i], ccfg, cfg.keep_diagnostics ? &st.medial[i] : nullptr);
+  });
+  st.seconds_corners = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  LayoutResolution res = cfg.resolution;
+  if (res.n_u <= 0 || res.n_v <= 0 || res.n_ring <= 0) res = choose_layout_resolution(sweep, cfg.target_edge);
+  st.resolution = res;
+  ChainConfig chcfg = cfg.chains;
+  chcfg.long_side_first = res.n_u >= res.n_v;
+  st.chains = match_corner_chains(curves, st.corners, chcfg);
+  st.seconds_matching = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<SliceLayout> layouts(N);
+  st.slices.resize(N);
+  parallel_each(N, sweep, [&](size_t i) {
+    layouts[i] = five_patch_layout(sweep[i], curves[i], st.chains.smoothed[i], res, cfg.patches, &st.slices[i]);
+    layouts[i].lambda = st.corners[i].lambda;
+    layouts[i].corner_rule = st.chains.rule[i];
+  });
+  st.seconds_layouts = seconds_since(t0);
+
+  st.min_quad_area_uv = 1e300;
+  for (size_t i = 0; i < N; ++i) {
+    const auto& r = st.chains.rule[i];
+    st.two_ends += r == "two-ends";
+    st.pca_box += r == "pca-box";
+    st.matched_previous += r == "matched-previous";
+    st.contour_lowered += layouts[i].contour_lowered;
+    st.folded_quads += st.slices[i].folded_quads;
+    st.degenerate_quads_3d += st.slices[i].degenerate_quads_3d;
+    st.flipped_map_triangles += st.slices[i].flipped_map_triangles;
+    st.min_quad_area_uv = std::min(st.min_quad_area_uv, st.slices[i].min_quad_area_uv);
+  }
+  if (!cfg.keep_diagnostics) {
+    for (auto& s : st.slices) s.inner = InnerStructure{};
+  }
+  if (stats) *stats = std::move(st);
+  return layouts;
+}
+
+}  // namespace hexsweep

@@ -1,0 +1,52 @@
+#pragma once
+// The five-patch quad layout of one flattened disk slice (paper §4.3, §6),
+// numbered by layout_topology(resolution) (see layout_topology.h).
+//
+// Given the four (matched, smoothed) boundary corners p_c:
+// - inner structure (inner_structure.h): contour at d = ratio d_m, q_c, connectors;
+// - boundary ring (r = n_ring): boundary piece p_c -> p_c+1 at equal arc length
+//   (n_u cells for c = 0, 2, n_v for c = 1, 3); 3D exactly on the slice boundary;
+// - perimeter (r = 0): contour piece q_c -> q_c+1 at the same fractions;
+// - connectors (k = k_c): p_c -> q_c at equal arc length;
+// - patch interiors: Floater mean value map of each patch onto its rectangle
+//   (patch_map.h): Q onto [0,n_u] x [0,n_v], ring patch c+1 onto
+//   [0, n_side] x [0, n_ring] (x along the boundary from corner c, y = n_ring - r);
+// - every uv point goes to 3D through the flattening (uv_locator.h).
+// Shared sides and corners are the same vertices by construction.
+//
+//   SliceLayout five_patch_layout(slice, curve, corners, resolution, config, info)
+//   Throws TopologyError when a patch cannot be built (e.g. self-intersecting sides).
+#include <array>
+
+#include "skeleton2d/boundary_curve.h"
+#include "skeleton2d/inner_structure.h"
+#include "skeleton2d/patch_map.h"
+#include "skeleton2d/slice_layout.h"
+
+namespace hexsweep {
+
+struct FivePatchConfig {
+  InnerConfig inner;
+  double patch_spacing_ratio = 1.0 / 80;  // patch triangulation edge / patch perimeter
+};
+
+// Per-slice diagnostics of the layout.
+struct SliceLayoutInfo {
+  InnerStructure inner;
+  double min_quad_area_uv = 0;      // smallest signed quad area (uv); > 0 means no fold
+  double min_corner_cross_uv = 0;   // smallest corner cross product over quads, relative to
+                                    // the quad's area (> 0: every quad convex)
+  int folded_quads = 0;             // signed uv area <= 0
+  int degenerate_quads_3d = 0;      // 3D area below 1e-12 * (slice size)^2
+  int flipped_map_triangles = 0;    // over the five patch maps (should be 0)
+  int unlocated_points = 0;
+};
+
+SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& curve,
+                              const std::array<BoundaryPoint, 4>& corners, const LayoutResolution& resolution,
+                              const FivePatchConfig& config, SliceLayoutInfo* info = nullptr);
+
+// Quad checks on a finished layout (uv signed areas and 3D areas).
+void check_layout_quads(const SliceLayout& layout, SliceLayoutInfo& info);
+
+}  // namespace hexsweep
