@@ -1,0 +1,466 @@
+#include "spline/fit_multipatch.h"
+
+#include <Eigen/SparseCholesky>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "mesh/error.h"
+#include "spline/block_topology.h"
+#include "spline/certify_multipatch.h"
+#include "spline/knot_vector.h"
+
+namespace hexsweep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct ClassSetting {
+  int degree = 3, spans = 1;
+  bool interpolate = false;  // degree 1, knots at the grid parameters
+};
+struct PatchSetting {
+  int level = 0;  // remedy level reached
+  double fairness_factor = 1.0;
+  bool trilinear = false;
+};
+
+const char* remedy_name(int level) {
+  static const char* names[] = {"none", "fairness x10", "fairness x100", "fewer spans", "lower degree", "trilinear"};
+  return names[std::clamp(level, 0, 5)];
+}
+
+KnotVector class_knots(const ClassSetting& cs, const std::vector<double>& params) {
+  if (cs.interpolate) {
+    KnotVector kv;
+    kv.degree = 1;
+    kv.knots.push_back(0.0);
+    for (double t : params) kv.knots.push_back(t);
+    kv.knots.push_back(1.0);
+    return kv;
+  }
+  return fitting_knots(cs.degree, cs.spans + cs.degree, params);
+}
+
+// Union-find over control-point slots.
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[size_t(std::max(a, b))] = std::min(a, b);
+  }
+};
+
+// Applies M (rows x n_d) along direction d of a tensor (dims, u fastest) with 3 columns.
+Eigen::MatrixX3d tensor_apply(const Eigen::MatrixX3d& X, std::array<int, 3>& dims, int d, const Eigen::MatrixXd& M) {
+  std::array<int, 3> nd = dims;
+  nd[size_t(d)] = int(M.rows());
+  Eigen::MatrixX3d Y = Eigen::MatrixX3d::Zero(Eigen::Index(nd[0]) * nd[1] * nd[2], 3);
+  const int so[3] = {1, dims[0], dims[0] * dims[1]}, sn[3] = {1, nd[0], nd[0] * nd[1]};
+  const int a = (d + 1) % 3, b = (d + 2) % 3;
+  for (int ib = 0; ib < dims[size_t(b)]; ++ib)
+    for (int ia = 0; ia < dims[size_t(a)]; ++ia) {
+      const int bo = ia * so[a] + ib * so[b], bn = ia * sn[a] + ib * sn[b];
+      for (int c = 0; c < dims[size_t(d)]; ++c) {
+        const Eigen::RowVector3d x = X.row(bo + c * so[d]);
+        for (int r = 0; r < nd[size_t(d)]; ++r) {
+          const double m = M(r, c);
+          if (m != 0.0) Y.row(bn + r * sn[d]) += m * x;
+        }
+      }
+    }
+  dims = nd;
+  return Y;
+}
+
+struct Term {
+  double coef;
+  const Eigen::MatrixXd* A[3];
+};
+
+struct Problem {
+  const HexMesh* mesh;
+  const BaseComplex* cx;
+  const BlockTopology* topo;
+  const FitConfig* cfg;
+};
+
+// Builds the knot vectors of every patch from the class settings.
+std::vector<SplineVolume> make_volumes(const Problem& pb, const std::vector<ClassSetting>& cls) {
+  const int nb = int(pb.cx->blocks.size());
+  std::vector<KnotVector> ckv(cls.size());
+  for (size_t c = 0; c < cls.size(); ++c) ckv[c] = class_knots(cls[c], pb.topo->class_params[c]);
+  std::vector<SplineVolume> vols(static_cast<size_t>(nb));
+  for (int b = 0; b < nb; ++b)
+    for (int d = 0; d < 3; ++d) {
+      const int c = pb.topo->edge_class[size_t(b)][size_t(d)];
+      vols[size_t(b)].basis[size_t(d)] = pb.topo->class_forward[size_t(b)][size_t(d)] ? ckv[size_t(c)] : reversed(ckv[size_t(c)]);
+    }
+  return vols;
+}
+
+// Solves the global least-squares problem; fills control points of `vols`.
+void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::vector<SplineVolume>& vols,
+                  FitReport* report) {
+  const int nb = int(vols.size());
+  const BlockTopology& topo = *pb.topo;
+  std::vector<int> offset(size_t(nb + 1), 0);
+  for (int b = 0; b < nb; ++b)
+    offset[size_t(b + 1)] = offset[size_t(b)] + vols[size_t(b)].count(0) * vols[size_t(b)].count(1) * vols[size_t(b)].count(2);
+  UnionFind uf(static_cast<size_t>(offset[size_t(nb)]));
+  auto slot = [&](int b, const std::array<int, 3>& ijk) {
+    return offset[size_t(b)] + vols[size_t(b)].index(ijk[0], ijk[1], ijk[2]);
+  };
+  // Shared faces.
+  for (const PatchInterface& pi : topo.interfaces) {
+    const SplineVolume &A = vols[size_t(pi.patch_a)], &B = vols[size_t(pi.patch_b)];
+    const int da = pi.side_a / 2, db = pi.side_b / 2;
+    std::array<int, 3> lo{0, 0, 0}, hi{A.count(0) - 1, A.count(1) - 1, A.count(2) - 1};
+    lo[size_t(da)] = hi[size_t(da)] = side_is_max(pi.side_a) ? A.count(da) - 1 : 0;
+    for (int d = 0; d < 3; ++d)
+      if (d != da && A.count(d) != B.count(pi.direction_map[size_t(d)]))
+        throw InternalError("interface control counts differ despite conforming classes");
+    std::array<int, 3> ia;
+    for (ia[2] = lo[2]; ia[2] <= hi[2]; ++ia[2])
+      for (ia[1] = lo[1]; ia[1] <= hi[1]; ++ia[1])
+        for (ia[0] = lo[0]; ia[0] <= hi[0]; ++ia[0]) {
+          std::array<int, 3> ib{0, 0, 0};
+          ib[size_t(db)] = side_is_max(pi.side_b) ? B.count(db) - 1 : 0;
+          for (int d = 0; d < 3; ++d) {
+            if (d == da) continue;
+            const int e = pi.direction_map[size_t(d)];
+            ib[size_t(e)] = pi.direction_same[size_t(d)] ? ia[size_t(d)] : B.count(e) - 1 - ia[size_t(d)];
+          }
+          uf.unite(slot(pi.patch_a, ia), slot(pi.patch_b, ib));
+        }
+  }
+  // Shared edges (blocks meeting along an edge without a shared face included).
+  auto edge_slot = [&](int b, int e, int t, bool fwd) {
+    const int d = e / 4;
+    const SplineVolume& V = vols[size_t(b)];
+    const int o0 = d == 0 ? 1 : 0, o1 = d == 2 ? 1 : 2;
+    std::array<int, 3> ijk{0, 0, 0};
+    ijk[size_t(o0)] = (e & 1) ? V.count(o0) - 1 : 0;
+    ijk[size_t(o1)] = (e & 2) ? V.count(o1) - 1 : 0;
+    ijk[size_t(d)] = fwd ? t : V.count(d) - 1 - t;
+    return slot(b, ijk);
+  };
+  for (const auto& list : topo.shared_edges) {
+    const auto& f = list.front();
+    const int n = vols[size_t(f[0])].count(f[1] / 4);
+    for (size_t i = 1; i < list.size(); ++i) {
+      const auto& g = list[i];
+      if (vols[size_t(g[0])].count(g[1] / 4) != n) throw InternalError("edge control counts differ");
+      for (int t = 0; t < n; ++t) uf.unite(edge_slot(f[0], f[1], t, true), edge_slot(g[0], g[1], t, g[2] == 1));
+    }
+  }
+  for (const auto& list : topo.shared_corners)
+    for (size_t i = 1; i < list.size(); ++i) {
+      auto cs = [&](int b, int c) {
+        const SplineVolume& V = vols[size_t(b)];
+        return slot(b, {(c & 1) ? V.count(0) - 1 : 0, (c & 2) ? V.count(1) - 1 : 0, (c & 4) ? V.count(2) - 1 : 0});
+      };
+      uf.unite(cs(list[0][0], list[0][1]), cs(list[i][0], list[i][1]));
+    }
+
+  // Fixed slots: control points of trilinear patches are the block's hex vertices.
+  const int nslots = offset[size_t(nb)];
+  std::vector<int> root(static_cast<size_t>(nslots));
+  for (int s = 0; s < nslots; ++s) root[size_t(s)] = uf.find(s);
+  std::vector<char> fixed_root(size_t(nslots), 0);
+  Eigen::MatrixX3d fixed_value = Eigen::MatrixX3d::Zero(nslots, 3);
+  for (int b = 0; b < nb; ++b) {
+    if (!ps[size_t(b)].trilinear) continue;
+    const auto& bl = pb.cx->blocks[size_t(b)];
+    for (int k = 0; k <= bl.c; ++k)
+      for (int j = 0; j <= bl.b; ++j)
+        for (int i = 0; i <= bl.a; ++i) {
+          const int r = root[size_t(slot(b, {i, j, k}))];
+          fixed_root[size_t(r)] = 1;
+          fixed_value.row(r) = pb.mesh->V.row(bl.vertex(i, j, k));
+        }
+  }
+  // Unknown numbering: free roots >= 0, fixed roots as -(id+1) into fixed_value rows.
+  std::vector<int> unknown(size_t(nslots), -1);
+  int nfree = 0, nfixed = 0;
+  for (int s = 0; s < nslots; ++s)
+    if (root[size_t(s)] == s) {
+      if (fixed_root[size_t(s)]) {
+        unknown[size_t(s)] = -(s + 1);
+        ++nfixed;
+      } else {
+        unknown[size_t(s)] = nfree++;
+      }
+    }
+  for (int s = 0; s < nslots; ++s) unknown[size_t(s)] = unknown[size_t(root[size_t(s)])];
+
+  // Outer faces per block.
+  std::vector<std::array<bool, 6>> outer(size_t(nb), {false, false, false, false, false, false});
+  for (const PatchBoundary& pbd : topo.boundary) outer[size_t(pbd.patch)][size_t(pbd.side)] = true;
+
+  // Per-patch assembly (parallel): lower-triangle triplets and right-hand sides.
+  std::vector<std::vector<Eigen::Triplet<double>>> trip(static_cast<size_t>(nb));
+  std::vector<std::vector<std::pair<int, Eigen::RowVector3d>>> rhs(static_cast<size_t>(nb));
+  std::vector<int> samples(size_t(nb), 0);
+  const FitConfig& cfg = *pb.cfg;
+  tbb::parallel_for(0, nb, [&](int b) {
+    const SplineVolume& V = vols[size_t(b)];
+    const auto& bl = pb.cx->blocks[size_t(b)];
+    const int n[3] = {V.count(0), V.count(1), V.count(2)};
+    const int m[3] = {bl.a + 1, bl.b + 1, bl.c + 1};
+    Eigen::MatrixXd Bm[3], G[3], Rlo[3], Rhi[3], S[3], I[3];
+    int hb[3];
+    for (int d = 0; d < 3; ++d) {
+      Bm[d] = collocation_matrix(V.basis[size_t(d)], block_params(topo, b, d));
+      G[d] = Bm[d].transpose() * Bm[d];
+      Rlo[d] = Bm[d].row(0).transpose() * Bm[d].row(0);
+      Rhi[d] = Bm[d].row(m[d] - 1).transpose() * Bm[d].row(m[d] - 1);
+      I[d] = Eigen::MatrixXd::Identity(n[d], n[d]);
+      // Second divided differences over the Greville abscissae, scaled by the
+      // squared mean spacing (dimension of a length).
+      const std::vector<double> g = greville(V.basis[size_t(d)]);
+      Eigen::MatrixXd D = Eigen::MatrixXd::Zero(std::max(0, n[d] - 2), n[d]);
+      for (int i = 1; i + 1 < n[d]; ++i) {
+        const double h0 = g[size_t(i)] - g[size_t(i - 1)], h1 = g[size_t(i + 1)] - g[size_t(i)];
+        const double h = 0.5 * (h0 + h1);
+        D(i - 1, i - 1) = h / h0;
+        D(i - 1, i) = -h / h0 - h / h1;
+        D(i - 1, i + 1) = h / h1;
+      }
+      S[d] = D.transpose() * D;
+      hb[d] = std::max(V.basis[size_t(d)].degree, 2);
+    }
+    const double nctrl = double(n[0]) * n[1] * n[2], nsamp = double(m[0]) * m[1] * m[2];
+    samples[size_t(b)] = int(nsamp);
+    const double lambda = ps[size_t(b)].trilinear ? 0.0 : cfg.fairness * ps[size_t(b)].fairness_factor * nsamp / nctrl;
+    std::vector<Term> terms;
+    terms.push_back({1.0, {&G[0], &G[1], &G[2]}});
+    for (int s = 0; s < 6; ++s) {
+      if (!outer[size_t(b)][size_t(s)] || cfg.boundary_weight == 1.0) continue;
+      const int d = s / 2;
+      Term t{cfg.boundary_weight - 1.0, {&G[0], &G[1], &G[2]}};
+      t.A[d] = side_is_max(s) ? &Rhi[d] : &Rlo[d];
+      terms.push_back(t);
+    }
+    if (lambda > 0) {
+      terms.push_back({lambda, {&S[0], &I[1], &I[2]}});
+      terms.push_back({lambda, {&I[0], &S[1], &I[2]}});
+      terms.push_back({lambda, {&I[0], &I[1], &S[2]}});
+    }
+    // Weighted data tensor and its projection (B_u^T x B_v^T x B_w^T) W X.
+    Eigen::MatrixX3d X(Eigen::Index(nsamp), 3);
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) {
+          int faces = 0;
+          const int ijk[3] = {i, j, k};
+          for (int s = 0; s < 6; ++s)
+            if (outer[size_t(b)][size_t(s)] && ijk[s / 2] == (side_is_max(s) ? m[s / 2] - 1 : 0)) ++faces;
+          const double w = 1.0 + (cfg.boundary_weight - 1.0) * faces;
+          X.row(i + m[0] * (j + m[1] * k)) = w * pb.mesh->V.row(bl.vertex(i, j, k));
+        }
+    std::array<int, 3> dims{m[0], m[1], m[2]};
+    for (int d = 0; d < 3; ++d) X = tensor_apply(X, dims, d, Bm[d].transpose());
+    auto& T = trip[size_t(b)];
+    auto& R = rhs[size_t(b)];
+    T.reserve(size_t(nctrl) * size_t((2 * hb[0] + 1) * (2 * hb[1] + 1) * (2 * hb[2] + 1)) / 2);
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const int lr = V.index(i, j, k);
+          const int gr = unknown[size_t(offset[size_t(b)] + lr)];
+          if (gr < 0) continue;  // fixed row: no equation
+          R.emplace_back(gr, X.row(lr));
+          for (int kk = std::max(0, k - hb[2]); kk <= std::min(n[2] - 1, k + hb[2]); ++kk)
+            for (int jj = std::max(0, j - hb[1]); jj <= std::min(n[1] - 1, j + hb[1]); ++jj)
+              for (int ii = std::max(0, i - hb[0]); ii <= std::min(n[0] - 1, i + hb[0]); ++ii) {
+                double v = 0;
+                for (const Term& t : terms) v += t.coef * (*t.A[0])(i, ii) * (*t.A[1])(j, jj) * (*t.A[2])(k, kk);
+                if (v == 0.0) continue;
+                const int gc = unknown[size_t(offset[size_t(b)] + V.index(ii, jj, kk))];
+                if (gc >= 0) {
+                  if (gr >= gc) T.emplace_back(gr, gc, v);
+                } else {
+                  R.emplace_back(gr, -v * fixed_value.row(-gc - 1));
+                }
+              }
+        }
+  });
+  size_t ntrip = 0;
+  for (const auto& t : trip) ntrip += t.size();
+  std::vector<Eigen::Triplet<double>> all;
+  all.reserve(ntrip);
+  for (auto& t : trip) {
+    all.insert(all.end(), t.begin(), t.end());
+    std::vector<Eigen::Triplet<double>>().swap(t);
+  }
+  Eigen::MatrixX3d solution;
+  if (nfree > 0) {
+    Eigen::SparseMatrix<double> K(nfree, nfree);
+    K.setFromTriplets(all.begin(), all.end());
+    std::vector<Eigen::Triplet<double>>().swap(all);
+    Eigen::MatrixX3d F = Eigen::MatrixX3d::Zero(nfree, 3);
+    for (const auto& r : rhs)
+      for (const auto& e : r) F.row(e.first) += e.second;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K);
+    if (ldlt.info() != Eigen::Success) throw InternalError("fit: least-squares matrix is not positive definite");
+    solution = ldlt.solve(F);
+    if (!solution.allFinite()) throw InternalError("fit: least-squares solve produced non-finite values");
+  }
+  for (int b = 0; b < nb; ++b) {
+    SplineVolume& V = vols[size_t(b)];
+    const int cnt = V.count(0) * V.count(1) * V.count(2);
+    V.control_points.resize(cnt, 3);
+    for (int l = 0; l < cnt; ++l) {
+      const int g = unknown[size_t(offset[size_t(b)] + l)];
+      V.control_points.row(l) = g >= 0 ? solution.row(g) : fixed_value.row(-g - 1);
+    }
+  }
+  if (report) {
+    report->unknowns = nfree;
+    report->fixed = nfixed;
+    report->samples = std::accumulate(samples.begin(), samples.end(), 0);
+  }
+}
+
+}  // namespace
+
+Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitConfig& cfg, const SurfaceMesh* surface,
+                          FitReport* report) {
+  if (cfg.degree < 1) throw ConfigError("fit: degree must be at least 1");
+  if (cfg.spans < 0) throw ConfigError("fit: spans must be non-negative");
+  if (!(cfg.cells_per_span > 0)) throw ConfigError("fit: cells per span must be positive");
+  if (!(cfg.fairness >= 0)) throw ConfigError("fit: fairness must be non-negative");
+  if (!(cfg.boundary_weight >= 1)) throw ConfigError("fit: boundary weight must be at least 1");
+  if (cx.blocks.empty()) throw TopologyError("fit: the base complex has no blocks");
+  const auto t0 = Clock::now();
+  const BlockTopology topo = block_topology(mesh, cx);
+  const Problem pb{&mesh, &cx, &topo, &cfg};
+  const int nb = int(cx.blocks.size()), nc = int(topo.class_cells.size());
+
+  std::vector<ClassSetting> cls(static_cast<size_t>(nc));
+  for (int c = 0; c < nc; ++c) {
+    const int cells = topo.class_cells[size_t(c)];
+    ClassSetting& s = cls[size_t(c)];
+    s.degree = std::min(cfg.degree, cells);
+    const int want = cfg.spans > 0 ? cfg.spans : int(std::lround(cells / cfg.cells_per_span));
+    s.spans = std::clamp(want, 1, cells + 1 - s.degree);
+  }
+  std::vector<PatchSetting> ps(static_cast<size_t>(nb));
+
+  FitReport rep;
+  Multipatch mp;
+  double seconds_certify = 0, seconds_fit = 0;
+  CertifySummary sum;
+  std::vector<JacobianCertificate> cert(static_cast<size_t>(nb));
+  for (int round = 0;; ++round) {
+    const auto tf = Clock::now();
+    std::vector<SplineVolume> vols = make_volumes(pb, cls);
+    solve_global(pb, ps, vols, &rep);
+    seconds_fit += seconds_since(tf);
+    const auto tc = Clock::now();
+    tbb::parallel_for(0, nb, [&](int b) { cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cfg.certify); });
+    seconds_certify += seconds_since(tc);
+    mp.patches = std::move(vols);
+    rep.remedy_rounds = round;
+    std::vector<int> bad;
+    for (int b = 0; b < nb; ++b)
+      if (cert[size_t(b)].status != "certified" && ps[size_t(b)].level < 5) bad.push_back(b);
+    if (bad.empty() || !cfg.remedies || round >= cfg.max_remedy_rounds) break;
+    // Next remedy for every uncertified patch; skip levels that change nothing.
+    for (int b : bad) {
+      PatchSetting& p = ps[size_t(b)];
+      for (bool changed = false; !changed && p.level < 5;) {
+        ++p.level;
+        if (p.level == 1) {
+          p.fairness_factor = 10;
+          changed = cfg.fairness > 0;
+        } else if (p.level == 2) {
+          p.fairness_factor = 100;
+          changed = cfg.fairness > 0;
+        } else if (p.level == 3) {
+          for (int d = 0; d < 3; ++d) {
+            ClassSetting& s = cls[size_t(topo.edge_class[size_t(b)][size_t(d)])];
+            if (!s.interpolate && s.spans > 1) {
+              s.spans = std::max(1, s.spans / 2);
+              changed = true;
+            }
+          }
+        } else if (p.level == 4) {
+          for (int d = 0; d < 3; ++d) {
+            ClassSetting& s = cls[size_t(topo.edge_class[size_t(b)][size_t(d)])];
+            if (!s.interpolate && s.degree > 2) {
+              s.degree = 2;
+              const int cells = topo.class_cells[size_t(topo.edge_class[size_t(b)][size_t(d)])];
+              s.spans = std::clamp(s.spans, 1, cells + 1 - s.degree);
+              changed = true;
+            }
+          }
+        } else {
+          p.trilinear = true;
+          for (int d = 0; d < 3; ++d) {
+            ClassSetting& s = cls[size_t(topo.edge_class[size_t(b)][size_t(d)])];
+            s.interpolate = true;
+            s.degree = 1;
+            s.spans = topo.class_cells[size_t(topo.edge_class[size_t(b)][size_t(d)])];
+          }
+          changed = true;
+        }
+      }
+    }
+  }
+  mp.interfaces = topo.interfaces;
+  mp.boundary = topo.boundary;
+  mp.quality.assign(size_t(nb), PatchQuality{});
+  for (int b = 0; b < nb; ++b) mp.quality[size_t(b)].remedy = remedy_name(ps[size_t(b)].level);
+  measure_multipatch(mp, cert, surface, &sum, cfg.deviation_samples);
+
+  if (report) {
+    rep.blocks = nb;
+    rep.edge_classes = nc;
+    rep.interfaces = int(topo.interfaces.size());
+    rep.boundary_faces = int(topo.boundary.size());
+    rep.diagonal = bounding_box_diagonal(mesh.V);
+    rep.interface_gap = sum.interface_gap;
+    rep.deviation_max_rel = sum.deviation_max_rel;
+    rep.deviation_rms_rel = sum.deviation_rms_rel;
+    rep.min_det_bound = sum.min_det_bound;
+    rep.scaled_jacobian_min = sum.scaled_jacobian_min;
+    rep.scaled_jacobian_mean = sum.scaled_jacobian_mean;
+    rep.certified = sum.certified;
+    rep.negative = sum.negative;
+    rep.undecided = sum.undecided;
+    rep.seconds_fit = seconds_fit;
+    rep.seconds_certify = seconds_certify + sum.seconds_certify;
+    rep.seconds_measure = sum.seconds_measure;
+    rep.patches.resize(size_t(nb));
+    for (int b = 0; b < nb; ++b) {
+      FitPatchReport& r = rep.patches[size_t(b)];
+      for (int d = 0; d < 3; ++d) {
+        const KnotVector& kv = mp.patches[size_t(b)].basis[size_t(d)];
+        r.degree[size_t(d)] = kv.degree;
+        r.controls[size_t(d)] = kv.size();
+        r.spans[size_t(d)] = int(breaks(kv).size()) - 1;
+        r.edge_class[size_t(d)] = topo.edge_class[size_t(b)][size_t(d)];
+      }
+      r.status = mp.quality[size_t(b)].status;
+      r.remedy = mp.quality[size_t(b)].remedy;
+    }
+    (void)t0;
+    *report = rep;
+  }
+  return mp;
+}
+
+}  // namespace hexsweep

@@ -1,0 +1,78 @@
+#pragma once
+// Fitting one trivariate B-spline patch per base-complex block (paper §7.3) with
+// exact C0 interfaces and conforming knot vectors, then certifying every patch.
+//
+// Inputs: a conforming hex mesh, its base complex (blocks = structured vertex
+// grids), and optionally the input surface (for the surface-deviation measure).
+// Method:
+//  * block_topology(): edge classes -> one degree, span count and knot vector per
+//    class (reversed where a block runs against the class); data parameters are
+//    the class-averaged cumulative chord lengths, so samples on a shared face get
+//    identical parameters from both sides.
+//  * One global sparse least-squares system: control points on shared faces,
+//    edges and corners are single unknowns (identified through the mesh vertex
+//    ids), so interfaces match exactly. Energy per patch:
+//      sum_samples w_s |x(u_s) - X_s|^2 + fairness * (samples/controls) * sum |h^2 d2P/dg^2|^2
+//    with w_s = 1 + (boundary_weight - 1) * (outer faces containing the sample) and
+//    second divided differences of the control net over the Greville abscissae
+//    (zero for linear maps, so the fit keeps linear precision). Every term is a
+//    Kronecker product of 1D matrices (the samples are a tensor grid), which
+//    makes assembly cheap and parallel per patch; solved by SimplicialLDLT.
+//  * certify_jacobian() per patch; patches that are not certified get remedies in
+//    order: fairness x10, x100, fewer spans, lower degree, and last the
+//    trilinear patch that interpolates the block's hex vertices (degree 1, knots
+//    at the grid parameters). `quality[p].remedy` records what was done; an
+//    uncertified patch keeps its "negative"/"undecided" status.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "quality/base_complex.h"
+#include "spline/certify_jacobian.h"
+#include "spline/multipatch.h"
+
+namespace hexsweep {
+
+struct FitConfig {
+  int degree = 3;                // per direction (lowered where a class has fewer cells)
+  int spans = 0;                 // spans per edge class; 0: cells / cells_per_span
+  double cells_per_span = 2.0;   // target ratio of hex cells per knot span
+  double fairness = 1e-3;        // weight of the control-net second differences
+  double boundary_weight = 10.0; // weight of samples on outer block faces
+  bool remedies = true;          // try remedies for uncertified patches
+  int max_remedy_rounds = 6;
+  int deviation_samples = 8;     // samples per element edge on outer faces (deviation)
+  CertifyConfig certify;
+};
+
+struct FitPatchReport {
+  std::array<int, 3> degree{{0, 0, 0}}, spans{{0, 0, 0}}, controls{{0, 0, 0}};
+  std::array<int, 3> edge_class{{0, 0, 0}};
+  std::string status, remedy;
+};
+
+struct FitReport {
+  int blocks = 0, edge_classes = 0, interfaces = 0, boundary_faces = 0;
+  int unknowns = 0;  // shared control points (each a 3D position)
+  int fixed = 0;     // control points fixed by the trilinear remedy
+  int samples = 0;
+  int remedy_rounds = 0;
+  double diagonal = 0;             // bounding-box diagonal of the hex mesh
+  double interface_gap = 0;        // max distance between the two sides of interfaces (absolute)
+  double deviation_max_rel = -1;   // two-sided surface deviation / surface bbox diagonal (-1: no surface)
+  double deviation_rms_rel = -1;
+  double min_det_bound = 0, scaled_jacobian_min = 0, scaled_jacobian_mean = 0;
+  int certified = 0, negative = 0, undecided = 0;
+  double seconds_fit = 0, seconds_certify = 0, seconds_measure = 0;
+  std::vector<FitPatchReport> patches;
+};
+
+// Preconditions: mesh and complex consistent (block grids index mesh.V);
+// config.degree >= 1, config.fairness >= 0, config.boundary_weight >= 1.
+// Throws ConfigError for bad settings, TopologyError for non-conforming blocks.
+// Result: one patch per block (patch p = block p), interfaces, boundary, and
+// quality filled by certify_multipatch() (surface deviation only when `surface`).
+Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& complex, const FitConfig& config,
+                          const SurfaceMesh* surface = nullptr, FitReport* report = nullptr);
+
+}  // namespace hexsweep
