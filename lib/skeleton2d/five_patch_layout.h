@@ -27,7 +27,7 @@ namespace hexsweep {
 
 struct FivePatchConfig {
   InnerConfig inner;
-  double patch_spacing_ratio = 1.0 / 80;  // patch triangulation edge / patch perimeter
+  double patch_spacing_ratio = 1.0 / 48;  // patch triangulation edge / patch perimeter
 };
 
 // Per-slice diagnostics of the layout.

@@ -28,7 +28,7 @@ namespace hexsweep {
 struct InnerConfig {
   double ratio = 1.0 / 3.0;   // d = ratio * d_m (paper: 1/3)
   double lower_factor = 0.85; // d <- d * lower_factor while the contour splits
-  int grid = 120;             // grid cells along the longer side of the bounding box
+  int grid = 64;              // grid cells along the longer side of the bounding box
 };
 
 struct InnerStructure {
