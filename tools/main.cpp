@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
 
   cli::Runner run;
   cli::add_tetmesh_command(app, run, global);
+  cli::add_export_command(app, run, global);
   cli::add_check_command(app, run, global);
 
   try {
