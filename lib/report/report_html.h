@@ -21,7 +21,7 @@
 namespace hexsweep {
 
 struct ReportHtmlOptions {
-  int max_display_faces = 4000;  // picture reduction target (vertex clustering)
+  int max_display_faces = 8000;  // picture reduction target (vertex clustering)
 };
 
 std::string render_report_html(const RunReport& report, const ReportPictures& pictures,

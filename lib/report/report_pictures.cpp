@@ -1,5 +1,7 @@
 #include "report/report_pictures.h"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <tuple>
 #include <unordered_map>
@@ -92,7 +94,7 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
       std::sort(key.begin(), key.end());
       faces.push_back({key, int(h), f});
     }
-  std::sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
+  tbb::parallel_sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
     return std::tie(a.key, a.hex, a.face) < std::tie(b.key, b.hex, b.face);
   });
   std::vector<const FaceRef*> boundary;
@@ -122,7 +124,7 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
   for (Eigen::Index h = 0; h < nh; ++h)
     for (const auto& e : hex_topology::edges)
       edge_blocks.push_back({edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
-  std::sort(edge_blocks.begin(), edge_blocks.end());
+  tbb::parallel_sort(edge_blocks.begin(), edge_blocks.end());
   std::vector<Edge> block_edges;
   for (size_t i = 0; i < edge_blocks.size();) {
     size_t j = i;

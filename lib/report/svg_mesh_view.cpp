@@ -43,22 +43,84 @@ Rgb block_rgb(int id) {
   return hsl(h, 0.62, 0.58);
 }
 
-// Map polygons through a vertex clustering of cell size h; returns the polygon count.
+// What a surface vertex is for the clustering: corners (where feature curves
+// meet or end) stay exact, vertices on feature curves merge only with each
+// other, the rest only within their block. Feature curves are block
+// boundaries and sharp edges (normals more than ~40 degrees apart), so colours
+// stay apart and boundary curves and creases stay in place.
+struct VertexClass {
+  std::vector<signed char> kind;  // 0 smooth block interior, 1 on a feature curve, 2 corner; -1 unused
+  std::vector<int> block;         // a block of an incident quad
+  std::vector<signed char> facing;  // dominant axis and sign of the vertex normal (0..5): keeps the two
+                                    // sides of a crease or a thin part from merging into one cluster
+};
+
+VertexClass classify_vertices(const ReportPictures& p) {
+  VertexClass c;
+  const Eigen::Index nv = p.V.rows();
+  c.kind.assign(size_t(nv), -1);
+  c.block.assign(size_t(nv), -1);
+  c.facing.assign(size_t(nv), 0);
+  auto block_of = [&](Eigen::Index q) { return q < p.quad_block.size() ? p.quad_block(q) : -1; };
+  std::vector<Eigen::Vector3d> normal(size_t(p.quads.rows()));
+  for (Eigen::Index q = 0; q < p.quads.rows(); ++q) {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k)
+      n += Eigen::Vector3d(p.V.row(p.quads(q, k))).cross(Eigen::Vector3d(p.V.row(p.quads(q, (k + 1) % 4))));
+    normal[size_t(q)] = n.normalized();
+  }
+  // Surface edge -> first quad seen; then whether the edge is a feature.
+  std::unordered_map<long long, std::pair<Eigen::Index, bool>> edges;
+  for (Eigen::Index q = 0; q < p.quads.rows(); ++q)
+    for (int k = 0; k < 4; ++k) {
+      const int a = p.quads(q, k), b = p.quads(q, (k + 1) % 4);
+      c.kind[size_t(a)] = 0;
+      c.block[size_t(a)] = block_of(q);
+      const long long key = (long long)std::min(a, b) * (long long)nv + std::max(a, b);
+      auto [it, inserted] = edges.emplace(key, std::make_pair(q, false));
+      if (!inserted) {
+        const Eigen::Index o = it->second.first;
+        it->second.second = it->second.second || block_of(o) != block_of(q) ||
+                            normal[size_t(o)].dot(normal[size_t(q)]) < 0.766;
+      }
+    }
+  std::vector<Eigen::Vector3d> vertex_normal(size_t(nv), Eigen::Vector3d::Zero());
+  for (Eigen::Index q = 0; q < p.quads.rows(); ++q)
+    for (int k = 0; k < 4; ++k) vertex_normal[size_t(p.quads(q, k))] += normal[size_t(q)];
+  for (size_t v = 0; v < size_t(nv); ++v) {
+    Eigen::Index axis = 0;
+    vertex_normal[v].cwiseAbs().maxCoeff(&axis);
+    c.facing[v] = static_cast<signed char>(2 * axis + (vertex_normal[v][axis] < 0));
+  }
+  std::vector<int> feature_degree(size_t(nv), 0);
+  for (const auto& [key, e] : edges)
+    if (e.second) {
+      ++feature_degree[size_t(key / nv)];
+      ++feature_degree[size_t(key % nv)];
+    }
+  for (size_t v = 0; v < feature_degree.size(); ++v)
+    if (feature_degree[v] > 0) c.kind[v] = feature_degree[v] == 2 ? 1 : 2;
+  return c;
+}
+
+// Map polygons through a vertex clustering of cell size h.
 struct Clustered {
   Eigen::MatrixX3d V;
   std::vector<std::array<int, 4>> polygons;
   std::vector<int> block;
 };
 
-Clustered cluster(const ReportPictures& p, double h, const Eigen::Vector3d& lo) {
-  std::unordered_map<long long, int> cell_id;
+Clustered cluster(const ReportPictures& p, const VertexClass& vc, double h, const Eigen::Vector3d& lo) {
+  std::map<std::array<long long, 3>, int> cell_id;
   std::vector<int> vmap(size_t(p.V.rows()), -1);
   std::vector<Eigen::Vector3d> sum;
   std::vector<int> count;
   auto map_vertex = [&](int v) {
     if (vmap[size_t(v)] >= 0) return vmap[size_t(v)];
     const Eigen::Vector3d c = ((p.V.row(v).transpose() - lo) / h).array().floor();
-    const long long key = (long long)(c.x()) * 2097152LL * 2097152LL + (long long)(c.y()) * 2097152LL + (long long)(c.z());
+    const long long cell = (long long)(c.x()) * 2097152LL * 2097152LL + (long long)(c.y()) * 2097152LL + (long long)(c.z());
+    const int kind = vc.kind[size_t(v)];
+    const std::array<long long, 3> key{kind == 2 ? -1 : cell, kind, kind == 2 ? v : kind == 1 ? 0 : 8LL * vc.block[size_t(v)] + vc.facing[size_t(v)]};
     auto [it, inserted] = cell_id.emplace(key, int(sum.size()));
     if (inserted) {
       sum.push_back(Eigen::Vector3d::Zero());
@@ -220,10 +282,11 @@ DisplayMesh reduce_for_display(const ReportPictures& p, int max_faces) {
     }
   const double diag = std::max((hi - lo).norm(), 1e-300);
   double coarse = diag / 4, fine = diag / 4096;
-  Clustered best = cluster(p, coarse, lo);
+  const VertexClass classes = classify_vertices(p);
+  Clustered best = cluster(p, classes, coarse, lo);
   for (int it = 0; it < 14; ++it) {
     const double h = std::sqrt(coarse * fine);
-    Clustered c = cluster(p, h, lo);
+    Clustered c = cluster(p, classes, h, lo);
     if (int(c.polygons.size()) <= max_faces) {
       coarse = h;
       best = std::move(c);
@@ -295,7 +358,9 @@ std::string render_mesh_svg(const DisplayMesh& m, const SvgViewOptions& o) {
   std::stable_sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.depth < b.depth; });
 
   const bool blocks = o.style == SvgViewOptions::Style::blocks;
-  svg << "<g stroke-linejoin=\"round\" stroke-width=\"" << (blocks ? "0.35" : "0") << "\">";
+  // Polygons of a reduced mesh are not mesh faces: draw their mesh lines only when exact.
+  const bool mesh_lines = blocks && m.source_faces == (long long)m.polygons.size();
+  svg << "<g stroke-linejoin=\"round\" stroke-width=\"" << (mesh_lines ? "0.35" : "0.4") << "\">";
   for (const Face& f : faces) {
     const auto& poly = m.polygons[size_t(f.index)];
     const int n = poly[3] < 0 ? 3 : 4;
@@ -314,8 +379,7 @@ std::string render_mesh_svg(const DisplayMesh& m, const SvgViewOptions& o) {
       svg << (k ? " " : "") << html::coord(s.x()) << ' ' << html::coord(s.y());
     }
     svg << "Z\" fill=\"" << fill << '"';
-    if (blocks) svg << " stroke=\"" << stroke << '"';
-    else svg << " stroke=\"" << fill << "\" stroke-width=\"0.4\"";  // hide hairline gaps between faces
+    svg << " stroke=\"" << (mesh_lines ? stroke : fill) << '"';  // fill colour: hides hairline gaps
     svg << "/>";
   }
   svg << "</g>";

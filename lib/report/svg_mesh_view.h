@@ -25,6 +25,8 @@ struct SvgViewOptions {
 
 // A picture reduced for display: at most `max_faces` polygons by vertex
 // clustering on a uniform grid (the quads themselves when there are fewer).
+// Block boundary curves are kept: their vertices cluster only with each other
+// and their corners not at all, so colours stay apart and curves stay smooth.
 struct DisplayMesh {
   Eigen::MatrixX3d V;
   std::vector<std::array<int, 4>> polygons;  // 3 or 4 vertices; a triangle repeats no vertex and has [3] = -1
@@ -33,7 +35,7 @@ struct DisplayMesh {
   std::vector<Eigen::MatrixX3d> singular_edges;
   long long source_faces = 0;  // quads before reduction
 };
-DisplayMesh reduce_for_display(const ReportPictures& pictures, int max_faces = 4000);
+DisplayMesh reduce_for_display(const ReportPictures& pictures, int max_faces = 8000);
 
 // One view as a complete <svg> element. An empty picture gives an SVG saying so.
 std::string render_mesh_svg(const DisplayMesh& mesh, const SvgViewOptions& options);

@@ -111,6 +111,41 @@ TEST(ReportPictures, DisplayReductionKeepsBudgetAndBlocks) {
   EXPECT_EQ(same.polygons.size(), size_t(pic.quads.rows()));
 }
 
+TEST(ReportPictures, DisplayReductionKeepsBlockCorners) {
+  // 40^3 box grid in 2x2x2 blocks: 9600 boundary quads reduced to 1500 polygons.
+  Eigen::VectorXi blocks;
+  const HexMesh mesh = test::box_grid(40, &blocks);
+  const DisplayMesh d = reduce_for_display(report_pictures_from_hex(mesh, blocks, {}), 1500);
+  ASSERT_LE(d.polygons.size(), 1500u);
+  // The 26 surface points of the {0, 1/2, 1}^3 lattice (where block boundary
+  // curves meet, and the box corners) survive exactly.
+  int found = 0;
+  for (int i = 0; i <= 2; ++i)
+    for (int j = 0; j <= 2; ++j)
+      for (int k = 0; k <= 2; ++k) {
+        if (i == 1 && j == 1 && k == 1) continue;
+        const Vec3 p(0.5 * i, 0.5 * j, 0.5 * k);
+        for (Eigen::Index v = 0; v < d.V.rows(); ++v)
+          if ((d.V.row(v).transpose() - p).norm() < 1e-12) {
+            ++found;
+            break;
+          }
+      }
+  EXPECT_EQ(found, 26);
+  // No reduced polygon mixes two blocks' colours across a boundary: each
+  // polygon's centre lies in the octant of its block (up to the cluster size).
+  int wrong = 0;
+  for (size_t f = 0; f < d.polygons.size(); ++f) {
+    Vec3 c = Vec3::Zero();
+    const int n = d.polygons[f][3] < 0 ? 3 : 4;
+    for (int k = 0; k < n; ++k) c += d.V.row(d.polygons[f][size_t(k)]).transpose() / n;
+    const int b = d.block[f];
+    const Vec3 lo(0.5 * (b & 1), 0.5 * ((b >> 1) & 1), 0.5 * ((b >> 2) & 1));
+    wrong += ((c - lo).minCoeff() < -1e-9 || (c - lo).maxCoeff() > 0.5 + 1e-9);
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
 TEST(ReportPictures, SvgViewHasOnlyFrontFaces) {
   Eigen::VectorXi blocks;
   const HexMesh mesh = test::box_grid(4, &blocks);
