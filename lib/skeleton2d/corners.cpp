@@ -66,26 +66,31 @@ SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& cfg
   out.branch_points = int(m.branch_points.size());
   out.max_radius = m.radius.size() ? m.radius.maxCoeff() : 0;
 
-  // PCA of the kept medial vertices.
-  std::vector<int> kept;
-  for (int v = 0; v < int(m.kept.size()); ++v)
-    if (m.kept[size_t(v)]) kept.push_back(v);
-  Vec2 mean = Vec2::Zero();
-  for (int v : kept) mean += m.centre.row(v).transpose();
-  mean /= double(std::max<size_t>(1, kept.size()));
-  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-  for (int v : kept) {
-    const Vec2 d = m.centre.row(v).transpose() - mean;
-    C += d * d.transpose();
-  }
-  C /= double(std::max<size_t>(1, kept.size()));
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
-  const double l1 = std::max(es.eigenvalues()(1), 0.0), l2 = std::max(es.eigenvalues()(0), 0.0);
-  out.axis = es.eigenvectors().col(1).normalized();
+  // PCA of the kept medial vertices (direction), and of the kept vertices whose
+  // radius is within lambda_radius_fraction of the largest (roundness lambda).
+  auto pca = [&](double rmin, Vec2* dir) {
+    std::vector<int> kept;
+    for (int v = 0; v < int(m.kept.size()); ++v)
+      if (m.kept[size_t(v)] && m.radius(v) >= rmin) kept.push_back(v);
+    Vec2 mean = Vec2::Zero();
+    for (int v : kept) mean += m.centre.row(v).transpose();
+    mean /= double(std::max<size_t>(1, kept.size()));
+    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+    for (int v : kept) {
+      const Vec2 d = m.centre.row(v).transpose() - mean;
+      C += d * d.transpose();
+    }
+    C /= double(std::max<size_t>(1, kept.size()));
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+    if (dir) *dir = es.eigenvectors().col(1).normalized();
+    return Eigen::Vector2d(std::max(es.eigenvalues()(1), 0.0), std::max(es.eigenvalues()(0), 0.0));
+  };
+  pca(-1, &out.axis);
+  const Eigen::Vector2d l = pca(cfg.lambda_radius_fraction * out.max_radius, nullptr);
   // Regularised ratio: an axis that collapsed to a few points near the centre
   // (round slice) must read as round, not as a perfect line.
   const double sigma2 = std::pow(cfg.lambda_regularisation * out.max_radius, 2);
-  out.lambda = (l1 + sigma2) > 0 ? std::min(1e6, std::sqrt((l1 + sigma2) / std::max(l2 + sigma2, 1e-300))) : 1.0;
+  out.lambda = (l(0) + sigma2) > 0 ? std::min(1e6, std::sqrt((l(0) + sigma2) / std::max(l(1) + sigma2, 1e-300))) : 1.0;
 
   const double min_gap = cfg.min_gap_ratio * curve.length();
   const double angle = cfg.separation_angle_deg * M_PI / 180.0;

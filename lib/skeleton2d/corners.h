@@ -14,10 +14,13 @@
 //   Deviation from the paper, documented in docs/layout.md: for lambda < epsilon
 //   the paper's two-ends rule is replaced later by matching anyway; on the first
 //   slice the box gives four evenly spread corners on round slices.
-// lambda = sqrt(lambda1 / lambda2) of the PCA, regularised by sigma^2 added to
-// both eigenvalues (sigma = 5% of the largest inscribed radius) so an axis
-// that collapsed to a couple of centre points (round slice) gives lambda ~ 1
-// instead of an arbitrary huge ratio; capped at 1e6.
+// lambda = sqrt(lambda1 / lambda2). Deviation (docs/layout.md): the PCA for
+// lambda uses only the kept medial vertices whose radius is >= 90% of the
+// largest, and sigma^2 (sigma = 10% of the largest radius) is added to both
+// eigenvalues. A near-circular polygon's pruned axis is a diameter made of two
+// vertex spokes (their radii fall to 0), which would read as "elongated"; its
+// central part (large radii) is a small blob, which reads as round. Elongated
+// slices keep a long central part. The direction v uses all kept vertices.
 //
 //   SliceCorners extract_corners(const BoundaryCurve&, const CornerConfig&, MedialAxis* axis_out)
 //   Output corners are sorted CCW by their boundary parameter s.
@@ -34,8 +37,9 @@ struct CornerConfig {
   double separation_angle_deg = 120;  // the paper's 120 degrees
   double epsilon = 1.5;               // lambda below which the slice is "round" (paper: 1.5)
   double min_gap_ratio = 0.04;        // corners at least this fraction of the perimeter apart
-  double lambda_regularisation = 0.05; // sigma = this * largest inscribed radius is added to both
+  double lambda_regularisation = 0.1;  // sigma = this * largest inscribed radius is added to both
                                        // PCA deviations: lambda = sqrt((l1+s^2)/(l2+s^2))
+  double lambda_radius_fraction = 0.9; // lambda uses medial vertices with radius >= this * max
 };
 
 struct SliceCorners {

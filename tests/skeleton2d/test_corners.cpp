@@ -30,7 +30,7 @@ TEST(Corners, ElongatedEllipseUsesTwoEndsNearTheLongAxisEnds) {
   const BoundaryCurve c = boundary_curve(s);
   const SliceCorners k = extract_corners(c, CornerConfig{});
   EXPECT_EQ(k.rule, "two-ends");
-  EXPECT_GT(k.lambda, 10.0);
+  EXPECT_GT(k.lambda, 3.0);
   EXPECT_NEAR(std::abs(k.axis.x()), 1.0, 1e-3);
   int left = 0, right = 0;
   for (const auto& p : k.p) {
