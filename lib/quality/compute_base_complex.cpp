@@ -43,33 +43,42 @@ struct Frame {
   }
 };
 
-bool on_face(int lf, int n) {
+constexpr bool on_face(int lf, int n) {
   for (int k = 0; k < 4; ++k)
     if (hex_topology::faces[lf][k] == n) return true;
   return false;
 }
 
+// off_face.n[lf][n]: for node n on local face lf, its neighbour off the face.
+struct OffFace {
+  int n[6][8];
+};
+constexpr OffFace make_off_face() {
+  OffFace t{};
+  for (int lf = 0; lf < 6; ++lf)
+    for (int n = 0; n < 8; ++n) {
+      t.n[lf][n] = -1;
+      if (!on_face(lf, n)) continue;
+      for (int k = 0; k < 3; ++k)
+        if (!on_face(lf, hex_topology::corner_frames[n][k])) t.n[lf][n] = hex_topology::corner_frames[n][k];
+    }
+  return t;
+}
+constexpr OffFace off_face = make_off_face();
+
 // Frame of hex h2 (local face lf2) glued to hex h (frame fr, local face lf):
 // shared nodes keep their positions, the others are the mirror images of h's
 // nodes across the shared face.
-Frame transfer(const HexMesh& mesh, int h, const Frame& fr, int lf, int h2, int lf2) {
+Frame transfer(const RowMatrixX8i& H, int h, const Frame& fr, int lf, int h2, int lf2) {
   std::array<Vec3i, 8> pos;
-  std::array<int, 8> match;  // node of h with the same vertex, for h2's face nodes
-  for (int n2 = 0; n2 < 8; ++n2) {
-    match[size_t(n2)] = -1;
-    if (!on_face(lf2, n2)) continue;
-    for (int n = 0; n < 8; ++n)
-      if (mesh.H(h, n) == mesh.H(h2, n2)) match[size_t(n2)] = n;
-    pos[size_t(n2)] = fr.node(match[size_t(n2)]);
-  }
-  for (int m2 = 0; m2 < 8; ++m2) {
-    if (on_face(lf2, m2)) continue;
-    for (int nb2 : hex_topology::corner_frames[m2]) {
-      if (!on_face(lf2, nb2)) continue;
-      const int n = match[size_t(nb2)];  // same vertex in h; its neighbour off the face:
-      for (int u : hex_topology::corner_frames[n])
-        if (!on_face(lf, u)) pos[size_t(m2)] = 2 * fr.node(n) - fr.node(u);
-    }
+  for (int k2 = 0; k2 < 4; ++k2) {
+    const int x2 = hex_topology::faces[lf2][k2], v = H(h2, x2);
+    int n = hex_topology::faces[lf][0];
+    for (int k = 1; k < 4; ++k)
+      if (H(h, hex_topology::faces[lf][k]) == v) n = hex_topology::faces[lf][k];
+    const Vec3i p = fr.node(n);
+    pos[size_t(x2)] = p;
+    pos[size_t(off_face.n[lf2][x2])] = 2 * p - fr.node(off_face.n[lf][n]);
   }
   Frame out;
   out.origin = pos[0];
@@ -116,7 +125,7 @@ struct BlockResult {
   std::string problem;      // why the block is not a cuboid (empty: it is)
 };
 
-BlockResult extract_block(const HexMesh& mesh, const HexFaces& F, const std::vector<char>& on_sheet,
+BlockResult extract_block(const RowMatrixX8i& H, const HexFaces& F, const std::vector<char>& on_sheet,
                           const std::vector<int>& hexes, int block_id, const Eigen::VectorXi& hex_block,
                           std::vector<Frame>& frame, std::vector<char>& seen) {
   BlockResult r;
@@ -134,7 +143,7 @@ BlockResult extract_block(const HexMesh& mesh, const HexFaces& F, const std::vec
       const int side = F.face_hex(f, 0) == h ? 1 : 0;
       const int h2 = F.face_hex(f, side), lf2 = F.face_local(f, side);
       if (hex_block[h2] != block_id) continue;
-      const Frame fr2 = transfer(mesh, h, frame[size_t(h)], lf, h2, lf2);
+      const Frame fr2 = transfer(H, h, frame[size_t(h)], lf, h2, lf2);
       if (!seen[size_t(h2)]) {
         seen[size_t(h2)] = 1;
         frame[size_t(h2)] = fr2;
@@ -188,12 +197,12 @@ BlockResult extract_block(const HexMesh& mesh, const HexFaces& F, const std::vec
     for (int n = 0; n < 8; ++n) {
       const Vec3i p = frame[size_t(h)].node(n) - lo;
       int& slot = b.grid[size_t(p[0] + (b.a + 1) * (p[1] + (b.b + 1) * p[2]))];
-      if (slot >= 0 && slot != mesh.H(h, n)) {
+      if (slot >= 0 && slot != H(h, n)) {
         r.problem = "grid point (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
                     std::to_string(p[2]) + ") is two mesh vertices";
         return r;
       }
-      slot = mesh.H(h, n);
+      slot = H(h, n);
     }
   }
   return r;
@@ -265,6 +274,7 @@ void singular_structure(const HexFaces& F, const std::vector<char>& singular, Ba
 
 BaseComplex compute_base_complex(const HexMesh& mesh) {
   const HexFaces F = hex_faces(mesh);
+  const RowMatrixX8i H = mesh.H;
   const int nh = int(mesh.H.rows()), nf = int(F.faces.rows()), ne = int(F.edges.rows());
   BaseComplex bc;
   Sheets sheets{F, std::vector<char>(size_t(ne), 0), std::vector<char>(size_t(nf), 0)};
@@ -319,7 +329,7 @@ BaseComplex compute_base_complex(const HexMesh& mesh) {
     std::fill(seen.begin(), seen.end(), 0);
     tbb::parallel_for(0, nb, [&](int b) {
       results[size_t(b)] =
-          extract_block(mesh, F, sheets.on_sheet, block_hexes[size_t(b)], b, bc.hex_block, frame, seen);
+          extract_block(H, F, sheets.on_sheet, block_hexes[size_t(b)], b, bc.hex_block, frame, seen);
     });
     bool cut = false;
     for (const auto& r : results)

@@ -1,11 +1,11 @@
 #include "quality/hex_faces.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "mesh/error.h"
@@ -34,11 +34,12 @@ bool same_cycle(const std::array<int, 4>& a, const std::array<int, 4>& b) {
 const int (&hex_face_edges())[6][4] { return face_edge_table; }
 
 HexFaces hex_faces(const HexMesh& mesh) {
+  const RowMatrixX8i H = mesh.H;  // a hex's 8 ids in one cache line
   const int nh = int(mesh.H.rows()), nv = int(mesh.V.rows());
   for (int h = 0; h < nh; ++h) {
     std::array<int, 8> ids;
     for (int k = 0; k < 8; ++k) {
-      ids[size_t(k)] = mesh.H(h, k);
+      ids[size_t(k)] = H(h, k);
       if (ids[size_t(k)] < 0 || ids[size_t(k)] >= nv)
         throw InputError("mesh", "hex " + std::to_string(h) + " refers to vertex " +
                                      std::to_string(ids[size_t(k)]) + " of " + std::to_string(nv));
@@ -50,92 +51,151 @@ HexFaces hex_faces(const HexMesh& mesh) {
   }
   HexFaces out;
 
-  // Faces: sort (sorted vertex quadruple, incidence) and group equal keys.
-  struct FaceInc {
-    std::array<int, 4> key;
-    int inc;  // hex * 6 + local face
-    bool operator<(const FaceInc& o) const { return key < o.key || (key == o.key && inc < o.inc); }
+  // Hexes around each vertex (CSR). Everything below looks only at the few
+  // hexes around a vertex, so memory stays a small multiple of the mesh.
+  std::vector<int> vh_off(size_t(nv) + 1, 0), vh(size_t(nh) * 8);
+  for (int h = 0; h < nh; ++h)
+    for (int k = 0; k < 8; ++k) ++vh_off[size_t(H(h, k)) + 1];
+  for (int v = 0; v < nv; ++v) vh_off[size_t(v) + 1] += vh_off[size_t(v)];
+  {
+    std::vector<int> fill(vh_off.begin(), vh_off.end() - 1);
+    for (int h = 0; h < nh; ++h)
+      for (int k = 0; k < 8; ++k) vh[size_t(fill[size_t(H(h, k))]++)] = h;
+  }
+  auto local_node = [&](int h, int v) {
+    for (int k = 0; k < 8; ++k)
+      if (H(h, k) == v) return k;
+    return -1;
   };
-  std::vector<FaceInc> finc(size_t(nh) * 6);
+  auto local_quad = [&](int h, int lf) {
+    std::array<int, 4> q;
+    for (int k = 0; k < 4; ++k) q[size_t(k)] = H(h, hex_topology::faces[lf][k]);
+    return q;
+  };
+
+  // Faces: the hex across each local face, found among the hexes around the
+  // face's least shared vertex. A face belongs to the lower-numbered hex.
+  std::vector<std::array<int, 6>> across(static_cast<size_t>(nh));    // hex * 8 + local face, or -1
+  std::vector<std::string> problem(static_cast<size_t>(nh));
   tbb::parallel_for(0, nh, [&](int h) {
-    for (int f = 0; f < 6; ++f) {
-      FaceInc& fi = finc[size_t(h) * 6 + size_t(f)];
-      for (int k = 0; k < 4; ++k) fi.key[size_t(k)] = mesh.H(h, hex_topology::faces[f][k]);
-      std::sort(fi.key.begin(), fi.key.end());
-      fi.inc = h * 6 + f;
+    for (int lf = 0; lf < 6; ++lf) {
+      const auto q = local_quad(h, lf);
+      int pivot = q[0];
+      for (int v : q)
+        if (vh_off[size_t(v) + 1] - vh_off[size_t(v)] < vh_off[size_t(pivot) + 1] - vh_off[size_t(pivot)]) pivot = v;
+      int found = -1, count = 0;
+      for (int s = vh_off[size_t(pivot)]; s < vh_off[size_t(pivot) + 1]; ++s) {
+        const int h2 = vh[size_t(s)];
+        if (h2 == h) continue;
+        bool all = true;
+        for (int v : q) all = all && local_node(h2, v) >= 0;
+        if (!all) continue;
+        ++count;
+        for (int lf2 = 0; lf2 < 6; ++lf2) {
+          const auto q2 = local_quad(h2, lf2);
+          bool same = true;
+          for (int v : q2) same = same && std::find(q.begin(), q.end(), v) != q.end();
+          if (!same) continue;
+          if (!same_cycle(q, q2))
+            problem[size_t(h)] = "non-conforming: hexes " + std::to_string(h) + " and " + std::to_string(h2) +
+                                 " share four vertices that are not the same quad";
+          found = h2 * 8 + lf2;
+        }
+        if (found < 0)
+          problem[size_t(h)] = "non-conforming: hexes " + std::to_string(h) + " and " + std::to_string(h2) +
+                               " share four vertices that are not a face of both";
+      }
+      if (count > 1)
+        problem[size_t(h)] = "non-conforming: face (" + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " +
+                             std::to_string(q[2]) + ", " + std::to_string(q[3]) + ") is shared by " +
+                             std::to_string(count + 1) + " hexes";
+      across[size_t(h)][size_t(lf)] = found;
     }
   });
-  tbb::parallel_sort(finc.begin(), finc.end());
-  std::vector<std::array<int, 2>> groups;  // [begin, end) in finc
-  for (size_t i = 0; i < finc.size();) {
-    size_t j = i + 1;
-    while (j < finc.size() && finc[j].key == finc[i].key) ++j;
-    if (j - i > 2) {
-      const auto& k = finc[i].key;
-      throw InputError("mesh", "non-conforming: face (" + std::to_string(k[0]) + ", " + std::to_string(k[1]) +
-                                   ", " + std::to_string(k[2]) + ", " + std::to_string(k[3]) + ") is shared by " +
-                                   std::to_string(j - i) + " hexes");
+  for (int h = 0; h < nh; ++h)
+    if (!problem[size_t(h)].empty()) throw InputError("mesh", problem[size_t(h)]);
+  problem.clear();
+  problem.shrink_to_fit();
+  std::vector<int> face_start(size_t(nh) + 1, 0);
+  for (int h = 0; h < nh; ++h)
+    for (int lf = 0; lf < 6; ++lf) {
+      const int a = across[size_t(h)][size_t(lf)];
+      face_start[size_t(h) + 1] += (a < 0 || h < a / 8);
     }
-    groups.push_back({int(i), int(j)});
-    i = j;
-  }
-  const int nf = int(groups.size());
+  for (int h = 0; h < nh; ++h) face_start[size_t(h) + 1] += face_start[size_t(h)];
+  const int nf = face_start[size_t(nh)];
   out.faces.resize(nf, 4);
   out.face_hex.setConstant(nf, 2, -1);
   out.face_local.setConstant(nf, 2, -1);
   out.hex_face.resize(nh, 6);
-  auto local_quad = [&](int h, int lf) {
-    std::array<int, 4> q;
-    for (int k = 0; k < 4; ++k) q[size_t(k)] = mesh.H(h, hex_topology::faces[lf][k]);
-    return q;
-  };
-  for (int f = 0; f < nf; ++f) {
-    for (int s = groups[size_t(f)][0], c = 0; s < groups[size_t(f)][1]; ++s, ++c) {
-      const int h = finc[size_t(s)].inc / 6, lf = finc[size_t(s)].inc % 6;
-      out.face_hex(f, c) = h;
-      out.face_local(f, c) = lf;
-      out.hex_face(h, lf) = f;
-    }
-    const auto q0 = local_quad(out.face_hex(f, 0), out.face_local(f, 0));
-    for (int k = 0; k < 4; ++k) out.faces(f, k) = q0[size_t(k)];
-    if (out.face_hex(f, 1) >= 0 && !same_cycle(q0, local_quad(out.face_hex(f, 1), out.face_local(f, 1))))
-      throw InputError("mesh", "non-conforming: hexes " + std::to_string(out.face_hex(f, 0)) + " and " +
-                                   std::to_string(out.face_hex(f, 1)) +
-                                   " share four vertices that are not the same quad");
-  }
-  finc.clear();
-  finc.shrink_to_fit();
-
-  // Edges: sort (packed vertex pair, incidence).
-  std::vector<std::pair<std::uint64_t, int>> einc(size_t(nh) * 12);
   tbb::parallel_for(0, nh, [&](int h) {
-    for (int e = 0; e < 12; ++e) {
-      int a = mesh.H(h, hex_topology::edges[e][0]), b = mesh.H(h, hex_topology::edges[e][1]);
-      if (a > b) std::swap(a, b);
-      einc[size_t(h) * 12 + size_t(e)] = {(std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b), h * 12 + e};
+    int f = face_start[size_t(h)];
+    for (int lf = 0; lf < 6; ++lf) {
+      const int a = across[size_t(h)][size_t(lf)];
+      if (!(a < 0 || h < a / 8)) continue;
+      const auto q = local_quad(h, lf);
+      for (int k = 0; k < 4; ++k) out.faces(f, k) = q[size_t(k)];
+      out.face_hex(f, 0) = h;
+      out.face_local(f, 0) = lf;
+      out.hex_face(h, lf) = f;
+      if (a >= 0) {
+        out.face_hex(f, 1) = a / 8;
+        out.face_local(f, 1) = a % 8;
+        out.hex_face(a / 8, a % 8) = f;
+      }
+      ++f;
     }
   });
-  tbb::parallel_sort(einc.begin(), einc.end());
-  std::vector<int> edge_start;
-  for (size_t i = 0; i < einc.size(); ++i)
-    if (i == 0 || einc[i].first != einc[i - 1].first) edge_start.push_back(int(i));
-  const int ne = int(edge_start.size());
-  edge_start.push_back(int(einc.size()));
+  across.clear();
+  across.shrink_to_fit();
+
+  // Edges: per vertex a, the hex edges (a, b) with b > a; each hex contributes
+  // an edge once, so the multiplicity of b is the edge's valence.
+  std::vector<int> edge_start(size_t(nv) + 1, 0);
+  auto gather = [&](int a, std::vector<int>& bs) {
+    bs.clear();
+    for (int s = vh_off[size_t(a)]; s < vh_off[size_t(a) + 1]; ++s) {
+      const int h = vh[size_t(s)];
+      for (int le = 0; le < 12; ++le) {
+        const int x = H(h, hex_topology::edges[le][0]), y = H(h, hex_topology::edges[le][1]);
+        if (x == a && y > a) bs.push_back(y);
+        if (y == a && x > a) bs.push_back(x);
+      }
+    }
+    std::sort(bs.begin(), bs.end());
+  };
+  tbb::parallel_for(0, nv, [&](int a) {
+    thread_local std::vector<int> bs;
+    gather(a, bs);
+    edge_start[size_t(a) + 1] = int(std::unique(bs.begin(), bs.end()) - bs.begin());
+  });
+  for (int v = 0; v < nv; ++v) edge_start[size_t(v) + 1] += edge_start[size_t(v)];
+  const int ne = edge_start[size_t(nv)];
   out.edges.resize(ne, 2);
-  out.edge_valence.resize(ne);
-  out.hex_edge.resize(nh, 12);
-  tbb::parallel_for(0, ne, [&](int e) {
-    const std::uint64_t key = einc[size_t(edge_start[size_t(e)])].first;
-    out.edges(e, 0) = int(key >> 32);
-    out.edges(e, 1) = int(key & 0xffffffffu);
-    out.edge_valence[e] = edge_start[size_t(e) + 1] - edge_start[size_t(e)];
-    for (int s = edge_start[size_t(e)]; s < edge_start[size_t(e) + 1]; ++s) {
-      const int inc = einc[size_t(s)].second;
-      out.hex_edge(inc / 12, inc % 12) = e;
+  out.edge_valence.setZero(ne);
+  tbb::parallel_for(0, nv, [&](int a) {
+    thread_local std::vector<int> bs;
+    gather(a, bs);
+    int e = edge_start[size_t(a)] - 1;
+    for (size_t i = 0; i < bs.size(); ++i) {
+      if (i == 0 || bs[i] != bs[i - 1]) {
+        ++e;
+        out.edges(e, 0) = a;
+        out.edges(e, 1) = bs[i];
+      }
+      ++out.edge_valence[e];
     }
   });
-  einc.clear();
-  einc.shrink_to_fit();
+  out.hex_edge.resize(nh, 12);
+  tbb::parallel_for(0, nh, [&](int h) {
+    for (int le = 0; le < 12; ++le) {
+      int a = H(h, hex_topology::edges[le][0]), b = H(h, hex_topology::edges[le][1]);
+      if (a > b) std::swap(a, b);
+      int e = edge_start[size_t(a)];
+      while (out.edges(e, 1) != b) ++e;
+      out.hex_edge(h, le) = e;
+    }
+  });
 
   // Faces around edges (CSR) and boundary flags.
   out.edge_face_offset.assign(size_t(ne) + 1, 0);

@@ -9,8 +9,10 @@
 
 namespace hexsweep {
 
-using MatrixX6i = Eigen::Matrix<int, Eigen::Dynamic, 6>;
-using MatrixX12i = Eigen::Matrix<int, Eigen::Dynamic, 12>;
+// Row-major: a hex's faces / edges are adjacent in memory (all access is per hex).
+using MatrixX6i = Eigen::Matrix<int, Eigen::Dynamic, 6, Eigen::RowMajor>;
+using MatrixX12i = Eigen::Matrix<int, Eigen::Dynamic, 12, Eigen::RowMajor>;
+using RowMatrixX8i = Eigen::Matrix<int, Eigen::Dynamic, 8, Eigen::RowMajor>;
 
 struct HexFaces {
   // Unique faces. faces.row(f) is ordered as hex face_hex(f, 0) sees it
