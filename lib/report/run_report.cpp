@@ -342,6 +342,18 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
   return r;
 }
 
+RunReport read_report_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, std::string("not valid JSON (") + e.what() + ")");
+  }
+  return report_from_json(j, path);
+}
+
 double peak_memory_mb() {
   std::ifstream status("/proc/self/status");
   std::string line;

@@ -131,6 +131,10 @@ nlohmann::json to_json(const RunReport& report);
 // not follow the schema (wrong type, missing required key, bad histogram).
 RunReport report_from_json(const nlohmann::json& json, const std::string& source = "report.json");
 
+// Reads and parses a report.json file; throws InputError(path, ...) if it is
+// missing, not JSON, or does not follow the schema.
+RunReport read_report_file(const std::string& path);
+
 // Peak resident set size of this process so far, in MiB (VmHWM from
 // /proc/self/status, falling back to getrusage's ru_maxrss); NaN if neither is available.
 double peak_memory_mb();

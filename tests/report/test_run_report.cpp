@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "mesh/error.h"
@@ -105,6 +108,24 @@ TEST(RunReport, SchemaErrorsNameTheKey) {
   EXPECT_NE(message(nlohmann::json::array()).find("not a JSON object"), std::string::npos);
 }
 
+TEST(RunReport, ReadReportFile) {
+  const auto dir = test::temp_dir("read");
+  const RunReport r = sample();
+  const std::string good = (dir / "report.json").string(), bad = (dir / "bad.json").string();
+  std::ofstream(good) << to_json(r).dump(2);
+  std::ofstream(bad) << "{\"hex\": [1, 2,";
+  EXPECT_EQ(to_json(read_report_file(good)), to_json(r));
+  for (const std::string& path : {bad, (dir / "missing.json").string()}) {
+    try {
+      read_report_file(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RunReport, CertifiedCount) {
   PatchesReport p;
   EXPECT_EQ(certified_patch_count(p), 0);
@@ -119,10 +140,16 @@ TEST(PeakMemory, GrowsWhenMemoryIsTouched) {
   ASSERT_TRUE(std::isfinite(before));
   EXPECT_GT(before, 1.0);
   // Touch 96 MiB: the high-water mark must rise by most of it.
+  // (The fill value is unknown at compile time and every page is read back, so
+  // the optimiser cannot drop the allocation.)
   std::vector<char> block(size_t(96) << 20);
-  std::memset(block.data(), 1, block.size());
+  const char value = static_cast<char>(1 + (std::getenv("HEXSWEEP_UNSET_VARIABLE_FOR_TEST") != nullptr));
+  std::memset(block.data(), value, block.size());
+  volatile long long sum = 0;
+  for (size_t i = 0; i < block.size(); i += 4096) sum = sum + block[i];
   const double after = peak_memory_mb();
-  EXPECT_GE(after, before + 80.0) << before << " -> " << after << " (block[7]=" << int(block[7]) << ")";
+  EXPECT_EQ(sum, (long long)(block.size() / 4096) * value);
+  EXPECT_GE(after, before + 80.0) << before << " -> " << after;
 }
 
 }  // namespace
