@@ -1,6 +1,7 @@
 #include "iga_export/geopdes_txt.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "iga_export/patch_topology.h"
@@ -71,7 +72,7 @@ class LineReader {
     const std::vector<double> v = numbers(what, count);
     std::vector<int> out;
     for (double x : v) {
-      if (x != double((long long)x) || x < double(lo) || x > double(hi)) {
+      if (!(x >= double(lo) && x <= double(hi)) || x != std::floor(x)) {  // range first: casting a huge double is UB
         --pos_;
         fail(std::string(what) + ": value " + format_double(x) + " is not an integer in [" + std::to_string(lo) + ", " +
              std::to_string(hi) + "]");
