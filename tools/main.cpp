@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // 0 for --help/--version, 1 (usage) otherwise
+    // CLI11 prints the message; its own codes (105 validation, 106 required,
+    // ...) all map to our one documented usage code.
+    return app.exit(e) == 0 ? 0 : int(ExitCode::usage);  // 0 for --help/--version
   }
   std::unique_ptr<tbb::global_control> threads;
   if (global.threads > 0)
