@@ -1,6 +1,8 @@
 #include "spline/fit_multipatch.h"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -82,6 +84,51 @@ Eigen::MatrixX3d tensor_apply(const Eigen::MatrixX3d& X, std::array<int, 3>& dim
     }
   dims = nd;
   return Y;
+}
+
+// Jacobi-preconditioned conjugate gradients for the three right-hand sides at
+// once (the columns are independent CG runs sharing the matrix products).
+// Stops when every column's residual is below tol * |F column|. Returns the iterations.
+int conjugate_gradient_3(const Eigen::SparseMatrix<double, Eigen::RowMajor>& K, const Eigen::MatrixX3d& F,
+                         Eigen::MatrixX3d& X, double tol, int max_iter) {
+  const Eigen::Index n = K.rows();
+  const Eigen::VectorXd dinv = K.diagonal().cwiseInverse();
+  auto matvec = [&](const Eigen::MatrixX3d& P, Eigen::MatrixX3d& Q) {
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 2048), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i < r.end(); ++i) {
+        Eigen::RowVector3d acc = Eigen::RowVector3d::Zero();
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(K, i); it; ++it)
+          acc += it.value() * P.row(it.col());
+        Q.row(i) = acc;
+      }
+    });
+  };
+  X = dinv.asDiagonal() * F;  // Jacobi initial guess
+  Eigen::MatrixX3d R(n, 3), Z(n, 3), P(n, 3), Q(n, 3);
+  matvec(X, Q);
+  R = F - Q;
+  Z = dinv.asDiagonal() * R;
+  P = Z;
+  Eigen::Array3d rz = (R.array() * Z.array()).colwise().sum().transpose();
+  const Eigen::Array3d fn = F.colwise().norm().transpose().array().max(1e-300);
+  int it = 0;
+  for (; it < max_iter; ++it) {
+    const Eigen::Array3d rn = R.colwise().norm().transpose().array();
+    if ((rn <= tol * fn).all()) break;
+    matvec(P, Q);
+    const Eigen::Array3d pq = (P.array() * Q.array()).colwise().sum().transpose();
+    Eigen::Array3d alpha;
+    for (int c = 0; c < 3; ++c) alpha[c] = (rn[c] <= tol * fn[c] || pq[c] == 0) ? 0.0 : rz[c] / pq[c];
+    X += P * alpha.matrix().asDiagonal();
+    R -= Q * alpha.matrix().asDiagonal();
+    Z = dinv.asDiagonal() * R;
+    const Eigen::Array3d rz_new = (R.array() * Z.array()).colwise().sum().transpose();
+    Eigen::Array3d beta;
+    for (int c = 0; c < 3; ++c) beta[c] = rz[c] == 0 ? 0.0 : rz_new[c] / rz[c];
+    P = Z + P * beta.matrix().asDiagonal();
+    rz = rz_new;
+  }
+  return it;
 }
 
 struct Term {
@@ -313,9 +360,21 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     Eigen::MatrixX3d F = Eigen::MatrixX3d::Zero(nfree, 3);
     for (const auto& r : rhs)
       for (const auto& e : r) F.row(e.first) += e.second;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K);
-    if (ldlt.info() != Eigen::Success) throw InternalError("fit: least-squares matrix is not positive definite");
-    solution = ldlt.solve(F);
+    const auto ts = Clock::now();
+    if (nfree <= pb.cfg->direct_solver_limit) {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K);
+      if (ldlt.info() != Eigen::Success) throw InternalError("fit: least-squares matrix is not positive definite");
+      solution = ldlt.solve(F);
+    } else {
+      // Large systems: the matrix is a B-spline Gram matrix plus a small fairness
+      // term (well conditioned), so Jacobi-preconditioned CG beats the fill-in of a
+      // direct factorisation. All three coordinates at once, matrix-vector
+      // products parallel over rows.
+      const Eigen::SparseMatrix<double, Eigen::RowMajor> Kfull = K.selfadjointView<Eigen::Lower>();
+      const int iters = conjugate_gradient_3(Kfull, F, solution, 1e-10, 4000);
+      if (report) report->solver_iterations = iters;
+    }
+    if (report) report->seconds_solve += seconds_since(ts);
     if (!solution.allFinite()) throw InternalError("fit: least-squares solve produced non-finite values");
   }
   for (int b = 0; b < nb; ++b) {

@@ -41,7 +41,8 @@ struct FitConfig {
   double boundary_weight = 10.0; // weight of samples on outer block faces
   bool remedies = true;          // try remedies for uncertified patches
   int max_remedy_rounds = 6;
-  int deviation_samples = 8;     // samples per element edge on outer faces (deviation)
+  int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
+  int direct_solver_limit = 4000;  // up to this many unknowns SimplicialLDLT, above: CG + Jacobi
   CertifyConfig certify;
 };
 
@@ -64,6 +65,8 @@ struct FitReport {
   double min_det_bound = 0, scaled_jacobian_min = 0, scaled_jacobian_mean = 0;
   int certified = 0, negative = 0, undecided = 0;
   double seconds_fit = 0, seconds_certify = 0, seconds_measure = 0;
+  double seconds_solve = 0;    // part of seconds_fit spent in the sparse solver
+  int solver_iterations = 0;   // CG iterations (0: direct solver)
   std::vector<FitPatchReport> patches;
 };
 

@@ -31,7 +31,11 @@ int basis_derivatives(const KnotVector& kv, double t, int nd, std::vector<std::v
   t = std::clamp(t, U[size_t(p)], U[size_t(kv.size())]);
   const int s = find_span(kv, t);
   // ndu: upper triangle basis values, lower triangle knot differences.
-  std::vector<double> ndu(static_cast<size_t>((p + 1) * (p + 1))), left(size_t(p + 1)), right(size_t(p + 1));
+  // Scratch reused per thread: evaluation runs millions of times in certification.
+  thread_local std::vector<double> ndu, left, right, a;
+  ndu.assign(size_t((p + 1) * (p + 1)), 0.0);
+  left.assign(size_t(p + 1), 0.0);
+  right.assign(size_t(p + 1), 0.0);
   auto NDU = [&](int i, int j) -> double& { return ndu[size_t(i * (p + 1) + j)]; };
   NDU(0, 0) = 1.0;
   for (int j = 1; j <= p; ++j) {
@@ -46,9 +50,10 @@ int basis_derivatives(const KnotVector& kv, double t, int nd, std::vector<std::v
     }
     NDU(j, j) = saved;
   }
-  ders.assign(size_t(nd + 1), std::vector<double>(size_t(p + 1), 0.0));
+  ders.resize(size_t(nd + 1));
+  for (auto& row : ders) row.assign(size_t(p + 1), 0.0);
   for (int j = 0; j <= p; ++j) ders[0][size_t(j)] = NDU(j, p);
-  std::vector<double> a(static_cast<size_t>(2 * (p + 1)));
+  a.assign(size_t(2 * (p + 1)), 0.0);
   auto A = [&](int row, int j) -> double& { return a[size_t(row * (p + 1) + j)]; };
   for (int r = 0; r <= p; ++r) {
     int s1 = 0, s2 = 1;

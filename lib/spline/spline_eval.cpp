@@ -6,7 +6,7 @@
 namespace hexsweep {
 
 Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d& J) {
-  std::vector<std::vector<double>> D[3];
+  thread_local std::vector<std::vector<double>> D[3];
   int s[3], p[3];
   for (int d = 0; d < 3; ++d) {
     p[d] = vol.basis[size_t(d)].degree;
@@ -38,7 +38,7 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d
 }
 
 Vec3 evaluate(const SplineVolume& vol, const Vec3& uvw) {
-  std::vector<double> N[3];
+  thread_local std::vector<double> N[3];
   int s[3], p[3];
   for (int d = 0; d < 3; ++d) {
     p[d] = vol.basis[size_t(d)].degree;
