@@ -118,7 +118,10 @@ inline Vec3 u_curve(double t, int* piece) {
 }
 
 // The tube of radius r = 0.8 around u_curve, twisted by a quarter turn, as a
-// hex mesh; block = 5 * piece + layout patch (15 blocks).
+// hex mesh; block label = 5 * piece + layout patch: 15 cuboid blocks (a valid
+// block partition, finer than the minimal base complex, which has the 5
+// layout patches as blocks: compute_base_complex finds 5 blocks, 288 singular
+// edges in 6 curves for (6, 4, 60)).
 inline HexMesh swept_u_tube(int n, int m, int layers, Eigen::VectorXi* hex_block) {
   const DiskLayout disk = five_patch_disk(0.8, n, m);
   const int np = int(disk.points.size());
