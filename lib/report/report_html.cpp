@@ -93,6 +93,7 @@ void headline(std::ostringstream& out, const RunReport& r) {
     std::string note;
     if (all) note = "det J &gt; 0 proved on every patch (Bernstein bound)";
     else if (p.jacobian.certified_positive) note = "report says certified, but only " + std::to_string(k) + " entries are";
+    else if (k == p.count && p.count > 0) note = "all entries certified, but the run did not certify the multipatch";
     else note = "not every patch is proved valid";
     out << card("patches certified",
                 checked("hl-patches-certified", "patches.certified", k, std::to_string(k)) + " / " +
