@@ -83,21 +83,33 @@ std::vector<double> surface_edge_distances(const SurfaceMesh& surface, const std
 }
 
 std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surface, const TetMesh& tet,
-                                     const std::string& source) {
+                                     const std::string& source, const Eigen::VectorXi& file_vertex) {
   std::vector<int> out;
   const int nv = int(surface.V.rows());
   auto in_region = [&](const Vec3& x) {
     return s.kind == Selector::Kind::ball ? (x - s.center).norm() <= s.radius : s.normal.dot(x) <= s.offset;
   };
   switch (s.kind) {
-    case Selector::Kind::vertices:
+    case Selector::Kind::vertices: {
+      // File row -> surface vertex (identity unless validation renumbered).
+      std::vector<int> row_to_vertex;
+      if (file_vertex.size() == nv) {
+        row_to_vertex.assign(nv == 0 ? 0 : file_vertex.maxCoeff() + 1, -1);
+        for (int v = 0; v < nv; ++v) row_to_vertex[file_vertex(v)] = v;
+      }
+      const int rows = file_vertex.size() == nv ? int(row_to_vertex.size()) : nv;
       for (int i : s.vertices) {
-        if (i >= nv)
+        if (i >= rows)
           throw ConfigError(source + ": " + s.where + ": vertex index " + std::to_string(i) +
-                            " is out of range (the input has " + std::to_string(nv) + " vertices)");
-        out.push_back(tet.input_vertex(i));
+                            " is out of range (the input has " + std::to_string(rows) + " vertices)");
+        const int v = row_to_vertex.empty() ? i : row_to_vertex[i];
+        if (v < 0)
+          throw ConfigError(source + ": " + s.where + ": vertex " + std::to_string(i) +
+                            " was removed by validation (unreferenced or in a dropped component)");
+        out.push_back(tet.input_vertex(v));
       }
       break;
+    }
     case Selector::Kind::ball:
     case Selector::Kind::halfspace:
       for (int i = 0; i < nv; ++i)
@@ -117,9 +129,9 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
       break;
     }
     case Selector::Kind::all: {
-      out = select_tet_vertices(s.children[0], surface, tet, source);
+      out = select_tet_vertices(s.children[0], surface, tet, source, file_vertex);
       for (size_t c = 1; c < s.children.size(); ++c) {
-        std::vector<int> other = select_tet_vertices(s.children[c], surface, tet, source), both;
+        std::vector<int> other = select_tet_vertices(s.children[c], surface, tet, source, file_vertex), both;
         std::set_intersection(out.begin(), out.end(), other.begin(), other.end(), std::back_inserter(both));
         out.swap(both);
       }
@@ -130,14 +142,22 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
   return out;
 }
 
-SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface, const TetMesh& tet) {
+SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface, const TetMesh& tet,
+                                     const Eigen::VectorXi& file_vertex) {
   SweepConstraints c;
   const std::string& src = config.source;
   if (config.automatic()) {
-    const auto g = edge_graph(surface);
+    // On the tet mesh's boundary surface (input vertices plus TetGen's surface
+    // Steiner points), so the end regions are connected patches at tet
+    // resolution rather than scattered input vertices (point sources would
+    // give spurious merge saddles next to the constraint).
+    SurfaceMesh boundary;
+    boundary.V = tet.V;
+    boundary.F = tet.boundary_faces;
+    const auto g = edge_graph(boundary);
     const double radius = 0.02 * bounding_box_diagonal(surface.V);
-    std::vector<char> seen(surface.V.rows(), 0);
-    for (int seed = 0; seed < int(surface.V.rows()); ++seed) {
+    std::vector<char> seen(boundary.V.rows(), 0);
+    for (int seed = 0; seed < int(boundary.V.rows()); ++seed) {
       if (seen[seed] || g[seed].empty()) continue;
       const auto d0 = dijkstra(g, {seed});
       int a = seed;
@@ -152,11 +172,11 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
         if (std::isfinite(da[v]) && da[v] > da[b]) b = v;
       const auto db = dijkstra(g, {b});
       for (int v = 0; v < int(da.size()); ++v) {
-        // Ties (a vertex equidistant within both radii on tiny shapes) go to the min side only.
-        if (da[v] <= radius) c.min_vertices.push_back(tet.input_vertex(v));
-        else if (db[v] <= radius) c.max_vertices.push_back(tet.input_vertex(v));
+        // A vertex within both radii (tiny shapes) goes to the min side only.
+        if (da[v] <= radius) c.min_vertices.push_back(v);
+        else if (db[v] <= radius) c.max_vertices.push_back(v);
       }
-      c.max_vertices.push_back(tet.input_vertex(b));
+      c.max_vertices.push_back(b);
       c.diameter_ends.push_back(a);
       c.diameter_ends.push_back(b);
     }
@@ -164,7 +184,7 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
   } else {
     auto collect = [&](const std::vector<Selector>& list, std::vector<int>& out) {
       for (const Selector& s : list) {
-        std::vector<int> sel = select_tet_vertices(s, surface, tet, src);
+        std::vector<int> sel = select_tet_vertices(s, surface, tet, src, file_vertex);
         if (sel.empty()) throw ConfigError(src + ": " + s.where + ": the selection catches no vertex");
         out.insert(out.end(), sel.begin(), sel.end());
       }

@@ -10,8 +10,8 @@ namespace hexsweep {
 
 struct SweepConstraints {
   std::vector<int> min_vertices, max_vertices;  // tet-vertex ids, sorted, disjoint
-  // Automatic default only: the input-surface vertices at the two ends of the
-  // geodesic diameter of each surface component (else empty).
+  // Automatic default only: the tet vertices at the two ends of the geodesic
+  // diameter of each boundary component (else empty).
   std::vector<int> diameter_ends;
   std::string description;  // one line for logs/summary
 };
@@ -23,20 +23,25 @@ struct SweepConstraints {
 // region is resolved at tet resolution. "all" intersects its children's tet
 // vertex sets. Throws ConfigError (naming config.source and the selector path)
 // for out-of-range vertex indices. Result sorted and unique.
+// `file_vertex` (optional): for every vertex of `surface`, its row in the input
+// file (ValidatedSurface::input_vertex), for when validation renumbered the
+// vertices; "vertices" selectors use file rows. Empty: identity.
 std::vector<int> select_tet_vertices(const Selector& selector, const SurfaceMesh& surface,
-                                     const TetMesh& tet, const std::string& source);
+                                     const TetMesh& tet, const std::string& source,
+                                     const Eigen::VectorXi& file_vertex = Eigen::VectorXi());
 
 // Resolves the whole config. Automatic default (config.automatic()): on every
-// connected component of the input surface's edge graph, two Dijkstra passes
-// (from the component's first vertex to the farthest vertex a, from a to the
-// farthest vertex b) give the geodesic diameter a-b; the minimum is the set of
-// surface vertices within geodesic distance 2% of the bounding-box diagonal of
-// a (always including a), the maximum likewise around b.
+// connected component of the tet mesh's boundary surface (its boundary faces:
+// the input surface at tet resolution), two Dijkstra passes along edges (from
+// the component's first vertex to the farthest vertex a, from a to the farthest
+// vertex b) give the geodesic diameter a-b; the minimum is the set of boundary
+// vertices within geodesic distance 2% of the bounding-box diagonal of a (a
+// connected patch, always including a), the maximum likewise around b.
 // Throws ConfigError when a selector selects no vertex, when min and max share a
 // vertex, or when a connected component of the tet mesh lacks a min or a max
 // vertex (u would be constant or undefined there).
 SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface,
-                                     const TetMesh& tet);
+                                     const TetMesh& tet, const Eigen::VectorXi& file_vertex = Eigen::VectorXi());
 
 // Geodesic distances along the edges of `surface` from `sources` (Dijkstra);
 // unreachable vertices get +infinity.

@@ -71,7 +71,7 @@ TEST(SweepField, UTubeAutomaticDefaultSweepsLegToLeg) {
   const Solved r = solve(s, "{}", 0.05);
   // The geodesic diameter ends are on the two leg caps (y = 0, x ~ -2 and x ~ +2).
   ASSERT_EQ(r.constraints.diameter_ends.size(), 2u);
-  const Vec3 a = s.V.row(r.constraints.diameter_ends[0]), b = s.V.row(r.constraints.diameter_ends[1]);
+  const Vec3 a = r.tet.V.row(r.constraints.diameter_ends[0]), b = r.tet.V.row(r.constraints.diameter_ends[1]);
   EXPECT_LT(a.y(), 0.3);
   EXPECT_LT(b.y(), 0.3);
   EXPECT_GT(std::abs(a.x() - b.x()), 2.4);

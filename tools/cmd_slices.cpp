@@ -1,0 +1,136 @@
+// `hexsweep slices [INPUT] [-c CONFIG] [--slices N] [--allow-holes] -o DIR`:
+// the sweep's level sets, each component as DIR/slice_<k>_<c>.vtp (3D points,
+// flattened coordinates `uv` as point data) and DIR/slices.json (per-slice
+// value, components, disk check, flattening method, distortion; saddles).
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "io/vtk_writer.h"
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
+#include "slice/extract_slices.h"
+#include "slice/flatten.h"
+#include "sweep_setup.h"
+
+namespace hexsweep::cli {
+namespace {
+
+struct SlicesOptions {
+  SweepSetupOptions setup;
+  std::string output;
+  int slices = 0;  // 0: config's (default 200)
+  bool allow_holes = false;
+};
+
+nlohmann::json point_json(const CriticalPoint& p) {
+  return {{"vertex", p.vertex},
+          {"u", p.value},
+          {"position", {p.position.x(), p.position.y(), p.position.z()}},
+          {"type", critical_type_name(p.type)},
+          {"split", p.split_multiplicity},
+          {"merge", p.merge_multiplicity},
+          {"on_surface", p.on_boundary}};
+}
+
+void write_component(const std::string& path, const SliceComponent& c) {
+  VtkPolyData poly;
+  poly.points = c.V;
+  for (int f = 0; f < c.F.rows(); ++f) poly.polys.push_back({c.F(f, 0), c.F(f, 1), c.F(f, 2)});
+  if (c.uv.rows() == c.V.rows()) poly.point_data.push_back({"uv", c.uv, false});
+  poly.point_data.push_back({"t", c.t, false});
+  poly.point_data.push_back({"tet_edge", c.edge.cast<double>(), true});
+  poly.cell_data.push_back({"tet", c.tet.cast<double>(), true});
+  write_vtp(path, poly);
+}
+
+void run_slices(const SlicesOptions& o, const GlobalOptions& global) {
+  auto say = [&](const std::string& line) {
+    if (!global.quiet) std::cerr << "hexsweep: " << line << "\n";
+  };
+  const SweepSetup s = prepare_sweep(o.setup, say);
+  const int n = o.slices > 0 ? o.slices : s.config.slices;
+  const bool allow_holes = o.allow_holes || s.config.allow_holes;
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::vector<LevelSet> levels = extract_level_sets(s.tet, s.field.u, n);
+  if (!allow_holes) require_disk_slices(levels);
+  const auto t1 = clock::now();
+  flatten_level_sets(levels);
+  const auto t2 = clock::now();
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.output, ec);
+  if (ec) throw OutputError(o.output, "cannot create the directory: " + ec.message());
+  nlohmann::json j;
+  j["model"] = s.name;
+  j["config"] = o.setup.config.empty() ? nlohmann::json() : nlohmann::json(o.setup.config);
+  j["constraints"] = {{"description", s.constraints.description},
+                      {"min_vertices", s.constraints.min_vertices.size()},
+                      {"max_vertices", s.constraints.max_vertices.size()}};
+  j["tet_mesh"] = {{"vertices", s.tet.V.rows()}, {"tets", s.tet.T.rows()}};
+  j["field"] = {{"solver", s.field.solver},
+                {"residual", s.field.residual},
+                {"max_principle_violation", s.field.max_principle_violation},
+                {"negative_cot_weights", s.field.negative_weights},
+                {"edges", s.field.edges}};
+  j["saddles"] = nlohmann::json::array();
+  for (const auto& p : s.critical.saddles) j["saddles"].push_back(point_json(p));
+  j["unintended_extrema"] = nlohmann::json::array();
+  for (const auto& p : s.critical.unintended_extrema) j["unintended_extrema"].push_back(point_json(p));
+  j["slices"] = nlohmann::json::array();
+  int comps = 0, disks = 0, tutte = 0;
+  for (const LevelSet& ls : levels) {
+    nlohmann::json lj = {{"level", ls.level}, {"value", ls.value}, {"components", nlohmann::json::array()}};
+    for (const SliceComponent& c : ls.components) {
+      const std::string file = "slice_" + std::to_string(ls.level) + "_" + std::to_string(c.component) + ".vtp";
+      write_component((std::filesystem::path(o.output) / file).string(), c);
+      ++comps;
+      disks += c.is_disk;
+      tutte += c.flattening == "tutte";
+      lj["components"].push_back({{"component", c.component},
+                                  {"file", file},
+                                  {"vertices", c.V.rows()},
+                                  {"triangles", c.F.rows()},
+                                  {"is_disk", c.is_disk},
+                                  {"boundary_loops", c.boundary_loops.size()},
+                                  {"euler_characteristic", euler_characteristic(c)},
+                                  {"flattening", c.flattening},
+                                  {"area_distortion", c.area_distortion},
+                                  {"angle_distortion", c.angle_distortion}});
+    }
+    j["slices"].push_back(lj);
+  }
+  const std::string summary = (std::filesystem::path(o.output) / "slices.json").string();
+  write_file_atomically(summary, [&](std::ostream& out) { out << std::setw(1) << j << "\n"; });
+  const auto t3 = clock::now();
+  auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %d slices, %d components (%d disks, %d flattened by the Tutte fallback); %zu saddles "
+                "(%d splits, %d merges); tetrahedralize %.2fs, field %.2fs, slices %.2fs, flattening %.2fs, "
+                "write %.2fs -> %s",
+                s.name.c_str(), n, comps, disks, tutte, s.critical.saddles.size(), s.critical.splits(),
+                s.critical.merges(), s.seconds_tet, s.seconds_field, sec(t0, t1), sec(t1, t2), sec(t2, t3),
+                summary.c_str());
+  std::cout << line << "\n";
+  for (const auto& p : s.critical.saddles) std::cout << "  " << describe_point(p) << "\n";
+  std::cout.flush();
+}
+
+}  // namespace
+
+void add_slices_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
+  auto opts = std::make_shared<SlicesOptions>();
+  auto* cmd = app.add_subcommand("slices", "Level-set slices of the sweep field, flattened (LSCM)");
+  add_sweep_setup_options(cmd, opts->setup);
+  cmd->add_option("--slices", opts->slices, "Number of level sets (default: config's \"slices\", else 200)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--allow-holes", opts->allow_holes, "Keep slices with holes (for inspection) instead of failing");
+  cmd->add_option("-o,--output", opts->output, "Output directory")->required();
+  cmd->callback([opts, &run, &global] { run = [opts, &global] { run_slices(*opts, global); }; });
+}
+
+}  // namespace hexsweep::cli

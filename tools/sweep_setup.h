@@ -1,0 +1,44 @@
+#pragma once
+// Shared front half of `hexsweep field` and `hexsweep slices`: read + validate
+// the surface (or the built-in example), tetrahedralize, resolve the sweep
+// constraints, solve the harmonic field, classify critical points.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "field/constraints.h"
+#include "field/critical_points.h"
+#include "field/harmonic_field.h"
+#include "field/sweep_config.h"
+#include "mesh/meshes.h"
+
+namespace hexsweep::cli {
+
+struct SweepSetupOptions {
+  std::string input;   // empty: shapes::twisted_u_tube()
+  std::string config;  // empty: automatic constraints
+  double tet_size = 0;  // 0: config's tet_size, else TetrahedralizeConfig's default
+  bool largest_component = false;
+};
+
+struct SweepSetup {
+  std::string name;  // input file or "built-in twisted U-tube"
+  SurfaceMesh surface;
+  TetMesh tet;
+  SweepConfig config;
+  SweepConstraints constraints;
+  SweepField field;
+  CriticalPoints critical;
+  double seconds_read = 0, seconds_tet = 0, seconds_field = 0;
+};
+
+// `say` prints one progress/warning line (respecting --quiet).
+SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(const std::string&)>& say);
+
+// Registers INPUT, -c/--config, --tet-size, --largest-component on `cmd`.
+void add_sweep_setup_options(CLI::App* cmd, SweepSetupOptions& o);
+
+// One line per saddle / unintended extremum for logs.
+std::string describe_point(const CriticalPoint& p);
+
+}  // namespace hexsweep::cli
