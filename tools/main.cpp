@@ -23,10 +23,8 @@ int main(int argc, char** argv) {
   cli::add_tetmesh_command(app, run, global);
   cli::add_export_command(app, run, global);
   cli::add_check_command(app, run, global);
-  cli::add_fit_command(app, run, global);
   cli::add_field_command(app, run, global);
   cli::add_slices_command(app, run, global);
-  cli::add_run_command(app, run, global);
 
   try {
     app.parse(argc, argv);
