@@ -82,6 +82,25 @@ BoundaryPoint closest_point_3d(const BoundaryCurve& c, const Vec3& X) {
   return boundary_point(c, bk, bt);
 }
 
+BoundaryPoint closest_point_3d_near(const BoundaryCurve& c, const Vec3& X, int hint, int window) {
+  const int n = c.size();
+  if (2 * window + 1 >= n) return closest_point_3d(c, X);
+  double best = std::numeric_limits<double>::infinity(), bt = 0;
+  int bk = hint;
+  for (int o = -window; o <= window; ++o) {
+    const int k = ((hint + o) % n + n) % n;
+    double t;
+    const Vec3 f = closest_on_segment3(X, c.xyz.row(k).transpose(), c.xyz.row((k + 1) % n).transpose(), &t);
+    const double d = (f - X).squaredNorm();
+    if (d < best) {
+      best = d;
+      bk = k;
+      bt = t;
+    }
+  }
+  return boundary_point(c, bk, bt);
+}
+
 double arc_between(const BoundaryCurve& c, double s0, double s1) {
   const double L = c.length();
   double d = std::fmod(s1 - s0, L);

@@ -43,6 +43,9 @@ BoundaryPoint boundary_point(const BoundaryCurve& c, int edge, double t);
 BoundaryPoint point_at_arc(const BoundaryCurve& c, double s);
 BoundaryPoint closest_point_uv(const BoundaryCurve& c, const Vec2& x);
 BoundaryPoint closest_point_3d(const BoundaryCurve& c, const Vec3& X);
+// Same, searching only edges within `window` of edge `hint` (cyclically); for
+// small moves such as SVDSA re-projection.
+BoundaryPoint closest_point_3d_near(const BoundaryCurve& c, const Vec3& X, int hint, int window);
 double arc_between(const BoundaryCurve& c, double s0, double s1);
 bool cyclic_order_ok(const BoundaryCurve& c, const std::array<double, 4>& s, double min_gap);
 // Sorts four boundary points by their parameter s (CCW from loop vertex 0).

@@ -133,7 +133,13 @@ CornerChains match_corner_chains(const std::vector<BoundaryCurve>& curves,
         std::vector<Vec3> P(N);
         for (size_t i = 0; i < N; ++i) P[i] = out.smoothed[i][size_t(j)].xyz;
         for (int i = 1; i + 1 < n; ++i)
-          next[size_t(i)][size_t(j)] = closest_point_3d(curves[size_t(i)], de_boor(P, t, p, greville[size_t(i)]));
+        {
+          const BoundaryCurve& c = curves[size_t(i)];
+          // SVDSA moves a corner little per round: search a window around its edge.
+          next[size_t(i)][size_t(j)] = closest_point_3d_near(c, de_boor(P, t, p, greville[size_t(i)]),
+                                                             out.smoothed[size_t(i)][size_t(j)].edge,
+                                                             std::max(8, c.size() / 8));
+        }
       }
       for (int i = 1; i + 1 < n; ++i) {
         const auto& c = curves[size_t(i)];

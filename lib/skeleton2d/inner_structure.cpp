@@ -44,8 +44,8 @@ Grid distance_grid(const BoundaryCurve& c, double h) {
       const double x = g.lo.x() + h * i;
       while (q < xs.size() && xs[q] <= x) ++q;
       const bool inside = (q % 2) == 1;
-      const double d = c.grid.closest(Vec2(x, y));
-      g.f[size_t(j) * g.nx + i] = inside ? d : -d;
+      // Outside only the sign matters (the contour level d is > 0).
+      g.f[size_t(j) * g.nx + i] = inside ? c.grid.closest(Vec2(x, y)) : -h;
     }
   }
   return g;
