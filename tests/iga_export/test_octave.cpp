@@ -29,7 +29,7 @@ bool have_octave_nurbs() {
 // Runs Octave code; the code writes its results to `out_file`.
 void run_octave(const std::string& code, const std::string& out_file) {
   std::remove(out_file.c_str());
-  const std::string script = test::temp_path("octave_script.m");
+  const std::string script = out_file + ".m";  // one script per test: ctest may run them in parallel
   {
     std::ofstream s(script);
     s << "addpath('" << HEXSWEEP_SOURCE_DIR << "/tests/iga_export');\npkg load nurbs;\n"
