@@ -1,0 +1,128 @@
+// `hexsweep check` end to end on hex meshes written in each readable format:
+// the report (text and JSON) and the documented exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/volume_mesh_io.h"
+#include "quality/hex_test_meshes.h"
+
+using namespace hexsweep;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Sandbox {
+  fs::path dir;
+  explicit Sandbox(const std::string& name) {
+    dir = fs::temp_directory_path() / ("hexsweep_check_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Sandbox() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+  RunResult run(const std::string& args) const {
+    const std::string cmd = std::string(HEXSWEEP_BINARY) + " " + args + " > '" + path("stdout") + "' 2> '" +
+                            path("stderr") + "'";
+    RunResult r;
+    const int status = std::system(cmd.c_str());
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "stdout");
+    r.err = slurp(dir / "stderr");
+    return r;
+  }
+};
+
+int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(CliCheck, OGridInVtuAndMeshGivesFiveBlocks) {
+  Sandbox box("ogrid");
+  const HexMesh m = test::ogrid_cylinder(4, 2, 3);
+  for (const std::string ext : {".vtu", ".mesh"}) {
+    const std::string file = box.path("ogrid" + ext), json = box.path("report" + ext + ".json");
+    write_hex_mesh(file, m);
+    const RunResult r = box.run("check '" + file + "' --json '" + json + "'");
+    EXPECT_EQ(r.code, 0) << ext << "\n" << r.out << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_NE(r.out.find("base complex: 5 blocks"), std::string::npos) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(slurp(json));
+    EXPECT_EQ(j["hexes"], m.H.rows());
+    EXPECT_EQ(j["base_complex"]["blocks"], 5);
+    EXPECT_EQ(j["base_complex"]["interior_singular_edges"]["curves"], 4);
+    EXPECT_EQ(j["base_complex"]["interior_singular_edges"]["by_valence"]["3"], 12);
+    EXPECT_EQ(j["scaled_jacobian"]["inverted"], 0);
+    EXPECT_GT(j["scaled_jacobian"]["min"].get<double>(), 0.5);
+    int total = 0;
+    for (int c : j["scaled_jacobian"]["histogram"]["counts"]) total += c;
+    EXPECT_EQ(total, m.H.rows());
+    EXPECT_EQ(j["exit_code"], 0);
+  }
+}
+
+TEST(CliCheck, InvertedHexGivesQualityExitCodeAndNamesIt) {
+  Sandbox box("inverted");
+  HexMesh m = test::structured_box(3, 3, 3);
+  // Push the top-right-back corner of hex 13 (the centre one) through its bottom face.
+  const int h = 13;
+  m.V.row(m.H(h, 6)) = m.V.row(m.H(h, 0)) + Eigen::RowVector3d(0.1, 0.1, -0.2);
+  const std::string file = box.path("bad.vtu"), json = box.path("bad.json");
+  write_hex_mesh(file, m);
+  const RunResult r = box.run("check '" + file + "' --json '" + json + "'");
+  EXPECT_EQ(r.code, 5) << r.out << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.out.find(" 13 ("), std::string::npos) << r.out;  // listed among the worst
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_GE(j["scaled_jacobian"]["inverted"].get<int>(), 1);
+  EXPECT_LE(j["scaled_jacobian"]["min"].get<double>(), 0.0);
+  bool listed = false;
+  for (const auto& w : j["scaled_jacobian"]["worst"]) listed = listed || w["hex"] == h;
+  EXPECT_TRUE(listed);
+  EXPECT_EQ(j["exit_code"], 5);
+  EXPECT_EQ(j["base_complex"]["blocks"], 1);  // structure is still reported
+}
+
+TEST(CliCheck, BadInputGivesOneLineAndExitCode2) {
+  Sandbox box("badinput");
+  RunResult r = box.run("check '" + box.path("missing.vtu") + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  // Non-conforming: a third hex on the face between two others.
+  HexMesh m = test::structured_box(1, 1, 2);
+  HexMesh bad = m;
+  bad.H.conservativeResize(3, 8);
+  bad.V.conservativeResize(m.V.rows() + 4, 3);
+  for (int k = 0; k < 4; ++k) {
+    bad.V.row(m.V.rows() + k) = m.V.row(m.H(0, 4 + k)) + Eigen::RowVector3d(0, 0, 0.3) +
+                                Eigen::RowVector3d(2.0, 0, 0) * (k == 1 || k == 2);
+    bad.H(2, k) = m.H(0, 4 + k);
+    bad.H(2, 4 + k) = int(m.V.rows()) + k;
+  }
+  const std::string file = box.path("nonconforming.vtu");
+  write_hex_mesh(file, bad);
+  r = box.run("check '" + file + "'");
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("non-conforming"), std::string::npos) << r.err;
+}
