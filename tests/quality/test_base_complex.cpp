@@ -9,6 +9,7 @@
 
 #include "hex_test_meshes.h"
 #include "mesh/error.h"
+#include "quality/base_complex_edges.h"
 #include "quality/compute_base_complex.h"
 #include "quality/hex_faces.h"
 
@@ -300,4 +301,21 @@ TEST(HexFaces, CountsAndBoundaryOfABox) {
   for (int e = 0; e < F.edges.rows(); ++e)
     EXPECT_EQ(F.edge_face_offset[size_t(e) + 1] - F.edge_face_offset[size_t(e)],
               F.edge_valence[e] + F.edge_boundary[e]);
+}
+
+TEST(BaseComplexEdges, BoxAndOGrid) {
+  EXPECT_EQ(base_complex_edges(compute_base_complex(test::structured_box(2, 3, 4))).size(), 12u);
+  // O-grid cylinder: per cap 4 inner-square, 4 radial and 4 rim edges; 8 vertical.
+  const HexMesh m = test::ogrid_cylinder(4, 2, 3);
+  const auto edges = base_complex_edges(compute_base_complex(m));
+  EXPECT_EQ(edges.size(), 2u * 12u + 8u);
+  int vertical = 0;
+  for (const auto& e : edges) {
+    const double dz = std::abs(m.V(e.back(), 2) - m.V(e.front(), 2));
+    if (dz > 0.5) {
+      ++vertical;
+      EXPECT_EQ(e.size(), 4u);  // 3 layers
+    }
+  }
+  EXPECT_EQ(vertical, 8);
 }
