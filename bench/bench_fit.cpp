@@ -78,6 +78,6 @@ int main(int argc, char** argv) {
       shapes::cylinder(1.0, 4.0, 256));
   // shapes::twisted_u_tube() = u_tube(2, 0.8, 3, pi/2, 0.6): the O-grid turns by pi/2 inside the section.
   run("twisted U-tube (12x12 + ring 6, 116 layers)", testing::ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 12, 6, 116),
-      shapes::u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 256));
+      shapes::u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 128));
   return 0;
 }

@@ -18,6 +18,7 @@ struct GlobalOptions {
 void add_tetmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_export_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_check_command(CLI::App& app, Runner& run, const GlobalOptions& global);
+void add_fit_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_field_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_slices_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 // `check` on a spline file (.xml .mfem .txt .h5); owned by the spline export stage.

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::add_tetmesh_command(app, run, global);
   cli::add_export_command(app, run, global);
   cli::add_check_command(app, run, global);
+  cli::add_fit_command(app, run, global);
   cli::add_field_command(app, run, global);
   cli::add_slices_command(app, run, global);
 

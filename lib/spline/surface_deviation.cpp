@@ -36,7 +36,9 @@ std::vector<double> params(const SplineVolume& v, int d, int k) {
 
 }  // namespace
 
-DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surface, int samples) {
+DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surface, int samples,
+                                  int max_surface_samples) {
+  max_surface_samples = std::max(1, max_surface_samples);
   samples = std::max(1, samples);
   const int np = int(mp.patches.size());
   DeviationResult out;
@@ -114,12 +116,16 @@ DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surfa
   out.patch_to_surface_max = mx;
 
   // Side 2: input surface vertices and centroids -> patch faces (triangulation, then Newton).
-  const int ns = int(surface.V.rows() + surface.F.rows());
+  // At most max_surface_samples surface samples (every stride-th of vertices then centroids).
+  const long all_samples = long(surface.V.rows() + surface.F.rows());
+  const long stride = std::max(1L, (all_samples + max_surface_samples - 1) / max_surface_samples);
+  const int ns = int((all_samples + stride - 1) / stride);
   std::vector<double> d2(static_cast<size_t>(ns));
   std::vector<int> d2_patch(static_cast<size_t>(ns));
   if (nt > 0) {
     const SurfaceProjector to_patches(sampled);
-    tbb::parallel_for(0, ns, [&](int i) {
+    tbb::parallel_for(0, ns, [&](int si) {
+      const long i = long(si) * stride;
       Vec3 q;
       if (i < surface.V.rows())
         q = surface.V.row(i).transpose();
@@ -162,8 +168,8 @@ DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surfa
         s = sn;
         if (step.norm() < 1e-12) break;
       }
-      d2[size_t(i)] = best;
-      d2_patch[size_t(i)] = f.patch;
+      d2[size_t(si)] = best;
+      d2_patch[size_t(si)] = f.patch;
     });
   }
   double mx2 = 0;

@@ -20,6 +20,9 @@ struct DeviationResult {
 };
 
 // Precondition: multipatch.boundary lists outer faces; surface non-empty.
-DeviationResult surface_deviation(const Multipatch& multipatch, const SurfaceMesh& surface, int samples = 8);
+// At most `max_surface_samples` surface points are used (an even stride over
+// vertices then centroids), which bounds the cost on very fine input surfaces.
+DeviationResult surface_deviation(const Multipatch& multipatch, const SurfaceMesh& surface, int samples = 4,
+                                  int max_surface_samples = 200000);
 
 }  // namespace hexsweep
