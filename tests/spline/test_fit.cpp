@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mesh/error.h"
+#include "quality/compute_base_complex.h"
 #include "shapes/procedural.h"
 #include "spline/block_topology.h"
 #include "spline/certify_multipatch.h"
@@ -47,8 +48,8 @@ TEST(Fit, StructuredBoxIsReproducedExactly) {
 }
 
 TEST(Fit, OgridCylinderIsConformingCertifiedAndClose) {
-  const MeshWithBlocks m = ogrid_cylinder(1.0, 4.0, 8, 4, 24);
-  const SurfaceMesh surface = shapes::cylinder(1.0, 4.0, 256);
+  const MeshWithBlocks m = ogrid_cylinder(1.0, 4.0, 8, 4, 16);
+  const SurfaceMesh surface = shapes::cylinder(1.0, 4.0, 128);
   FitConfig cfg;
   FitReport rep;
   const Multipatch mp = fit_multipatch(m.mesh, m.complex, cfg, &surface, &rep);
@@ -78,6 +79,33 @@ TEST(Fit, OgridCylinderIsConformingCertifiedAndClose) {
       ASSERT_EQ(kr.knots.size(), kb.knots.size());
       for (size_t i = 0; i < kr.knots.size(); ++i) EXPECT_NEAR(kr.knots[i], kb.knots[i], 1e-15);
     }
+}
+
+TEST(Fit, TwistedUTubeWithComputedBaseComplex) {
+  // The U-tube of shapes::u_tube with the O-grid turning by pi/2 inside the
+  // elliptic section; blocks from compute_base_complex (not the hand-made ones).
+  const MeshWithBlocks m = ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 6, 3, 40);
+  const BaseComplex cx = compute_base_complex(m.mesh);
+  ASSERT_EQ(cx.blocks.size(), 5u);
+  const SurfaceMesh surface = shapes::u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 128);
+  FitReport rep;
+  const Multipatch mp = fit_multipatch(m.mesh, cx, FitConfig{}, &surface, &rep);
+  ASSERT_EQ(mp.patches.size(), 5u);
+  EXPECT_EQ(rep.certified, 5);
+  for (const PatchQuality& q : mp.quality) {
+    EXPECT_EQ(q.status, "certified");
+    EXPECT_EQ(q.remedy, "none");
+  }
+  EXPECT_EQ(mp.interfaces.size(), 8u);
+  EXPECT_LE(rep.interface_gap, 1e-12 * rep.diagonal);
+  EXPECT_LE(rep.deviation_max_rel, 0.005);
+  EXPECT_LE(rep.deviation_rms_rel, 0.001);
+  // Re-certifying the result from scratch gives the same verdicts.
+  Multipatch again = mp;
+  CertifySummary sum;
+  certify_multipatch(again, nullptr, CertifyConfig{}, &sum);
+  EXPECT_EQ(sum.certified, 5);
+  for (size_t p = 0; p < mp.patches.size(); ++p) EXPECT_EQ(again.quality[p].min_det_bound, mp.quality[p].min_det_bound);
 }
 
 TEST(Fit, InterfaceDirectionMapsMatchTheGeometry) {
