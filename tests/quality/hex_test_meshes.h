@@ -171,3 +171,24 @@ inline HexMesh square_ring(int around, int m) {
 }
 
 }  // namespace hexsweep::test
+
+namespace hexsweep::test {
+
+// Like square_ring, but the last segment joins the first with the cross-section
+// turned by a quarter: a twisted ring (its four crease lines form one loop).
+inline HexMesh twisted_ring(int around, int m) {
+  HexMesh mesh = square_ring(around, m);
+  const int per = (m + 1) * (m + 1), a = around - 1;
+  int h = a * m * m;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      // Cross-section point (i, j) of segment 0 that meets point (i, j) of the last
+      // segment after the twist is (m - j, i).
+      auto v0 = [&](int di, int dj) { return (m - (j + dj)) + (m + 1) * (i + di); };
+      auto va = [&](int di, int dj) { return a * per + (i + di) + (m + 1) * (j + dj); };
+      mesh.H.row(h++) << va(0, 0), va(1, 0), v0(1, 0), v0(0, 0), va(0, 1), va(1, 1), v0(1, 1), v0(0, 1);
+    }
+  return mesh;  // the joining layer is geometrically twisted: topology tests only
+}
+
+}  // namespace hexsweep::test

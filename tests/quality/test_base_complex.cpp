@@ -319,3 +319,19 @@ TEST(BaseComplexEdges, BoxAndOGrid) {
   }
   EXPECT_EQ(vertical, 8);
 }
+
+TEST(BaseComplex, TwistedRingIsCutIntoCuboids) {
+  const HexMesh m = test::twisted_ring(8, 2);
+  const BaseComplex bc = compute_base_complex(m);
+  EXPECT_EQ(count(bc).interior_edges, 0);
+  // One cross-section seam suffices: the cut ring is a cuboid glued to itself
+  // with a quarter turn.
+  EXPECT_EQ(bc.seam_sheets, 1);
+  ASSERT_EQ(bc.blocks.size(), 1u);
+  EXPECT_EQ(block_shapes(bc), (std::multiset<std::array<int, 3>>{{2, 2, 8}}));
+  // Topology only (the twisted geometry is not a valid embedding): every hex in
+  // exactly one block, and block cells are mesh hexes.
+  size_t total = 0;
+  for (const auto& b : bc.blocks) total += b.hexes.size();
+  EXPECT_EQ(total, size_t(m.H.rows()));
+}
