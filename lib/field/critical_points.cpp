@@ -45,6 +45,43 @@ int CriticalPoints::merges() const {
   return s;
 }
 
+std::vector<SaddleGroup> group_saddles(const CriticalPoints& cp, double radius, double du) {
+  const int n = int(cp.saddles.size());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  // Saddles are sorted by value: only pairs within du of each other can join.
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n && cp.saddles[j].value - cp.saddles[i].value <= du; ++j)
+      if ((cp.saddles[i].position - cp.saddles[j].position).norm() <= radius)
+        parent[find(parent, j)] = find(parent, i);
+  std::vector<int> group_of(n, -1);
+  std::vector<SaddleGroup> groups;
+  for (int i = 0; i < n; ++i) {
+    const int r = find(parent, i);
+    if (group_of[r] < 0) {
+      group_of[r] = int(groups.size());
+      groups.emplace_back();
+    }
+    groups[group_of[r]].members.push_back(i);
+  }
+  for (SaddleGroup& g : groups) {
+    int net = 0;
+    for (int i : g.members) net += cp.saddles[i].split_multiplicity - cp.saddles[i].merge_multiplicity;
+    g.net_splits = std::max(0, net);
+    g.net_merges = std::max(0, -net);
+    // Representative: the first member acting in the net direction (else the first).
+    int rep = g.members[0];
+    for (int i : g.members)
+      if ((net > 0 && cp.saddles[i].split_multiplicity > 0) || (net < 0 && cp.saddles[i].merge_multiplicity > 0)) {
+        rep = i;
+        break;
+      }
+    g.value = cp.saddles[rep].value;
+    g.position = cp.saddles[rep].position;
+  }
+  return groups;
+}
+
 const char* critical_type_name(CriticalType t) {
   switch (t) {
     case CriticalType::regular: return "regular";

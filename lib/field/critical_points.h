@@ -53,4 +53,18 @@ CriticalPoints classify_critical_points(const TetMesh& tet, const Eigen::VectorX
 
 const char* critical_type_name(CriticalType t);
 
+// Discrete fields often show a split saddle and a merge saddle a few vertices
+// apart with nearly equal u (a cancelling pair: no topology change of the
+// slices between levels). Groups saddles that are within `radius` in space
+// and `du` in value (transitively) and sums their multiplicities:
+// net = splits - merges; net 0 groups are cancelled noise.
+struct SaddleGroup {
+  std::vector<int> members;  // indices into CriticalPoints::saddles, by value
+  int net_splits = 0;        // max(0, net)
+  int net_merges = 0;        // max(0, -net)
+  double value = 0;          // of the representative member
+  Vec3 position = Vec3::Zero();
+};
+std::vector<SaddleGroup> group_saddles(const CriticalPoints& critical, double radius, double du);
+
 }  // namespace hexsweep

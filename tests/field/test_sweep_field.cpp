@@ -121,3 +121,38 @@ TEST(SweepField, TorusLeftToRightHasOneSplitAndOneMerge) {
   EXPECT_NEAR(merge.position.x(), 2.0, 0.35);
   EXPECT_TRUE(split.on_boundary);
 }
+
+TEST(SweepField, HandShapeHasOneSplitPerBranching) {
+  // Wrist (min) to the five finger tips (max): the thumb branches off the palm's
+  // side, the four fingers off the palm's top (three crotches between them).
+  const Solved r = solve(shapes::hand_shape(0.12),
+                         R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": -1.4}}],
+                             "max": [{"ball": {"center": [-1.17, 0, 3.6], "radius": 0.3}},
+                                     {"ball": {"center": [-0.39, 0, 4.0], "radius": 0.3}},
+                                     {"ball": {"center": [0.39, 0, 3.9], "radius": 0.3}},
+                                     {"ball": {"center": [1.17, 0, 3.4], "radius": 0.3}},
+                                     {"ball": {"center": [-2.2, 0, 2.0], "radius": 0.3}}]})",
+                         0.045);
+  EXPECT_TRUE(r.critical.unintended_extrema.empty());
+  std::string list;
+  for (const CriticalPoint& s : r.critical.saddles)
+    list += " [u " + std::to_string(s.value) + " at " + std::to_string(s.position.x()) + " " +
+            std::to_string(s.position.y()) + " " + std::to_string(s.position.z()) + " L" +
+            std::to_string(s.lower_components) + " U" + std::to_string(s.upper_components) + "]";
+  // Raw saddles may include a cancelling split/merge pair a few vertices apart
+  // at one crotch; grouped, there is exactly one net split per branching.
+  EXPECT_EQ(r.critical.splits() - r.critical.merges(), 4) << list;
+  const std::vector<SaddleGroup> groups = group_saddles(r.critical, 0.15, 0.01);
+  int thumb = 0, fingers = 0, real = 0;
+  for (const SaddleGroup& g : groups) {
+    EXPECT_EQ(g.net_merges, 0) << list;
+    if (g.net_splits == 0) continue;
+    ++real;
+    EXPECT_EQ(g.net_splits, 1) << list;
+    if (g.position.z() > 1.2 && g.position.z() < 2.2 && g.position.x() < -0.8) ++thumb;
+    if (g.position.z() > 2.2 && g.position.z() < 2.9 && std::abs(g.position.x()) < 0.9) ++fingers;
+  }
+  EXPECT_EQ(real, 4) << list;
+  EXPECT_EQ(thumb, 1) << list;
+  EXPECT_EQ(fingers, 3) << list;
+}
