@@ -16,11 +16,12 @@ std::string mfem_nurbs_string(const Multipatch& multipatch, const std::string& p
 void write_mfem_nurbs_file(const std::string& path, const Multipatch& multipatch);
 
 // Reads the `patches` form (controlpoints, controlpoints_homogeneous or
-// controlpoints_cartesian) and the global form with `knotvectors`, `weights`
-// and a FiniteElementSpace of NURBS nodes for meshes whose patches each have
-// their own vertices.... Interfaces come from shared patch faces (corner
-// vertex ids), boundary from the boundary section or, when it is empty, from
-// the faces no other patch shares.
+// controlpoints_cartesian) and MFEM's global form (`knotvectors`, `weights`,
+// FiniteElementSpace of NURBS nodes, as data/*-nurbs.mesh) with MFEM's own
+// DOF numbering (GenerateOffsets / NURBSPatchMap: vertices, edge, face and
+// patch interiors with edge and face orientations). Interfaces come from
+// shared patch faces (corner vertex ids), boundary from the boundary section
+// or, when it is empty, from the faces no other patch shares.
 Multipatch read_mfem_nurbs(const std::string& text, const std::string& name);
 Multipatch read_mfem_nurbs_file(const std::string& path);
 

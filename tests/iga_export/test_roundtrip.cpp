@@ -133,3 +133,31 @@ TEST(WriteErrors, UnknownExtensionAndBadData) {
 }
 
 }  // namespace
+
+namespace {
+
+// MFEM's global form (knotvectors + weights + FiniteElementSpace): a hand-made
+// single quadratic patch with bumps on edge 0, on the u=1 face and in the
+// interior; the control net must come out in lattice order with the bumps
+// where they belong.
+TEST(MfemGlobalForm, ControlPointsLandOnTheLattice) {
+  const Multipatch mp = read_multipatch(std::string(HEXSWEEP_TEST_DATA_DIR) + "/iga/mfem_global_cube.mfem");
+  ASSERT_EQ(mp.patches.size(), 1u);
+  const SplineVolume& v = mp.patches[0];
+  ASSERT_EQ(v.control_points.rows(), 27);
+  EXPECT_FALSE(v.rational());
+  EXPECT_EQ(mp.boundary.size(), 6u);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        Vec3 want(0.5 * i, 0.5 * j, 0.5 * k);
+        if (j == 0 && k == 0 && i == 1) want[1] -= 0.1;  // edge 0 = (v0, v1)
+        if (i == 2 && j == 1 && k == 1) want[0] += 0.1;  // face {1,2,6,5} = u=1
+        if (i == 1 && j == 1 && k == 1) want[2] += 0.1;  // interior
+        EXPECT_TRUE(v.control_points.row(v.index(i, j, k)).transpose().isApprox(want, 1e-15) || want.isZero())
+            << i << j << k << ": " << v.control_points.row(v.index(i, j, k));
+      }
+  EXPECT_TRUE(v.control_points.row(0).isZero());
+}
+
+}  // namespace
