@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -78,12 +79,19 @@ HexMesh ogrid(int n, int ring, int nz) {
   return extrude(P, Q, nz);
 }
 
-double best_of_3(const std::function<void()>& f) {
-  double best = 1e300;
+// Best of 3 runs: wall-clock seconds and process CPU seconds (all threads); on
+// a shared machine CPU time is the steadier figure.
+struct Timing {
+  double wall = 1e300, cpu = 1e300;
+};
+Timing best_of_3(const std::function<void()>& f) {
+  Timing best;
   for (int r = 0; r < 3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best.cpu = std::min(best.cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
+    best.wall = std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return best;
 }
@@ -91,13 +99,14 @@ double best_of_3(const std::function<void()>& f) {
 void run(const std::string& name, const HexMesh& m) {
   Eigen::VectorXd sj;
   BaseComplex bc;
-  const double t_faces = best_of_3([&] { (void)hex_faces(m); });
-  const double t_sj = best_of_3([&] { sj = scaled_jacobians(m); });
-  const double t_bc = best_of_3([&] { bc = compute_base_complex(m); });
+  const Timing t_faces = best_of_3([&] { (void)hex_faces(m); });
+  const Timing t_sj = best_of_3([&] { sj = scaled_jacobians(m); });
+  const Timing t_bc = best_of_3([&] { bc = compute_base_complex(m); });
   const QualitySummary q = summarize_quality(sj);
-  std::printf("%-22s %8ld hexes  hex_faces %.3f s  scaled_jacobians %.3f s  base_complex %.3f s  "
-              "(min SJ %.3f, %zu blocks, %d singular curves)\n",
-              name.c_str(), long(m.H.rows()), t_faces, t_sj, t_bc, q.min, bc.blocks.size(), bc.singular_curves);
+  std::printf("%-20s %7ld hexes  wall/cpu s: hex_faces %.3f/%.3f  scaled_jacobians %.3f/%.3f  "
+              "base_complex (incl. hex_faces) %.3f/%.3f  (min SJ %.3f, %zu blocks, %d singular curves)\n",
+              name.c_str(), long(m.H.rows()), t_faces.wall, t_faces.cpu, t_sj.wall, t_sj.cpu, t_bc.wall, t_bc.cpu,
+              q.min, bc.blocks.size(), bc.singular_curves);
 }
 
 }  // namespace
