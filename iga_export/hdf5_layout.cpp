@@ -2,7 +2,9 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 
 #include "iga_export/volume_check.h"
@@ -141,6 +143,7 @@ void write_file(const std::string& file, const Multipatch& mp) {
 
 struct Reader {
   std::string name;
+  hsize_t max_elements;  // our layout is uncompressed: no dataset holds more values than the file has bytes / 4
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(name, problem); }
 
   std::vector<hsize_t> dims(const H5::DataSet& ds, const std::string& what) const {
@@ -154,9 +157,9 @@ struct Reader {
   hsize_t checked_total(const std::vector<hsize_t>& d, const std::string& what) const {
     hsize_t t = 1;
     for (hsize_t x : d) {
-      if (x > hsize_t(iga::max_control_points) * 3) fail(what + ": dataset too large");
+      if (x > max_elements) fail(what + ": dataset larger than the file");
       t *= x;
-      if (t > hsize_t(iga::max_control_points) * 3) fail(what + ": dataset too large");
+      if (t > max_elements) fail(what + ": dataset larger than the file");
     }
     return t;
   }
@@ -204,8 +207,8 @@ struct Reader {
   }
 };
 
-Multipatch read_file(H5::H5File& f, const std::string& name) {
-  Reader r{name};
+Multipatch read_file(H5::H5File& f, const std::string& name, std::uintmax_t bytes) {
+  Reader r{name, std::min<hsize_t>(hsize_t(bytes / 4 + 16), hsize_t(iga::max_control_points) * 3)};
   H5::Group root = f.openGroup("/");
   if (!root.attrExists("format")) r.fail("not a hexsweep multipatch HDF5 file (no 'format' attribute)");
   {
@@ -333,7 +336,9 @@ Multipatch read_hdf5_multipatch(const std::string& path) {
   return guarded_read(path, [&] {
     if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, "not an HDF5 file (or cannot be opened)");
     H5::H5File f(path, H5F_ACC_RDONLY);
-    return read_file(f, path);
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    return read_file(f, path, ec ? 0 : bytes);
   });
 }
 
@@ -344,7 +349,7 @@ Multipatch read_hdf5_multipatch_image(const std::string& bytes, const std::strin
     H5Pset_fapl_core(fapl.getId(), 1 << 16, false);
     H5Pset_file_image(fapl.getId(), const_cast<char*>(bytes.data()), bytes.size());
     H5::H5File f(name, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, fapl);
-    return read_file(f, name);
+    return read_file(f, name, bytes.size());
   });
 }
 

@@ -29,7 +29,12 @@ for f in $formats; do
   fi
   corpus=$out/corpus_$f
   mkdir -p "$corpus"
-  cp -n "$root"/tests/data/iga/seeds/*."$f" "$corpus"/ 2>/dev/null || true
+  cp -n "$root"/tests/data/iga/seeds/*."$f" "$root"/tests/data/iga/*."$f" "$corpus"/ 2>/dev/null || true
   echo "== fuzzing $f for ${seconds}s"
-  (cd "$out" && "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$corpus" 2>&1 | tail -4)
+  # libhdf5 itself mallocs sizes read from damaged metadata; let malloc fail
+  # (HDF5 then reports an error, which we turn into InputError) instead of aborting.
+  # libhdf5 1.10 also leaks a few bytes on some failed opens: no leak checks for h5.
+  asan=allocator_may_return_null=1
+  [[ $f == h5 ]] && asan=$asan:detect_leaks=0
+  (cd "$out" && ASAN_OPTIONS=$asan "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$corpus" 2>&1 | tail -4)
 done
