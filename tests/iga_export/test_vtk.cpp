@@ -43,6 +43,15 @@ TEST(VtkBezier, PointIndexIsAPermutation) {
   EXPECT_EQ(vtk_hex_point_index(1, 0, 0, 2, 2, 2), 8);
 }
 
+TEST(VtkBezier, SameBytesEveryTime) {
+  const Multipatch mp = test::ogrid_cylinder(true);
+  const std::string a = test::temp_path("det_a.vtu"), b = test::temp_path("det_b.vtu");
+  write_multipatch(a, mp);
+  write_multipatch(b, mp);
+  EXPECT_EQ(test::slurp(a), test::slurp(b));
+  EXPECT_NE(test::slurp(a).find("<CellData HigherOrderDegrees=\"HigherOrderDegrees\">"), std::string::npos);
+}
+
 TEST(VtkBezier, VtkEvaluatesOurCellsLikeOurSplines) {
   const std::string py = python_with_vtk();
   if (py.empty()) GTEST_SKIP() << "python3 with vtk not installed";
