@@ -8,8 +8,11 @@
 // disk each (the body and head below the ears), re-sampled to SLICES levels.
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "field/harmonic_field.h"
@@ -72,24 +75,47 @@ int main(int argc, char** argv) {
     for (const auto& c : sweep) tris += c.F.rows();
     std::printf("model %s: %ld tets, u in [%.3f, %.3f], %zu disk slices (%.0f triangles/slice)\n", path.c_str(),
                 long(tet.T.rows()), u_start, u_stop, sweep.size(), double(tris) / std::max<size_t>(1, sweep.size()));
+    std::vector<double> areas;
+    for (const auto& c : sweep) {
+      double a = 0;
+      for (int t = 0; t < c.F.rows(); ++t)
+        a += 0.5 * (c.V.row(c.F(t, 1)) - c.V.row(c.F(t, 0))).cross(c.V.row(c.F(t, 2)) - c.V.row(c.F(t, 0))).norm();
+      areas.push_back(a);
+    }
+    std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
+    const double median_area = areas[areas.size() / 2];
+    // Default resolution (sqrt(area) / 8) and the hex stage's finer one (sqrt(area) / 12).
+    for (double across : {8.0, 12.0})
     for (int threads : {1, 2}) {
       tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(threads));
       LayoutStats st;
       LayoutConfig cfg;
       cfg.keep_diagnostics = false;
+      cfg.target_edge = std::sqrt(median_area) / across;
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const auto L = build_layouts(sweep, cfg, &st);
+      const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double convex = 1e300, sine = 1, sine0 = 1;
+      int nonconvex = 0;
+      for (const auto& si : st.slices) {
+        convex = std::min(convex, si.min_corner_cross_uv);
+        nonconvex += si.min_corner_cross_uv <= 0;
+        sine = std::min(sine, si.min_corner_sine_uv);
+        sine0 = std::min(sine0, si.min_corner_sine_before);
+      }
       std::printf(
-          "threads %d: %.2f s total (corners %.2f, matching+SVDSA %.2f, layouts %.2f) for %zu slices\n"
+          "threads %d: %.2f s wall, %.2f s CPU (corners %.2f, matching+SVDSA %.2f, layouts %.2f) for %zu slices\n"
           "  resolution %d x %d ring %d; rules two-ends %d pca-box %d matched-previous %d; contour lowered %d\n"
           "  folded quads %d, degenerate 3D quads %d, flipped map triangles %d, min quad uv area %.3g\n"
-          "  chain total variation %.4f -> %.4f, roughness %.4f -> %.4f, order rejections %d\n",
-          threads, sec, st.seconds_corners, st.seconds_matching, st.seconds_layouts, L.size(), st.resolution.n_u,
+          "  chain total variation %.4f -> %.4f, roughness %.4f -> %.4f, order rejections %d\n"
+          "  min quad corner cross / area %.3f, slices with a non-convex quad %d, min corner sine %.3f (before smoothing %.3f)\n",
+          threads, sec, cpu, st.seconds_corners, st.seconds_matching, st.seconds_layouts, L.size(), st.resolution.n_u,
           st.resolution.n_v, st.resolution.n_ring, st.two_ends, st.pca_box, st.matched_previous, st.contour_lowered,
           st.folded_quads, st.degenerate_quads_3d, st.flipped_map_triangles, st.min_quad_area_uv,
           st.chains.total_variation_before, st.chains.total_variation_after, st.chains.roughness_before,
-          st.chains.roughness_after, st.chains.order_rejections);
+          st.chains.roughness_after, st.chains.order_rejections, convex, nonconvex, sine, sine0);
     }
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());

@@ -17,6 +17,59 @@ Vec2 polyline_fraction(const Eigen::MatrixX2d& P, double f) {
 
 Eigen::MatrixX2d reversed(const Eigen::MatrixX2d& P) { return P.colwise().reverse(); }
 
+// Smallest corner sine of quad q (negative at a reflex corner or if folded).
+double quad_min_sine(const Eigen::MatrixX4i& Q, int q, const Eigen::MatrixX2d& uv) {
+  double m = 1;
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 a = uv.row(Q(q, k)).transpose();
+    const Vec2 e1 = uv.row(Q(q, (k + 1) % 4)).transpose() - a, e0 = uv.row(Q(q, (k + 3) % 4)).transpose() - a;
+    const double l = e1.norm() * e0.norm();
+    m = std::min(m, l > 0 ? cross2(e1, e0) / l : -1.0);
+  }
+  return m;
+}
+
+double min_sine(const LayoutTopology& T, const Eigen::MatrixX2d& uv) {
+  double m = 1;
+  for (int q = 0; q < T.quads.rows(); ++q) m = std::min(m, quad_min_sine(T.quads, q, uv));
+  return m;
+}
+
+void smooth_uv(const LayoutTopology& T, Eigen::MatrixX2d& uv, const std::vector<char>& fixed, int rounds) {
+  const int n = T.vertex_count;
+  std::vector<std::vector<int>> vq(static_cast<size_t>(n)), nb(static_cast<size_t>(n));
+  for (int q = 0; q < T.quads.rows(); ++q)
+    for (int k = 0; k < 4; ++k) {
+      const int v = T.quads(q, k);
+      vq[size_t(v)].push_back(q);
+      for (int o : {T.quads(q, (k + 1) % 4), T.quads(q, (k + 3) % 4)})
+        if (std::find(nb[size_t(v)].begin(), nb[size_t(v)].end(), o) == nb[size_t(v)].end()) nb[size_t(v)].push_back(o);
+    }
+  auto local = [&](int v) {
+    double m = 1;
+    for (int q : vq[size_t(v)]) m = std::min(m, quad_min_sine(T.quads, q, uv));
+    return m;
+  };
+  for (int r = 0; r < rounds; ++r)
+    for (int v = 0; v < n; ++v) {
+      if (fixed[size_t(v)] || nb[size_t(v)].empty()) continue;
+      Vec2 avg = Vec2::Zero();
+      for (int o : nb[size_t(v)]) avg += uv.row(o).transpose();
+      avg /= double(nb[size_t(v)].size());
+      const Vec2 old = uv.row(v).transpose();
+      const double q0 = local(v);
+      bool moved = false;
+      for (double step : {1.0, 0.5, 0.25}) {
+        uv.row(v) = (old + step * (avg - old)).transpose();
+        if (local(v) >= q0) {
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) uv.row(v) = old.transpose();
+    }
+}
+
 }  // namespace
 
 void check_layout_quads(const SliceLayout& L, SliceLayoutInfo& info) {
@@ -119,6 +172,9 @@ SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& 
     for (int y = 1; y < nr; ++y)
       for (int a = 1; a < n; ++a) L.uv.row(T.ring_id(nr - y, kc + a)) = G.row((y - 1) * (n - 1) + (a - 1));
   }
+  info.min_corner_sine_before = min_sine(T, L.uv);
+  if (cfg.smoothing_rounds > 0) smooth_uv(T, L.uv, on_boundary, cfg.smoothing_rounds);
+  info.min_corner_sine_uv = min_sine(T, L.uv);
   // uv -> 3D for everything not on the boundary.
   const UvLocator loc(slice);
   for (int v = 0; v < T.vertex_count; ++v)

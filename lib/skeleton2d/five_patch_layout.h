@@ -11,6 +11,8 @@
 // - patch interiors: Floater mean value map of each patch onto its rectangle
 //   (patch_map.h): Q onto [0,n_u] x [0,n_v], ring patch c+1 onto
 //   [0, n_side] x [0, n_ring] (x along the boundary from corner c, y = n_ring - r);
+// - quality-monotone smoothing of all non-boundary vertices in uv (see
+//   FivePatchConfig::smoothing_rounds); boundary vertices never move;
 // - every uv point goes to 3D through the flattening (uv_locator.h).
 // Shared sides and corners are the same vertices by construction.
 //
@@ -28,6 +30,12 @@ namespace hexsweep {
 struct FivePatchConfig {
   InnerConfig inner;
   double patch_spacing_ratio = 1.0 / 48;  // patch triangulation edge / patch perimeter
+  // Quality-monotone smoothing rounds in uv after the patch maps (0: off). The
+  // contour is smooth, so Q's corners q_c start at ~180 degrees (three quads
+  // share q_c: ideally ~120 each); each vertex not on the slice boundary moves to
+  // its neighbours' average (Gauss-Seidel, or half of that step) only if the
+  // smallest corner sine of its quads does not decrease.
+  int smoothing_rounds = 10;
 };
 
 // Per-slice diagnostics of the layout.
@@ -36,6 +44,8 @@ struct SliceLayoutInfo {
   double min_quad_area_uv = 0;      // smallest signed quad area (uv); > 0 means no fold
   double min_corner_cross_uv = 0;   // smallest corner cross product over quads, relative to
                                     // the quad's area (> 0: every quad convex)
+  double min_corner_sine_uv = 0;    // smallest sine of a quad corner angle (uv), after smoothing
+  double min_corner_sine_before = 0;  // the same before smoothing
   int folded_quads = 0;             // signed uv area <= 0
   int degenerate_quads_3d = 0;      // 3D area below 1e-12 * (slice size)^2
   int flipped_map_triangles = 0;    // over the five patch maps (should be 0)

@@ -21,6 +21,9 @@ void expect_valid_layouts(const std::vector<SliceLayout>& L, const LayoutStats& 
     EXPECT_EQ(st.slices[i].degenerate_quads_3d, 0) << "slice " << i;
     EXPECT_GT(st.slices[i].min_quad_area_uv, 0) << "slice " << i;
     EXPECT_EQ(st.slices[i].flipped_map_triangles, 0) << "slice " << i;
+    // After smoothing every quad is strictly convex, and smoothing never made it worse.
+    EXPECT_GT(st.slices[i].min_corner_cross_uv, 0) << "slice " << i;
+    EXPECT_GE(st.slices[i].min_corner_sine_uv, st.slices[i].min_corner_sine_before) << "slice " << i;
     // Boundary corners are the layout's boundary-corner vertices.
     for (int c = 0; c < 4; ++c)
       EXPECT_LT((L[i].boundary_corners[size_t(c)] - L[i].V.row(T.boundary_corner[size_t(c)]).transpose()).norm(), 1e-12);

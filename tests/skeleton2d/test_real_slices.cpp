@@ -47,6 +47,10 @@ void expect_fold_free(const std::vector<SliceLayout>& L, const LayoutStats& st) 
   EXPECT_EQ(st.folded_quads, 0);
   EXPECT_EQ(st.degenerate_quads_3d, 0);
   EXPECT_GT(st.min_quad_area_uv, 0);
+  for (const auto& si : st.slices) {
+    EXPECT_GT(si.min_corner_cross_uv, 0);  // convex quads after smoothing
+    EXPECT_GE(si.min_corner_sine_uv, si.min_corner_sine_before);
+  }
   for (const auto& p : st.chains.smoothed) {
     int descents = 0;
     for (int j = 0; j < 4; ++j) descents += p[size_t((j + 1) % 4)].s < p[size_t(j)].s;
