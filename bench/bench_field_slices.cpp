@@ -3,8 +3,8 @@
 // bunny at the default tet size, with 1 and 2 TBB threads. Each thread count
 // runs in a forked child so its peak RSS is its own.
 //
-// usage: bench_field_slices [SURFACE.off] [CONFIG.json] [SLICES]
-//   defaults: /work/shared/data/surfaces/bunny.off, automatic constraints, 300
+// usage: bench_field_slices [SURFACE.off] [CONFIG.json|""] [SLICES] [TET_SIZE]
+//   defaults: /work/shared/data/surfaces/bunny.off, automatic constraints, 300, 0.03
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <tbb/global_control.h>
@@ -31,13 +31,15 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void run(const std::string& path, const std::string& config_path, int slices, int threads) {
+void run(const std::string& path, const std::string& config_path, int slices, int threads, double tet_size) {
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(threads));
   auto t = Clock::now();
   const ValidatedSurface vs = validate_surface(read_surface(path), path);
   const double t_read = since(t);
   t = Clock::now();
-  const TetMesh tet = tetrahedralize(vs.mesh);
+  TetrahedralizeConfig tc;
+  if (tet_size > 0) tc.tet_size = tet_size;
+  const TetMesh tet = tetrahedralize(vs.mesh, tc);
   const double t_tet = since(t);
   SweepConfig cfg = config_path.empty() ? SweepConfig{} : read_sweep_config(config_path);
   t = Clock::now();
@@ -47,6 +49,8 @@ void run(const std::string& path, const std::string& config_path, int slices, in
   t = Clock::now();
   const SweepField g = solve_harmonic(tet, c.min_vertices, c.max_vertices, SparseSolver::eigen_ldlt);
   const double t_ldlt = since(t);
+  // CHOLMOD again: the first factorisation also pays BLAS/thread start-up.
+  const SweepField f2 = solve_harmonic(tet, c.min_vertices, c.max_vertices, SparseSolver::cholmod_supernodal);
   std::vector<char> fixed(tet.V.rows(), 0);
   for (int v : c.min_vertices) fixed[v] = 1;
   for (int v : c.max_vertices) fixed[v] = 1;
@@ -80,9 +84,10 @@ void run(const std::string& path, const std::string& config_path, int slices, in
                 c.min_vertices.size(), c.max_vertices.size(), t_constraints);
     std::printf("stiffness: %d edges, %d negative cot weights (%.1f%%)\n", f.edges, f.negative_weights,
                 100.0 * f.negative_weights / std::max(1, f.edges));
-    std::printf("solve: CHOLMOD supernodal %.3f s (+%.3f s assembly), Eigen SimplicialLDLT %.3f s; "
+    std::printf("solve: CHOLMOD supernodal %.3f s then %.3f s (+%.3f s assembly), Eigen SimplicialLDLT %.3f s; "
                 "|u_chol - u_ldlt| = %.2e\n",
-                f.solve_seconds, f.assembly_seconds, g.solve_seconds, (f.u - g.u).cwiseAbs().maxCoeff());
+                f.solve_seconds, f2.solve_seconds, f.assembly_seconds, g.solve_seconds,
+                (f.u - g.u).cwiseAbs().maxCoeff());
     std::printf("residual %.2e, max principle violation %.2e; saddles %zu (splits %d, merges %d), "
                 "unintended extrema %zu\n",
                 f.residual, f.max_principle_violation, cp.saddles.size(), cp.splits(), cp.merges(),
@@ -104,12 +109,13 @@ int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : "/work/shared/data/surfaces/bunny.off";
   const std::string config = argc > 2 ? argv[2] : "";
   const int slices = argc > 3 ? std::atoi(argv[3]) : 300;
+  const double tet_size = argc > 4 ? std::atof(argv[4]) : 0;  // 0: tetrahedralize's default
   for (int threads : {1, 2}) {
     std::fflush(stdout);  // or the child would print the parent's buffered lines again
     const pid_t pid = fork();
     if (pid == 0) {
       try {
-        run(path, config, slices, threads);
+        run(path, config, slices, threads, tet_size);
       } catch (const Error& e) {
         std::fprintf(stderr, "bench: %s\n", e.what());
         _exit(1);

@@ -12,6 +12,16 @@
 
 namespace hexsweep {
 
+// CHOLMOD is the default. Measured by bench/bench_field_slices on the bunny
+// (shared 2-core machine under load, so times are noisy): at the default tet
+// size (22k vertices) both take about 1.2-1.3 s; at tet size 0.018 (50k
+// vertices) CHOLMOD supernodal 14.7 s vs SimplicialLDLT 54 s. The gap grows
+// with size, so CHOLMOD.
+// Negative cotangent weights: about 27% of the edges of TetGen's meshes
+// (bunny, twisted U-tube) have K_ij > 0, yet the maximum principle held to
+// 0 and no unintended extremum was found on any test or example mesh, so no
+// fix (mesh improvement or a monotone discretisation) was needed so far;
+// critical_points.h reports it if it ever happens.
 enum class SparseSolver { cholmod_supernodal, eigen_ldlt };
 
 struct SweepField {
