@@ -206,3 +206,35 @@ TEST(Certify, GaussNodesAreLegendreRoots) {
   EXPECT_NEAR(x[1], 0.5, 1e-15);
   EXPECT_NEAR(x[2], 0.5 + 0.5 * std::sqrt(0.6), 1e-15);
 }
+
+TEST(Certify, ExactNurbsQuarterShellIsCertified) {
+  // Quarter of a thick cylinder shell, exact with weights (1, 1/sqrt2, 1) along the
+  // arc: det J = r * dtheta/du * (r1 - r0) * h > 0, and the rational bound must hold.
+  SplineVolume v;
+  v.basis[0] = knots(2, {});
+  v.basis[1] = knots(1, {});
+  v.basis[2] = knots(1, {});
+  const double r[2] = {2.0, 1.0}, h = 0.5, s = std::sqrt(0.5);  // v runs inwards: right-handed
+  v.control_points.resize(3 * 2 * 2, 3);
+  v.weights.resize(12);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const double R = r[j];
+      v.control_points.row(v.index(0, j, k)) << R, 0, h * k;
+      v.control_points.row(v.index(1, j, k)) << R, R, h * k;
+      v.control_points.row(v.index(2, j, k)) << 0, R, h * k;
+      v.weights[v.index(0, j, k)] = 1;
+      v.weights[v.index(1, j, k)] = s;
+      v.weights[v.index(2, j, k)] = 1;
+    }
+  // exactly on the circle
+  for (double u : {0.0, 0.3, 0.5, 0.9}) EXPECT_NEAR(evaluate(v, Vec3(u, 0, 0)).head<2>().norm(), 2.0, 1e-14);
+  const JacobianCertificate c = certify_jacobian(v);
+  EXPECT_EQ(c.status, "certified");
+  EXPECT_GT(c.min_det_bound, 0);
+  EXPECT_LE(c.min_det_bound, sampled_min_det(v, 20) + 1e-12);
+  // Mirror one arc control point through the centre: the map folds.
+  SplineVolume bad = v;
+  for (int k = 0; k < 2; ++k) bad.control_points.row(bad.index(1, 0, k)) << -1.0, -1.0, h * k;
+  EXPECT_NE(certify_jacobian(bad).status, "certified");
+}

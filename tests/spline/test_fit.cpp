@@ -180,6 +180,13 @@ TEST(Fit, NonConformingBlocksAreRejected) {
     for (int k : {0, bb.c}) bb.grid[size_t((bb.a + 1) * (j + (bb.b + 1) * k))] = a.complex.blocks[0].vertex(2, j / 3 * 2, k);
   m.complex.blocks.push_back(bb);
   EXPECT_THROW(fit_multipatch(m.mesh, m.complex, FitConfig{}), TopologyError);
+  // A block whose grid lines all have zero length is an error, not a crash.
+  MeshWithBlocks flat = structured_box({0, 1}, {0, 1}, {0, 1});
+  flat.mesh.V.setZero();
+  EXPECT_THROW(fit_multipatch(flat.mesh, flat.complex, FitConfig{}), TopologyError);
+  MeshWithBlocks holes = structured_box({0, 1}, {0, 1}, {0, 1});
+  holes.complex.blocks[0].grid[3] = 99;
+  EXPECT_THROW(fit_multipatch(holes.mesh, holes.complex, FitConfig{}), TopologyError);
   FitConfig bad;
   bad.degree = 0;
   EXPECT_THROW(fit_multipatch(m.mesh, m.complex, bad), ConfigError);
