@@ -244,10 +244,12 @@ void require_disk_slices(const std::vector<LevelSet>& levels) {
   for (const LevelSet& ls : levels)
     for (const SliceComponent& c : ls.components) {
       if (c.is_disk) continue;
-      const Vec3 p = c.V.colwise().mean();
+      // The centroid of an annulus lies in its hole: name a point on the slice too.
+      const Vec3 p = c.V.colwise().mean(), q = c.V.row(0);
       std::ostringstream msg;
-      msg << "slice " << ls.level << " (u = " << ls.value << ") component " << c.component << " near ("
-          << p.x() << ", " << p.y() << ", " << p.z() << ") is not a disk (" << c.boundary_loops.size()
+      msg << "slice " << ls.level << " (u = " << ls.value << ") component " << c.component << " centred at ("
+          << p.x() << ", " << p.y() << ", " << p.z() << "), through (" << q.x() << ", " << q.y() << ", " << q.z()
+          << "), is not a disk (" << c.boundary_loops.size()
           << " boundary loops, Euler characteristic " << euler_characteristic(c)
           << "): the sweep's cross-sections have holes; choose other min/max constraints so the "
              "level sets cut the shape like a tube (docs/config.md), or pass --allow-holes to inspect";
