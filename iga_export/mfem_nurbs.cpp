@@ -185,6 +185,33 @@ void read_patches_form(iga::TextScanner& in, long long ne, Multipatch& mp) {
   }
 }
 
+
+// MFEM's CheckPatches: within a patch the four parallel edges must carry one
+// knot vector with one sign (signed index -1-kv when an edge is listed from its
+// higher vertex, flipped again when the patch runs along it from its higher
+// vertex). MFEM aborts on such files, so we reject them too.
+void check_edge_knot_mapping(iga::TextScanner& in, const std::vector<iga::CornerIds>& lex_ids,
+                             const std::vector<std::array<int, 3>>& edge_rows) {
+  std::map<std::pair<int, int>, int> signed_kv;
+  for (const auto& r : edge_rows)
+    signed_kv[{std::min(r[1], r[2]), std::max(r[1], r[2])}] = r[1] <= r[2] ? r[0] : -1 - r[0];
+  for (size_t p = 0; p < lex_ids.size(); ++p) {
+    int value[12];
+    for (int e = 0; e < 12; ++e) {
+      const int a = lex_ids[p][size_t(mfem_to_lex[cube_edges[e][0]])], b = lex_ids[p][size_t(mfem_to_lex[cube_edges[e][1]])];
+      const auto it = signed_kv.find({std::min(a, b), std::max(a, b)});
+      if (it == signed_kv.end())
+        in.fail("patch " + std::to_string(p) + " edge " + std::to_string(a) + "-" + std::to_string(b) + " is not in the edges list");
+      value[e] = a < b ? it->second : -1 - it->second;
+    }
+    for (int e = 0; e < 12; ++e) {
+      const int first = e < 8 ? e % 2 : 8;
+      if (value[e] != value[first])
+        in.fail("patch " + std::to_string(p) + ": inconsistent edge-to-knot-vector mapping (the four parallel edges must share one knot vector and direction)");
+    }
+  }
+}
+
 // ---- the global form: MFEM's own DOF numbering (NURBSExtension::GenerateOffsets,
 // NURBSPatchMap): patch-topology vertices, then the interior control points of
 // every edge (in `edges` order), of every face (numbered by first appearance
@@ -437,6 +464,7 @@ Multipatch read_mfem_nurbs(const std::string& text, const std::string& name) {
   for (const auto& q : bdr)
     for (int v : q)
       if (v >= nv) in.fail("boundary vertex " + std::to_string(v) + " not below the vertex count " + std::to_string(nv));
+  if (!edge_rows.empty()) check_edge_knot_mapping(in, ids, edge_rows);
   Multipatch mp;
   const std::string form = in.next("patches or knotvectors");
   if (form == "knotvectors") {

@@ -140,6 +140,8 @@ TEST(Malformed, MfemNurbs) {
   expect_input_error(r, ok + "garbage\n", "trailing data");
   expect_input_error(r, ok.substr(0, ok.size() - 30), "truncated");
   expect_input_error(r, replace_once(ok, "\npatches\n", "\nknotvectors\n"), "global form");
+  expect_input_error(r, replace_once(ok, "edges\n20\n0 0 1\n", "edges\n20\n0 1 0\n"), "edge against its parallels");
+  expect_input_error(r, replace_once(ok, "edges\n20\n0 0 1\n", "edges\n20\n0 0 7\n"), "edge not in the patch");
 }
 
 TEST(Malformed, Hdf5) {
