@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# Runs `hexsweep run` on every example model from scratch (into a fresh temporary
+# folder) and prints a Markdown results table on stdout, every number read from
+# the run's own report.json. Used for docs/results.md and the README table.
+#
+#   bench/run_models.sh [--extra] [--keep]
+#
+#   HEXSWEEP=path      the executable (default: ./build/hexsweep of the repository)
+#   HEXSWEEP_SURFACES  folder of the local models (default: ../shared/data/surfaces
+#                      next to the repository; skipped when missing)
+#   HEXSWEEP_CGAL      folder of CGAL's meshes (default: build-data/cgal/meshes,
+#                      fetched by scripts/fetch-data.sh from Debian's libcgal-demo)
+#   --extra            also try models the sweep does not support yet (bifurcations,
+#                      genus, open surfaces) and list the error each one gives
+#   --keep             keep the output folders (their path is printed on stderr)
+#
+# A model whose file is missing is skipped with a note. Runs are sequential
+# (the figures are wall times). Needs /usr/bin/python3 (standard library only).
+set -uo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+hexsweep="${HEXSWEEP:-$repo/build/hexsweep}"
+surfaces="${HEXSWEEP_SURFACES:-$repo/../shared/data/surfaces}"
+cgal="${HEXSWEEP_CGAL:-$repo/build-data/cgal/meshes}"
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+extra=0
+keep=0
+for a in "$@"; do
+  case "$a" in
+    --extra) extra=1 ;;
+    --keep) keep=1 ;;
+    -h | --help) sed -n '2,20p' "$0"; exit 0 ;;
+    *) echo "run_models.sh: unknown option $a" >&2; exit 1 ;;
+  esac
+done
+if [ ! -x "$hexsweep" ]; then
+  echo "run_models.sh: no hexsweep executable at $hexsweep (build it, or set HEXSWEEP)" >&2
+  exit 1
+fi
+work="$(mktemp -d "${TMPDIR:-/tmp}/hexsweep-models.XXXXXX")"
+if [ "$keep" = 1 ]; then echo "run_models.sh: outputs in $work" >&2; else trap 'rm -rf "$work"' EXIT; fi
+
+# name | input file ("" = built-in example) | config (relative to the repository, "" = none)
+models=(
+  "twisted U-tube (built-in)||"
+  "u.off (CGAL)|$cgal/u.off|examples/cgal_u.json"
+  "blade.off (shared)|$surfaces/blade.off|examples/blade.json"
+  "femur.off (shared)|$surfaces/femur.off|examples/femur.json"
+)
+# Not supported yet: each must fail with a clear one-line error (listed under the table).
+unsupported=(
+  "blade.off (CGAL)|$cgal/blade.off|"
+  "femur.off (CGAL)|$cgal/femur.off|examples/cgal_femur.json"
+  "bunny.off (shared)|$surfaces/bunny.off|examples/bunny.json"
+  "bunny00.off body (CGAL)|$cgal/bunny00.off|"
+  "kitten.off (shared)|$surfaces/kitten.off|"
+  "rockerarm.off (shared)|$surfaces/rockerarm.off|"
+)
+[ "$extra" = 1 ] && models+=("${unsupported[@]}")
+
+cpu="$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
+echo "Machine: $(nproc) cores ($cpu), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo) RAM;" \
+  "$("$hexsweep" --version); $(date -u +%Y-%m-%d)."
+echo
+echo "| model | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+notes=()
+i=0
+for m in "${models[@]}"; do
+  IFS='|' read -r name input config <<<"$m"
+  i=$((i + 1))
+  if [ -n "$input" ] && [ ! -f "$input" ]; then
+    notes+=("$name: skipped, $input not found")
+    continue
+  fi
+  out="$work/model$i"
+  args=(run)
+  [ -n "$input" ] && args+=("$input")
+  [ -n "$config" ] && args+=(-c "$repo/$config")
+  args+=(-o "$out")
+  echo "run_models.sh: hexsweep ${args[*]}" >&2
+  "$hexsweep" --quiet "${args[@]}" >"$work/model$i.out" 2>"$work/model$i.err"
+  rc=$?
+  if [ ! -f "$out/report.json" ]; then
+    echo "| $name | — | — | — | — | — | — | — | — | — | — |"
+    notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err")")
+    continue
+  fi
+  [ "$rc" = 0 ] || notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err")")
+  "$py" - "$name" "$out/report.json" <<'EOF'
+import json, sys
+name, path = sys.argv[1], sys.argv[2]
+r = json.load(open(path))
+def get(*keys):
+    v = r
+    for k in keys:
+        if not isinstance(v, dict) or v.get(k) is None:
+            return None
+        v = v[k]
+    return v
+def num(v, fmt):
+    return "—" if v is None else format(v, fmt)
+def pct(v):
+    return "—" if v is None else format(100 * v, ".3g")
+sj_min, sj_mean = get("hex", "scaled_jacobian", "min"), get("hex", "scaled_jacobian", "mean")
+per = get("patches", "per_patch") or []
+cert = sum(1 for p in per if p.get("status") == "certified")
+count = get("patches", "count")
+cells = [
+    name,
+    num(get("input", "faces"), "d"),
+    num(get("tet", "tets"), "d"),
+    num(get("base_complex", "components"), "d"),
+    num(get("hex", "elements"), "d"),
+    "%s / %s" % (num(sj_min, ".3f"), num(sj_mean, ".3f")),
+    num(get("hex", "inverted"), "d"),
+    "—" if count is None else "%d / %d" % (cert, count),
+    "%s / %s" % (pct(get("patches", "surface_deviation", "max_rel")),
+                 pct(get("patches", "surface_deviation", "rms_rel"))),
+    num(get("timings_s", "total"), ".1f"),
+    num(get("peak_memory_mb"), ".0f"),
+]
+print("| " + " | ".join(cells) + " |")
+EOF
+done
+if [ "${#notes[@]}" -gt 0 ]; then
+  echo
+  for n in "${notes[@]}"; do echo "- $n"; done
+fi
