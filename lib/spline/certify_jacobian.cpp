@@ -131,6 +131,21 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
           }
         }
       }
+  // The box centre is a cheap extra witness candidate: folds inside an element
+  // are found without descending to the depth limit.
+  if (evaluate(f, {0.5, 0.5, 0.5}) <= 0) {
+    Vec3 uvw;
+    for (int d = 0; d < 3; ++d)
+      uvw[d] = el.lo[size_t(d)] + 0.5 * (lo[size_t(d)] + hi[size_t(d)]) * (el.hi[size_t(d)] - el.lo[size_t(d)]);
+    Eigen::Matrix3d J;
+    evaluate_jacobian(vol, uvw, J);
+    if (J.determinant() <= 0) {
+      res.state = -1;
+      res.point = uvw;
+      res.bound = std::min(res.bound, J.determinant());
+      return;
+    }
+  }
   if (depth >= cfg.max_depth) {
     res.state = 0;
     res.bound = std::min(res.bound, mn * (mn < 0 ? sn : sp));

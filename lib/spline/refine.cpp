@@ -1,6 +1,8 @@
 #include "spline/refine.h"
 
 #include <Eigen/LU>
+#include <utility>
+#include <vector>
 
 #include "mesh/error.h"
 #include "spline/knot_vector.h"
@@ -15,20 +17,17 @@ Eigen::MatrixXd knot_insertion_matrix(const KnotVector& kv, const std::vector<do
     const auto& U = out.knots;
     const int n = out.size();
     if (!(t > U[size_t(p)] && t < U[size_t(n)])) throw ConfigError("knot insertion: knot outside the open domain");
-    int s = find_span(out, t);
-    Eigen::MatrixXd step = Eigen::MatrixXd::Zero(n + 1, n);
-    for (int i = 0; i <= n; ++i) {
-      if (i <= s - p) {
-        step(i, i) = 1.0;
-      } else if (i >= s + 1) {
-        step(i, i - 1) = 1.0;
-      } else {
-        const double a = (t - U[size_t(i)]) / (U[size_t(i + p)] - U[size_t(i)]);
-        step(i, i) = a;
-        step(i, i - 1) = 1.0 - a;
-      }
+    const int s = find_span(out, t);
+    // Boehm on the rows of R (O(n * n_old) per knot, no dense step matrix):
+    // rows <= s-p stay, rows s-p+1..s blend neighbours, rows > s shift by one.
+    Eigen::MatrixXd Rn(n + 1, R.cols());
+    Rn.topRows(s - p + 1) = R.topRows(s - p + 1);
+    for (int i = s - p + 1; i <= s; ++i) {
+      const double a = (t - U[size_t(i)]) / (U[size_t(i + p)] - U[size_t(i)]);
+      Rn.row(i) = a * R.row(i) + (1.0 - a) * R.row(i - 1);
     }
-    R = step * R;
+    Rn.bottomRows(n - s) = R.bottomRows(n - s);
+    R.swap(Rn);
     out.knots.insert(out.knots.begin() + s + 1, t);
   }
   return R;
@@ -63,14 +62,19 @@ SplineVolume apply_direction_matrix(const SplineVolume& vol, int d, const Eigen:
   if (rat) hw.setZero(out.control_points.rows());
   const int stride_old[3] = {1, n[0], n[0] * n[1]}, stride_new[3] = {1, m[0], m[0] * m[1]};
   const int a = (d + 1) % 3, b = (d + 2) % 3;
+  // Non-zeros of R per row (refinement matrices are banded).
+  std::vector<std::vector<std::pair<int, double>>> nz(static_cast<size_t>(m[d]));
+  for (int r = 0; r < m[d]; ++r)
+    for (int c = 0; c < n[d]; ++c)
+      if (R(r, c) != 0.0) nz[size_t(r)].emplace_back(c, R(r, c));
   for (int ib = 0; ib < n[b]; ++ib)
     for (int ia = 0; ia < n[a]; ++ia) {
       const int base_old = ia * stride_old[a] + ib * stride_old[b];
       const int base_new = ia * stride_new[a] + ib * stride_new[b];
       for (int r = 0; r < m[d]; ++r)
-        for (int c = 0; c < n[d]; ++c) {
-          const double coef = R(r, c);
-          if (coef == 0.0) continue;
+        for (const auto& nzc : nz[size_t(r)]) {
+          const int c = nzc.first;
+          const double coef = nzc.second;
           const int io = base_old + c * stride_old[d], in = base_new + r * stride_new[d];
           const double wt = rat ? vol.weights[io] : 1.0;
           out.control_points.row(in) += (coef * wt) * vol.control_points.row(io);
