@@ -76,7 +76,7 @@ hexsweep_module(NAME slice DEPS hexsweep_field)
 hexsweep_module(NAME skeleton2d DEPS hexsweep_slice hexsweep_io CGAL::CGAL)
 hexsweep_module(NAME quality DEPS hexsweep_mesh)
 hexsweep_module(NAME optimize DEPS hexsweep_quality hexsweep_geometry)
-hexsweep_module(NAME sweep DEPS hexsweep_skeleton2d hexsweep_optimize hexsweep_geometry)
+hexsweep_module(NAME sweep DEPS hexsweep_skeleton2d hexsweep_optimize hexsweep_geometry hexsweep_validate hexsweep_tetra)
 hexsweep_module(NAME spline DEPS hexsweep_quality hexsweep_geometry)
 hexsweep_module(NAME iga_export DIR ${CMAKE_CURRENT_SOURCE_DIR}/iga_export
                 DEPS hexsweep_spline hdf5::hdf5_cpp hdf5::hdf5 pugixml::pugixml nlohmann_json::nlohmann_json)

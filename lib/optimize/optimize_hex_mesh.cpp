@@ -48,6 +48,7 @@ struct Context {
   const HexStructure& s;
   const SurfaceProjector* projector;
   std::vector<std::vector<int>> boundary_quads_of;  // per vertex
+  bool free_singular_curves = true;
 
   bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
 
@@ -130,7 +131,13 @@ struct Context {
     Vec3 cur = mesh.V.row(v).transpose();
     double best = local_quality(v, cur);
     std::vector<Vec3> dirs;
-    switch (s.mobility[size_t(v)]) {
+    VertexMobility mobility = s.mobility[size_t(v)];
+    // Interior singular curves may move off their initial line here: the curve
+    // is a mesh feature (valence), not a geometric one, and the inner corners
+    // of upstream layouts often sit where the valence-3 angles cannot reach
+    // 120 degrees along the curve alone.
+    if (mobility == VertexMobility::curve && free_singular_curves && !on_boundary(v)) mobility = VertexMobility::free;
+    switch (mobility) {
       case VertexMobility::free:
         for (int a = 0; a < 3; ++a) {
           dirs.push_back(Vec3::Unit(a));
@@ -160,7 +167,7 @@ struct Context {
       double step_best = best;
       Vec3 step_p = cur;
       for (const Vec3& d : dirs) {
-        const Vec3 p = constrain(v, cur + h * d);
+        const Vec3 p = mobility == VertexMobility::free ? Vec3(cur + h * d) : constrain(v, cur + h * d);
         const double q = local_quality(v, p);
         if (q > step_best) {
           step_best = q;
@@ -202,7 +209,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       case VertexMobility::free: ++r.free_vertices; break;
     }
   }
-  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv))};
+  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv)), config.free_singular_curves};
   for (int q = 0; q < s.boundary_quads.rows(); ++q)
     for (int c = 0; c < 4; ++c) ctx.boundary_quads_of[size_t(s.boundary_quads(q, c))].push_back(q);
 

@@ -27,12 +27,15 @@ struct OptimizeConfig {
   int smoothing_iterations = 5;
   double relaxation = 0.7;        // fraction of the Laplacian step taken
   bool smart = true;              // reject moves that lower local quality (see above)
-  double smart_floor = 0.8;
+  double smart_floor = 1.0;       // 1: a move may never lower its hexes' minimum quality
   int optimization_passes = 6;
   double target = 0.5;            // optimise vertices of hexes below this quality (raising the
                                   // minimum costs mean quality, so only bad hexes are touched)
   double feature_angle = 50.0;    // degrees; boundary dihedral angle that makes a feature curve
   bool project_boundary = true;   // project surface/curve vertices onto the surface first
+  // Let the optimisation (not the smoothing) move vertices of interior singular
+  // curves in any direction; the curves keep their topology, only their shape changes.
+  bool free_singular_curves = true;
 };
 
 struct OptimizeResult {

@@ -2,6 +2,7 @@
 
 #include "mesh/error.h"
 #include "sweep/layer_sampling.h"
+#include "sweep/smooth_layout.h"
 #include "sweep/sweep_caps.h"
 
 namespace hexsweep {
@@ -84,7 +85,19 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
   }
   if (chain.size() < 2) throw TopologyError("sweep has a single slice layout: nothing to stack into hexes");
   const int n_w = config.n_w > 0 ? config.n_w : default_layer_count(chain, config.layer_scale);
-  SweepHexes out = join_layouts(resample_layouts(chain, n_w));
+  std::vector<SliceLayout> layers = resample_layouts(chain, n_w);
+  if (config.layout_smoothing > 0) {
+    for (size_t l = 0; l < layers.size(); ++l) smooth_layout(layers[l], config.layout_smoothing);
+    // Cap layers lie on the surface: put their interior back onto it.
+    if (projector) {
+      const LayoutTopology topo = layout_topology(layers.front().resolution);
+      for (size_t l : {size_t(0), layers.size() - 1})
+        if ((l == 0 && config.cap_min) || (l + 1 == layers.size() && config.cap_max))
+          for (int v = 0; v < topo.vertex_count; ++v)
+            layers[l].V.row(v) = projector->closest(layers[l].V.row(v).transpose()).point.transpose();
+    }
+  }
+  SweepHexes out = join_layouts(layers);
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];
   out.cap_travel[1] = travel[1];

@@ -15,6 +15,7 @@ struct AssembleConfig {
   double layer_scale = 1.0; // with n_w = 0: layer thickness / mean in-slice edge length
   bool cap_min = true;      // carry the first layout onto the surface before it
   bool cap_max = true;      // carry the last layout onto the surface beyond it
+  int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
 };
 
 struct SweepHexes {

@@ -1,0 +1,66 @@
+#pragma once
+// The chained stages of `hexsweep hexmesh` (DESIGN.md stages 1-11) as one
+// library call, so `hexsweep run` and the benches reuse it: validate ->
+// tetrahedralize -> harmonic sweep field -> level sets (flattened) -> slice
+// layouts -> capped hex mesh -> smoothing/optimisation -> quality, base complex,
+// fidelity. Every intermediate result and per-stage wall time is kept.
+// Reading files is the caller's job (stages never read files).
+//
+// Only bifurcation-free sweeps are supported for now: every level set must be
+// one disk, else TopologyError names the first level that splits.
+#include <string>
+#include <vector>
+
+#include "field/constraints.h"
+#include "field/critical_points.h"
+#include "field/harmonic_field.h"
+#include "field/sweep_config.h"
+#include "skeleton2d/build_layouts.h"
+#include "slice/slice.h"
+#include "sweep/hexmesh_from_layouts.h"
+#include "tetra/tetrahedralize.h"
+#include "validate/validate_surface.h"
+
+namespace hexsweep {
+
+struct HexmeshPipelineConfig {
+  ValidationOptions validation;
+  TetrahedralizeConfig tetra;  // sweep.tet_size > 0 overrides tetra.tet_size
+  SweepConfig sweep;           // min/max selectors, number of slices
+  LayoutConfig layout;         // resolution (n_u = 0: automatic), corner and patch settings
+  // Requested resolution "U,V,W" (0 = automatic for that direction): U, V are the
+  // inner quad's cells (n_u, n_v; the ring depth follows V), W the hex layers.
+  int resolution_u = 0, resolution_v = 0, resolution_w = 0;
+  // Automatic in-slice cell size: sqrt(median slice area) / cells_across.
+  double cells_across = 12;
+  HexStageConfig hex;
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0;
+};
+
+struct HexmeshPipelineResult {
+  std::string name;
+  ValidatedSurface surface;
+  TetMesh tets;
+  SweepConstraints constraints;
+  SweepField field;
+  CriticalPoints critical;
+  std::vector<LevelSet> levels;             // flattened
+  std::vector<SliceComponent> sweep_slices; // the chain: one disk per level
+  std::vector<SliceLayout> layouts;
+  LayoutStats layout_stats;
+  HexStageResult hex;                       // mesh, quality, base complex, fidelity
+  std::vector<StageTime> times;
+  double total_seconds() const;
+};
+
+// `name` is used in messages (the input file name). Throws the lib/mesh/error.h
+// classes: InputError for invalid surfaces, ConfigError for bad selectors or
+// resolutions, TopologyError for non-disk or branching level sets.
+HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
+                                           const HexmeshPipelineConfig& config = {});
+
+}  // namespace hexsweep

@@ -1,0 +1,89 @@
+// End to end (issue 5): procedural cylinder, bent tube and twisted U-tube, swept
+// cap to cap, through the real upstream stages: valid mesh, 5 blocks with 4
+// valence-3 singular curves, boundary on the surface, volume within 1%.
+// The cap selectors reach 1e-3 past the cap planes: TetGen's Steiner points on
+// a cap sit up to ~1e-6 off it, and an unconstrained one lets the first level
+// sets touch the cap. With fewer than ~100 slices the corner chains of the
+// U-tube drift in the bend (a skeleton2d matter), so that case uses 100.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "mesh/error.h"
+#include "shapes/procedural.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+namespace {
+
+Selector halfspace(const Vec3& normal, double offset) {
+  Selector s;
+  s.kind = Selector::Kind::halfspace;
+  s.normal = normal.normalized();
+  s.offset = offset;
+  return s;
+}
+
+Selector both(const Selector& a, const Selector& b) {
+  Selector s;
+  s.kind = Selector::Kind::all;
+  s.children = {a, b};
+  return s;
+}
+
+HexmeshPipelineResult run(const char* name, const SurfaceMesh& surface, const Selector& min, const Selector& max,
+                          int slices = 40) {
+  HexmeshPipelineConfig config;
+  config.sweep.min = {min};
+  config.sweep.max = {max};
+  config.sweep.slices = slices;
+  config.tetra.tet_size = 0.05;  // keeps the suite fast; the bench runs the defaults
+  HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
+  const auto& h = r.hex;
+  std::cout << name << ": " << r.tets.T.rows() << " tets, layout " << r.layout_stats.resolution.n_u << "x"
+            << r.layout_stats.resolution.n_v << "+" << r.layout_stats.resolution.n_ring << ", " << h.mesh.H.rows()
+            << " hexes (n_w " << h.sweep.n_w << "), SJ min " << h.quality.min << " mean " << h.quality.mean
+            << " (assembled " << h.optimization.initial_min_quality << " / " << h.optimization.initial_mean_quality
+            << "), blocks " << h.base_complex.blocks.size() << ", volume error " << h.fidelity.volume_error
+            << ", input->hex " << h.fidelity.input_to_hex << ", hex->input " << h.fidelity.hex_to_input << "; times";
+  for (const auto& t : r.times) std::cout << " " << t.stage << " " << t.seconds;
+  std::cout << "\n";
+  EXPECT_EQ(h.quality.inverted, 0);
+  EXPECT_EQ(h.base_complex.blocks.size(), 5u);
+  int interior_valence3 = 0;
+  for (size_t e = 0; e < h.base_complex.singular_edges.size(); ++e)
+    interior_valence3 += h.base_complex.singular_edge_valence[e] == 3;
+  EXPECT_EQ(interior_valence3, 4 * h.sweep.n_w);
+  EXPECT_LT(h.fidelity.volume_error, 0.01);
+  EXPECT_LT(h.fidelity.input_to_hex, 0.01);
+  EXPECT_LT(h.fidelity.hex_to_input, 1e-6);
+  return r;
+}
+
+TEST(HexmeshPipeline, Cylinder) {
+  const HexmeshPipelineResult r = run("cylinder", shapes::cylinder(1.0, 4.0, 48), halfspace({0, 0, 1}, 1e-3),
+                                      halfspace({0, 0, -1}, -4 + 1e-3));
+  EXPECT_GE(r.hex.quality.min, 0.6);
+  EXPECT_GE(r.hex.quality.mean, 0.9);
+}
+
+TEST(HexmeshPipeline, BentTube) {
+  run("bent tube", shapes::bent_tube(3.0, 1.0, 48), halfspace({0, 1, 0}, 1e-3), halfspace({1, 0, 0}, 1e-3));
+}
+
+TEST(HexmeshPipeline, TwistedUTube) {
+  const HexmeshPipelineResult r =
+      run("twisted U-tube", shapes::twisted_u_tube(48), both(halfspace({0, 1, 0}, 1e-3), halfspace({1, 0, 0}, 0)),
+          both(halfspace({0, 1, 0}, 1e-3), halfspace({-1, 0, 0}, 0)), 100);
+  EXPECT_GE(r.hex.quality.min, 0.5);
+  EXPECT_GE(r.hex.quality.mean, 0.9);
+}
+
+TEST(HexmeshPipeline, RejectsNegativeResolution) {
+  HexmeshPipelineConfig config;
+  config.resolution_u = -1;
+  EXPECT_THROW(run_hexmesh_pipeline(shapes::cylinder(), "cylinder", config), ConfigError);
+}
+
+}  // namespace
+}  // namespace hexsweep
