@@ -225,10 +225,11 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   const std::vector<std::vector<int>> colours = colour_vertices(mesh, s, movable);
 
   auto t0 = Clock::now();
-  // Boundary vertices start on the surface (layouts may sit slightly off it).
+  // Boundary vertices start on the surface (layouts may sit slightly off it);
+  // fixed ones too: they stay where they are afterwards, so they must start right.
   if (config.project_boundary && projector)
     tbb::parallel_for(0, nv, [&](int v) {
-      if (ctx.on_boundary(v) && s.mobility[size_t(v)] != VertexMobility::fixed)
+      if (ctx.on_boundary(v))
         mesh.V.row(v) = projector->closest(mesh.V.row(v).transpose()).point.transpose();
     });
   for (int it = 0; it < config.smoothing_iterations; ++it)
