@@ -20,6 +20,7 @@ set -uo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 hexsweep="${HEXSWEEP:-$repo/build/hexsweep}"
 surfaces="${HEXSWEEP_SURFACES:-$repo/../shared/data/surfaces}"
+[ -d "$surfaces" ] && surfaces="$(cd "$surfaces" && pwd)"
 cgal="${HEXSWEEP_CGAL:-$repo/build-data/cgal/meshes}"
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
@@ -52,18 +53,20 @@ unsupported=(
   "blade.off (CGAL)|$cgal/blade.off|"
   "femur.off (CGAL)|$cgal/femur.off|examples/cgal_femur.json"
   "bunny.off (shared)|$surfaces/bunny.off|examples/bunny.json"
-  "bunny00.off body (CGAL)|$cgal/bunny00.off|"
+  "bunny.off body (shared)|$surfaces/bunny.off|examples/bunny_body.json"
   "kitten.off (shared)|$surfaces/kitten.off|"
   "rockerarm.off (shared)|$surfaces/rockerarm.off|"
 )
 [ "$extra" = 1 ] && models+=("${unsupported[@]}")
 
 cpu="$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
-echo "Machine: $(nproc) cores ($cpu), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo) RAM;" \
-  "$("$hexsweep" --version); $(date -u +%Y-%m-%d)."
+mhz="$(grep -m1 'cpu MHz' /proc/cpuinfo | sed 's/.*: //; s/\..*//')"
+echo "Machine: $(nproc) cores ($cpu, $mhz MHz), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo) RAM," \
+  "load average $(cut -d' ' -f1 /proc/loadavg) at the start; $("$hexsweep" --version); $(date -u +%Y-%m-%d)."
+echo "Times are wall times of sequential runs (report.json timings_s.total)."
 echo
-echo "| model | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| model | exit | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 notes=()
 i=0
 for m in "${models[@]}"; do
@@ -82,14 +85,14 @@ for m in "${models[@]}"; do
   "$hexsweep" --quiet "${args[@]}" >"$work/model$i.out" 2>"$work/model$i.err"
   rc=$?
   if [ ! -f "$out/report.json" ]; then
-    echo "| $name | — | — | — | — | — | — | — | — | — | — |"
-    notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err")")
+    echo "| $name | $rc | — | — | — | — | — | — | — | — | — | — |"
+    notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err" | sed "s|$work/model$i|OUTDIR|g")")
     continue
   fi
-  [ "$rc" = 0 ] || notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err")")
-  "$py" - "$name" "$out/report.json" <<'EOF'
+  [ "$rc" = 0 ] || notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err" | sed "s|$work/model$i|OUTDIR|g")")
+  "$py" - "$name" "$rc" "$out/report.json" <<'EOF'
 import json, sys
-name, path = sys.argv[1], sys.argv[2]
+name, rc, path = sys.argv[1], sys.argv[2], sys.argv[3]
 r = json.load(open(path))
 def get(*keys):
     v = r
@@ -108,6 +111,7 @@ cert = sum(1 for p in per if p.get("status") == "certified")
 count = get("patches", "count")
 cells = [
     name,
+    rc,
     num(get("input", "faces"), "d"),
     num(get("tet", "tets"), "d"),
     num(get("base_complex", "components"), "d"),
