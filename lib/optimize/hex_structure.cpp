@@ -95,8 +95,10 @@ HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, co
   const double cos_feature = std::cos(feature_angle_degrees * 3.14159265358979323846 / 180.0);
   for (size_t e = 0; e < ne; ++e) {
     if (s.edge_on_boundary[e]) {
-      bool feature = s.edge_valence[e] != 2;
-      if (!feature && edge_quads[e][1] >= 0)
+      // Geometric: a valence-1 edge on a smooth part of the surface (the rim of
+      // a dome cap) is no feature and its vertices may slide on the surface.
+      bool feature = true;
+      if (edge_quads[e][1] >= 0)
         feature = quad_normal(edge_quads[e][0]).dot(quad_normal(edge_quads[e][1])) < cos_feature;
       s.edge_is_curve[e] = feature;
       s.feature_edge_count += feature;

@@ -6,8 +6,9 @@
 //  - surface:  on the boundary away from feature curves (slides on the input surface);
 //  - curve:    on exactly one feature/singular curve (slides along it);
 //  - fixed:    where curves meet or end (base-complex corners), or locked by the caller.
-// Feature curves are boundary edges with valence != 2 or a dihedral angle above
-// the feature angle; singular curves are interior edges with valence != 4.
+// Feature curves are boundary edges whose two boundary quads meet at a dihedral
+// angle above the feature angle (whatever their valence: a valence-1 edge on a
+// smooth dome is no feature); singular curves are interior edges with valence != 4.
 #include <array>
 #include <vector>
 
