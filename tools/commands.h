@@ -22,6 +22,7 @@ void add_fit_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_field_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_slices_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_hexmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global);
+void add_run_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 // `check` on a spline file (.xml .mfem .txt .h5); owned by the spline export stage.
 void check_spline_file(const std::string& path, const std::string& json_out);
 

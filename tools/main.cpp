@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   cli::add_field_command(app, run, global);
   cli::add_slices_command(app, run, global);
   cli::add_hexmesh_command(app, run, global);
+  cli::add_run_command(app, run, global);
 
   try {
     app.parse(argc, argv);

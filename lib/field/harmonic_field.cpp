@@ -1,6 +1,8 @@
 #include "field/harmonic_field.h"
 
 #include <Eigen/CholmodSupport>
+#include <algorithm>
+#include <cmath>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <chrono>
@@ -28,12 +30,25 @@ Eigen::SparseMatrix<double> tet_stiffness(const TetMesh& tet) {
   const int n = int(tet.V.rows());
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(size_t(tet.T.rows()) * 16);
+  // TetGen keeps its input vertices fixed, so where two adjacent input triangles
+  // are nearly coplanar across a slightly concave edge it may leave a boundary
+  // sliver spanning both: positive but ~1e-16 of a normal tet's volume. Its
+  // stiffness (~ area^2 / volume) would swamp the system and make the Cholesky
+  // factorisation fail in floating point, while the element carries no volume;
+  // such numerically flat tets are left out (the remaining tets still connect
+  // every vertex: each lies in many tets).
+  double mean_volume = 0;
+  for (int t = 0; t < tet.T.rows(); ++t)
+    mean_volume += std::abs(tet_volume(tet.V.row(tet.T(t, 0)), tet.V.row(tet.T(t, 1)), tet.V.row(tet.T(t, 2)),
+                                       tet.V.row(tet.T(t, 3))));
+  mean_volume /= std::max<Eigen::Index>(1, tet.T.rows());
+  const double flat_volume = 1e-10 * mean_volume;
   for (int t = 0; t < tet.T.rows(); ++t) {
     Eigen::Matrix3d E;  // rows: x1-x0, x2-x0, x3-x0
     const Vec3 x0 = tet.V.row(tet.T(t, 0));
     for (int k = 0; k < 3; ++k) E.row(k) = tet.V.row(tet.T(t, k + 1)) - x0.transpose();
     const double vol = E.determinant() / 6.0;
-    if (!(vol > 0)) continue;  // tetrahedralize guarantees positive volume; skip slivers defensively
+    if (!(vol > flat_volume)) continue;
     // Gradients of the barycentric functions 1..3 are the columns of E^{-1}; phi_0 = 1 - sum.
     const Eigen::Matrix3d G = E.inverse();
     Eigen::Matrix<double, 3, 4> grad;

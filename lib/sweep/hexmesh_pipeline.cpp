@@ -44,15 +44,24 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   if (config.resolution_u < 0 || config.resolution_v < 0 || config.resolution_w < 0)
     throw ConfigError("resolution values must be positive (0: automatic)");
 
+  // Progress: stage k of hexmesh_pipeline_stages, announced when it starts.
+  int stage = 0;
+  auto starting = [&](const char* what) {
+    if (config.progress) config.progress(what, ++stage, hexmesh_pipeline_stages);
+  };
+  starting("validate");
   r.surface = validate_surface(input, name, config.validation);
   lap("validate");
 
   TetrahedralizeConfig tc = config.tetra;
   if (config.sweep.tet_size > 0) tc.tet_size = config.sweep.tet_size;
+  starting("tetrahedralize");
   r.tets = tetrahedralize(r.surface.mesh, tc);
   lap("tetrahedralize");
 
-  r.constraints = resolve_constraints(config.sweep, r.surface.mesh, r.tets);
+  starting("field");
+  // Config vertex indices are rows of the input file; validation may renumber.
+  r.constraints = resolve_constraints(config.sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
   r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
   {
     std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
@@ -62,6 +71,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   }
   lap("field");
 
+  starting("slices");
   r.levels = extract_level_sets(r.tets, r.field.u, config.sweep.slices);
   for (const LevelSet& ls : r.levels)
     if (ls.components.size() != 1) {
@@ -77,6 +87,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   for (const LevelSet& ls : r.levels) r.sweep_slices.push_back(ls.components[0]);
   lap("slices");
 
+  starting("layouts");
   LayoutConfig lc = config.layout;
   if (lc.resolution.n_u <= 0) {
     double h = lc.target_edge;
@@ -97,6 +108,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
   lap("layouts");
 
+  starting("hexes");
   HexStageConfig hc = config.hex;
   if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
   const SurfaceProjector projector(r.surface.mesh);

@@ -8,6 +8,7 @@
 //
 // Only bifurcation-free sweeps are supported for now: every level set must be
 // one disk, else TopologyError names the first level that splits.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,14 @@ struct HexmeshPipelineConfig {
   // Automatic in-slice cell size: sqrt(median slice area) / cells_across.
   double cells_across = 12;
   HexStageConfig hex;
+  // Called when each stage starts with (stage name, k, hexmesh_pipeline_stages),
+  // k = 1, 2, ...; empty: silent.
+  std::function<void(const std::string& stage, int k, int n)> progress;
 };
+
+// Stages run_hexmesh_pipeline announces: validate, tetrahedralize, field,
+// slices, layouts, hexes (assembly, optimisation and quality).
+inline constexpr int hexmesh_pipeline_stages = 6;
 
 struct StageTime {
   std::string stage;

@@ -1,0 +1,32 @@
+#include "pipeline/builtin_example.h"
+
+#include "shapes/procedural.h"
+
+namespace hexsweep {
+namespace {
+
+Selector halfspace(const Vec3& normal, double offset) {
+  Selector s;
+  s.kind = Selector::Kind::halfspace;
+  s.normal = normal.normalized();
+  s.offset = offset;
+  return s;
+}
+
+}  // namespace
+
+SurfaceMesh builtin_example_surface() { return shapes::twisted_u_tube(); }
+
+void builtin_example_constraints(SweepConfig& sweep) {
+  if (!sweep.automatic()) return;
+  Selector lo, hi;
+  lo.kind = hi.kind = Selector::Kind::all;
+  lo.children = {halfspace({0, 1, 0}, 1e-6), halfspace({1, 0, 0}, 0)};
+  hi.children = {halfspace({0, 1, 0}, 1e-6), halfspace({-1, 0, 0}, 0)};
+  lo.where = "built-in min";
+  hi.where = "built-in max";
+  sweep.min = {lo};
+  sweep.max = {hi};
+}
+
+}  // namespace hexsweep

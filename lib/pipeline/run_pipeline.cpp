@@ -1,0 +1,216 @@
+#include "pipeline/run_pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "io/read_surface.h"
+#include "io/volume_mesh_io.h"
+#include "io/vtk_writer.h"
+#include "mesh/error.h"
+#include "iga_export/multipatch_io.h"
+#include "pipeline/base_complex_polydata.h"
+#include "pipeline/builtin_example.h"
+#include "pipeline/staged_directory.h"
+#include "report/report_html.h"
+#include "report/report_pictures.h"
+#include "spline/fit_multipatch.h"
+
+namespace hexsweep {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The stages after the hex mesh, for progress lines (the hex-mesh pipeline's
+// own stages come first).
+constexpr int kLaterStages = 4;  // fit + certify, export, report, commit
+
+void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
+  InputReport in;
+  in.vertices = r.surface.mesh.V.rows();
+  in.faces = r.surface.mesh.F.rows();
+  in.genus = r.surface.genus;
+  in.bbox_diagonal = bounding_box_diagonal(r.surface.mesh.V);
+  rep.input = in;
+  rep.tet = TetReport{r.tets.V.rows(), r.tets.T.rows()};
+  SlicesReport sl;
+  sl.count = int(r.levels.size());
+  for (const CriticalPoint& s : r.critical.saddles)
+    sl.saddles.push_back({s.value, {s.position.x(), s.position.y(), s.position.z()}});
+  rep.slices = sl;
+
+  const HexStageResult& h = r.hex;
+  HexReport hx;
+  hx.elements = h.mesh.H.rows();
+  hx.scaled_jacobian.min = h.quality.min;
+  hx.scaled_jacobian.mean = h.quality.mean;
+  hx.scaled_jacobian.histogram.edges = h.quality.bin_edges;
+  for (int c : h.quality.histogram) hx.scaled_jacobian.histogram.counts.push_back(c);
+  hx.inverted = h.quality.inverted;
+  for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && hx.inverted_ids.size() < 20; ++e)
+    if (h.scaled_jacobian[e] <= 0) hx.inverted_ids.push_back(e);
+  rep.hex = hx;
+
+  BaseComplexReport bc;
+  bc.components = int(h.base_complex.blocks.size());
+  bc.singular_edges = int(h.base_complex.singular_edges.size());
+  bc.singular_curves = h.base_complex.singular_curves;
+  bc.singular_nodes = int(h.base_complex.singular_nodes.size());
+  rep.base_complex = bc;
+}
+
+PatchesReport patches_section(const Multipatch& mp, const FitReport& fit, int degree) {
+  PatchesReport p;
+  p.count = int(mp.patches.size());
+  p.degree = degree;
+  p.jacobian.min_det_bound = fit.min_det_bound;
+  p.jacobian.scaled_min = fit.scaled_jacobian_min;
+  p.jacobian.scaled_mean = fit.scaled_jacobian_mean;
+  bool all = !mp.patches.empty() && mp.quality.size() == mp.patches.size();
+  for (size_t i = 0; i < mp.quality.size(); ++i) {
+    const PatchQuality& q = mp.quality[i];
+    PatchEntry e;
+    e.id = int(i);
+    e.status = q.status;
+    e.min_det_bound = q.min_det_bound;
+    e.scaled_min = q.scaled_jacobian_min;
+    e.scaled_mean = q.scaled_jacobian_mean;
+    if (q.deviation_max_rel >= 0) {
+      e.deviation_max_rel = q.deviation_max_rel;
+      e.deviation_rms_rel = q.deviation_rms_rel;
+    }
+    e.remedy = q.remedy;
+    all = all && q.status == "certified";
+    p.per_patch.push_back(e);
+  }
+  p.jacobian.certified_positive = all;
+  p.interface_gap_max = fit.interface_gap;
+  if (fit.deviation_max_rel >= 0) p.surface_deviation = SurfaceDeviationReport{fit.deviation_max_rel, fit.deviation_rms_rel};
+  return p;
+}
+
+}  // namespace
+
+void parse_resolution(const std::string& text, HexmeshPipelineConfig& c) {
+  if (text.empty()) return;
+  int v[3] = {0, 0, 0};
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d,%d,%d%c", &v[0], &v[1], &v[2], &tail) != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0)
+    throw ConfigError("--resolution: expected U,V,W (non-negative integers, 0 = automatic), got '" + text + "'");
+  c.resolution_u = v[0];
+  c.resolution_v = v[1];
+  c.resolution_w = v[2];
+}
+
+RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::string&)>& say) {
+  const auto t_start = Clock::now();
+  if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
+  HexmeshPipelineConfig config;
+  if (!rc.config_file.empty()) config.sweep = read_sweep_config(rc.config_file);
+  parse_resolution(rc.resolution, config);
+  if (rc.slices > 0) config.sweep.slices = rc.slices;
+  if (rc.tet_size > 0) config.sweep.tet_size = rc.tet_size;
+  config.validation.largest_component = rc.largest_component;
+
+  // Fail on an unwritable output folder before hours of work, not after.
+  StagedDirectory out(rc.output_dir);
+
+  SurfaceMesh surface;
+  std::string name = rc.input;
+  const auto t_read = Clock::now();
+  if (rc.input.empty()) {
+    surface = builtin_example_surface();
+    name = builtin_example_name();
+    builtin_example_constraints(config.sweep);
+  } else {
+    std::vector<std::string> notes;
+    surface = read_surface(rc.input, &notes);
+    for (const auto& n : notes) say(n);
+  }
+  const double seconds_read = seconds_since(t_read);
+
+  RunResult result;
+  RunReport& rep = result.report;
+  rep.tool_version = HEXSWEEP_VERSION_STRING;
+  rep.command_line = rc.command_line;
+  rep.degree = rc.degree;
+  rep.timings_s.push_back({"read", seconds_read});
+
+  const int stage_count = hexmesh_pipeline_stages + kLaterStages;
+  config.progress = [&](const std::string& what, int k, int) {
+    std::ostringstream line;
+    line << "[" << k << "/" << stage_count << "] " << what << " (" << (100 * (k - 1)) / stage_count << "%)";
+    say(line.str());
+  };
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
+  int stage = hexmesh_pipeline_stages;
+  auto progress = [&](const std::string& what) {
+    ++stage;
+    std::ostringstream line;
+    line << "[" << stage << "/" << stage_count << "] " << what << " (" << (100 * (stage - 1)) / stage_count << "%)";
+    say(line.str());
+  };
+  for (const auto& w : r.surface.warnings) {
+    say("warning: " + w);
+    rep.warnings.push_back(w);
+  }
+  for (const auto& t : r.times) rep.timings_s.push_back({t.stage, t.seconds});
+  fill_hex_sections(r, rep);
+  if (rep.input) rep.input->file = rc.input;
+  rep.resolution = std::array<int, 3>{r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v,
+                                      r.hex.sweep.n_w};
+  const HexStageResult& h = r.hex;
+
+  // Fit one patch per block; certification and deviation happen inside.
+  progress("fit + certify");
+  FitConfig fit;
+  fit.degree = rc.degree;
+  fit.spans = rc.spans;
+  FitReport fit_report;
+  Multipatch mp = fit_multipatch(h.mesh, h.base_complex, fit, &r.surface.mesh, &fit_report);
+  rep.timings_s.push_back({"fit", fit_report.seconds_fit});
+  rep.timings_s.push_back({"certify", fit_report.seconds_certify + fit_report.seconds_measure});
+  rep.patches = patches_section(mp, fit_report, rc.degree);
+
+  progress("export");
+  auto t0 = Clock::now();
+  Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
+  Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
+  const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false},
+                                           {"block", block, true},
+                                           {"layout_patch", patch, true},
+                                           {"layer", layer, true}};
+  write_hex_mesh(out.path("hex.vtu"), h.mesh, {}, cell_data);
+  write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data);
+  write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex));
+  for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
+    write_multipatch(out.path(file), mp);
+  rep.timings_s.push_back({"export", seconds_since(t0)});
+
+  progress("report");
+  rep.output_files = {"hex.vtu",      "hex.mesh",           "base_complex.vtp", "patches.xml", "patches.mfem",
+                      "patches_geopdes.txt", "patches.vtu", "patches.h5",       "report.json", "report.html"};
+  // Quality verdict: every hex checked (scaled Jacobian of all elements) and
+  // every patch certified by its Bernstein bound.
+  std::ostringstream problem;
+  if (h.quality.inverted > 0) problem << h.quality.inverted << " inverted hexes";
+  const int certified = certified_patch_count(*rep.patches);
+  if (certified < rep.patches->count)
+    problem << (problem.tellp() > 0 ? ", " : "") << (rep.patches->count - certified) << " of "
+            << rep.patches->count << " patches not certified";
+  result.quality_problem = problem.str();
+  result.quality_ok = result.quality_problem.empty();
+  if (!result.quality_ok) rep.warnings.push_back("quality: " + result.quality_problem);
+
+  rep.total_s = seconds_since(t_start);
+  rep.peak_memory_mb = peak_memory_mb();
+  const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges);
+  write_report_files(out.path(""), rep, pictures);
+
+  progress("commit");
+  result.files = out.commit();
+  return result;
+}
+
+}  // namespace hexsweep

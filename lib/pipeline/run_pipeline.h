@@ -1,0 +1,50 @@
+#pragma once
+// `hexsweep run`: the whole pipeline from a closed triangle mesh to IGA files
+// (DESIGN.md stages 1-15) as one library call.
+//
+//   validate -> tetrahedralize -> field -> slices -> corners -> layouts ->
+//   hexes -> optimise -> base complex -> fit -> certify -> export -> report
+//
+// Every output goes into a staging folder first and is moved into `output_dir`
+// only when the run got through all stages (lib/pipeline/staged_directory.h);
+// a run that fails with an error leaves earlier results untouched. A run that
+// completes but leaves inverted hexes or uncertified patches still delivers its
+// files (so the user can inspect them) and reports `quality_ok == false`; the
+// CLI then exits with ExitCode::quality_failure.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "report/run_report.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+
+struct RunConfig {
+  std::string input;        // closed surface file; empty: the built-in example
+  std::string config_file;  // sweep config JSON (docs/config.md); empty: automatic
+  std::string output_dir = "hexsweep-out";
+  std::string resolution;   // "U,V,W" (0 = automatic per direction); empty: automatic
+  int degree = 3;           // spline degree per direction
+  int spans = 0;            // knot spans per edge class; 0: from the block resolution
+  int slices = 0;           // level sets; 0: config or default
+  double tet_size = 0;      // relative to the bbox diagonal; 0: config or default
+  bool largest_component = false;
+  std::vector<std::string> command_line;  // recorded in report.json
+};
+
+struct RunResult {
+  RunReport report;
+  std::vector<std::string> files;  // final paths of the written files
+  bool quality_ok = false;         // no inverted hex and every patch certified
+  std::string quality_problem;     // one line when !quality_ok
+};
+
+// Parses "U,V,W" into config (non-negative integers; 0 = automatic). Throws ConfigError.
+void parse_resolution(const std::string& text, HexmeshPipelineConfig& config);
+
+// `say(line)` receives progress lines (stage k/N, percent) and warnings.
+// Throws the lib/mesh/error.h classes for bad input, config, topology or output.
+RunResult run_pipeline(const RunConfig& config, const std::function<void(const std::string&)>& say);
+
+}  // namespace hexsweep

@@ -1,0 +1,91 @@
+// `hexsweep run` end to end as a user meets it: the built-in example without
+// arguments delivers every promised file, report.json agrees with independent
+// re-checks of the written files, and failing runs leave earlier results alone.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "cli_sandbox.h"
+#include "iga_export/multipatch_io.h"
+#include "io/volume_mesh_io.h"
+#include "io/write_surface.h"
+#include "quality/compute_base_complex.h"
+#include "quality/scaled_jacobian.h"
+#include "shapes/procedural.h"
+
+using namespace hexsweep;
+namespace fs = std::filesystem;
+
+namespace {
+const char* kOutputs[] = {"hex.vtu",     "hex.mesh",           "base_complex.vtp", "patches.xml",
+                          "patches.mfem", "patches_geopdes.txt", "patches.vtu",      "patches.h5",
+                          "report.json", "report.html"};
+}
+
+TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
+  test::CliSandbox box("run_builtin");
+  const test::CliResult r = box.run("run --slices 120");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Progress lines go to stderr, the summary to stdout.
+  EXPECT_NE(r.err.find("[1/"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("certified"), std::string::npos);
+  const fs::path out = box.dir / "hexsweep-out";
+  for (const char* f : kOutputs) EXPECT_TRUE(fs::exists(out / f)) << f;
+  // No staging folder is left behind.
+  for (const auto& e : fs::directory_iterator(box.dir))
+    EXPECT_EQ(e.path().filename().string().find(".hexsweep-out.partial"), std::string::npos);
+
+  const nlohmann::json rep = nlohmann::json::parse(test::slurp(out / "report.json"));
+  // Re-check the written hex mesh with the library, independently of the run.
+  const HexMesh hex = read_hex_mesh((out / "hex.vtu").string());
+  ASSERT_EQ(rep["hex"]["elements"].get<long long>(), hex.H.rows());
+  const QualitySummary q = summarize_quality(scaled_jacobians(hex));
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_NEAR(rep["hex"]["scaled_jacobian"]["min"].get<double>(), q.min, 1e-12);
+  EXPECT_NEAR(rep["hex"]["scaled_jacobian"]["mean"].get<double>(), q.mean, 1e-12);
+  const HexMesh medit = read_hex_mesh((out / "hex.mesh").string());
+  EXPECT_EQ(medit.H, hex.H);
+  EXPECT_LT((medit.V - hex.V).cwiseAbs().maxCoeff(), 1e-12);
+  // A bifurcation-free sweep: the five-patch structure, one patch per block.
+  const BaseComplex bc = compute_base_complex(hex);
+  EXPECT_EQ(bc.blocks.size(), 5u);
+  EXPECT_EQ(rep["base_complex"]["components"].get<int>(), 5);
+  EXPECT_EQ(rep["patches"]["count"].get<int>(), 5);
+  EXPECT_TRUE(rep["patches"]["jacobian"]["certified_positive"].get<bool>());
+  EXPECT_LT(rep["patches"]["surface_deviation"]["max_rel"].get<double>(), 0.005);
+  // Every IGA file holds the same five patches.
+  const Multipatch h5 = read_multipatch((out / "patches.h5").string());
+  for (const char* f : {"patches.xml", "patches.mfem", "patches_geopdes.txt"}) {
+    const Multipatch m = read_multipatch((out / f).string());
+    ASSERT_EQ(m.patches.size(), h5.patches.size()) << f;
+    for (size_t p = 0; p < m.patches.size(); ++p)
+      EXPECT_LT((m.patches[p].control_points - h5.patches[p].control_points).cwiseAbs().maxCoeff(), 1e-12) << f;
+  }
+  // `hexsweep check` re-certifies the exported patches.
+  const test::CliResult check = box.run("check hexsweep-out/patches.h5");
+  EXPECT_EQ(check.code, 0) << check.err << check.out;
+}
+
+TEST(CliRun, FailedRunKeepsEarlierResults) {
+  test::CliSandbox box("run_fail");
+  fs::create_directories(box.dir / "hexsweep-out");
+  box.write("hexsweep-out/report.json", "{\"earlier\": true}");
+  // Missing input: bad input, one line naming the file.
+  test::CliResult r = box.run("run missing.off");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing.off"), std::string::npos);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // A torus swept bottom to top has annular slices: unsupported topology.
+  write_surface(box.path("torus.off"), shapes::torus(3.0, 1.0, 16));
+  box.write("flat.json",
+            R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": -0.9}}],)"
+            R"( "max": [{"halfspace": {"normal": [0, 0, -1], "offset": -0.9}}], "slices": 40})");
+  r = box.run("run torus.off -c flat.json --quiet");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(test::slurp(box.dir / "hexsweep-out" / "report.json"), "{\"earlier\": true}");
+  EXPECT_FALSE(fs::exists(box.dir / "hexsweep-out" / "hex.vtu"));
+  // Bad config value: exit 3.
+  r = box.run("run --resolution 3,x,1 --quiet");
+  EXPECT_EQ(r.code, 3) << r.err;
+}
