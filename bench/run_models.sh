@@ -45,24 +45,26 @@ if [ "$keep" = 1 ]; then echo "run_models.sh: outputs in $work" >&2; else trap '
 models=(
   "twisted U-tube (built-in)||"
   "u.off (CGAL)|$cgal/u.off|examples/cgal_u.json"
-  "blade.off (shared)|$surfaces/blade.off|examples/blade.json"
-  "femur.off (shared)|$surfaces/femur.off|examples/femur.json"
+  "blade.off (local)|$surfaces/blade.off|examples/blade.json"
+  "femur.off (local)|$surfaces/femur.off|examples/femur.json"
 )
 # Not supported yet: each must fail with a clear one-line error (listed under the table).
 unsupported=(
   "blade.off (CGAL)|$cgal/blade.off|"
   "femur.off (CGAL)|$cgal/femur.off|examples/cgal_femur.json"
-  "bunny.off (shared)|$surfaces/bunny.off|examples/bunny.json"
-  "bunny.off body (shared)|$surfaces/bunny.off|examples/bunny_body.json"
-  "kitten.off (shared)|$surfaces/kitten.off|"
-  "rockerarm.off (shared)|$surfaces/rockerarm.off|"
+  "bunny.off (local)|$surfaces/bunny.off|examples/bunny.json"
+  "bunny.off body (local)|$surfaces/bunny.off|examples/bunny_body.json"
+  "kitten.off (local)|$surfaces/kitten.off|"
+  "rockerarm.off (local)|$surfaces/rockerarm.off|"
 )
 [ "$extra" = 1 ] && models+=("${unsupported[@]}")
 
+rev="$(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+git -C "$repo" diff --quiet HEAD -- lib tools 2>/dev/null || rev="$rev + uncommitted changes"
 cpu="$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
 mhz="$(grep -m1 'cpu MHz' /proc/cpuinfo | sed 's/.*: //; s/\..*//')"
 echo "Machine: $(nproc) cores ($cpu, $mhz MHz), $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo) RAM," \
-  "load average $(cut -d' ' -f1 /proc/loadavg) at the start; $("$hexsweep" --version); $(date -u +%Y-%m-%d)."
+  "load average $(cut -d' ' -f1 /proc/loadavg) at the start; $("$hexsweep" --version) (source $rev); $(date -u +%Y-%m-%d)."
 echo "Times are wall times of sequential runs (report.json timings_s.total)."
 echo
 echo "| model | exit | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
