@@ -1,7 +1,11 @@
-// `hexsweep slices [INPUT] [-c CONFIG] [--slices N] [--allow-holes] -o DIR`:
+// `hexsweep slices [INPUT] [-c CONFIG] [--slices N] [--allow-holes] [--layout] -o DIR`:
 // the sweep's level sets, each component as DIR/slice_<k>_<c>.vtp (3D points,
 // flattened coordinates `uv` as point data) and DIR/slices.json (per-slice
 // value, components, disk check, flattening method, distortion; saddles).
+// With --layout also the five-patch quad layout of every slice
+// (DIR/layout_<k>_<c>.vtp: quads with patch id, corners p_c and q_c, medial
+// axis) and DIR/corners.vtp (the four corner chains, raw and smoothed), exactly
+// as `hexsweep run` builds them (lib/skeleton2d, lib/sweep/hexmesh_pipeline.h).
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -13,6 +17,8 @@
 #include "mesh/error.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
+#include "skeleton2d/layout_vtp.h"
+#include "sweep/hexmesh_pipeline.h"
 #include "sweep_setup.h"
 
 namespace hexsweep::cli {
@@ -23,7 +29,23 @@ struct SlicesOptions {
   std::string output;
   int slices = 0;  // 0: config's (default 200)
   bool allow_holes = false;
+  bool layout = false;
 };
+
+// Layouts of a bifurcation-free sweep (one disk per level), written as .vtp.
+void write_layouts(const std::vector<LevelSet>& levels, const std::string& dir) {
+  std::vector<SliceComponent> sweep;
+  for (const LevelSet& ls : levels) {
+    if (ls.components.size() != 1 || !ls.components[0].is_disk)
+      throw TopologyError("--layout: level set " + std::to_string(ls.level) + " (u = " + std::to_string(ls.value) +
+                          ") is not one disk; layouts need a bifurcation-free sweep");
+    sweep.push_back(ls.components[0]);
+  }
+  const LayoutConfig config = sweep_layout_config(sweep, HexmeshPipelineConfig{});
+  LayoutStats stats;
+  const std::vector<SliceLayout> layouts = build_layouts(sweep, config, &stats);
+  write_layouts_vtp(dir, layouts, &stats, &sweep);
+}
 
 nlohmann::json point_json(const CriticalPoint& p) {
   return {{"vertex", p.vertex},
@@ -103,6 +125,7 @@ void run_slices(const SlicesOptions& o, const GlobalOptions& global) {
     }
     j["slices"].push_back(lj);
   }
+  if (o.layout) write_layouts(levels, o.output);
   const std::string summary = (std::filesystem::path(o.output) / "slices.json").string();
   write_file_atomically(summary, [&](std::ostream& out) { out << std::setw(1) << j << "\n"; });
   const auto t3 = clock::now();
@@ -129,6 +152,8 @@ void add_slices_command(CLI::App& app, Runner& run, const GlobalOptions& global)
   cmd->add_option("--slices", opts->slices, "Number of level sets (default: config's \"slices\", else 200)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--allow-holes", opts->allow_holes, "Keep slices with holes (for inspection) instead of failing");
+  cmd->add_flag("--layout", opts->layout,
+                "Also write the five-patch quad layout of every slice and the corner chains (layout_*.vtp, corners.vtp)");
   cmd->add_option("-o,--output", opts->output, "Output directory")->required();
   cmd->callback([opts, &run, &global] { run = [opts, &global] { run_slices(*opts, global); }; });
 }

@@ -30,6 +30,27 @@ double component_area(const SliceComponent& c) {
 
 }  // namespace
 
+LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, const HexmeshPipelineConfig& config) {
+  LayoutConfig lc = config.layout;
+  if (lc.resolution.n_u <= 0 && !slices.empty()) {
+    double h = lc.target_edge;
+    if (h <= 0) {
+      std::vector<double> areas;
+      for (const auto& s : slices) areas.push_back(component_area(s));
+      std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
+      h = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
+    }
+    lc.resolution = choose_layout_resolution(slices, h);
+    if (config.resolution_u > 0) lc.resolution.n_u = config.resolution_u;
+    if (config.resolution_v > 0) {
+      lc.resolution.n_ring = std::max(1, int(std::lround(double(lc.resolution.n_ring) * config.resolution_v /
+                                                         std::max(1, lc.resolution.n_v))));
+      lc.resolution.n_v = config.resolution_v;
+    }
+  }
+  return lc;
+}
+
 HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
                                            const HexmeshPipelineConfig& config) {
   using Clock = std::chrono::steady_clock;
@@ -88,23 +109,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   lap("slices");
 
   starting("layouts");
-  LayoutConfig lc = config.layout;
-  if (lc.resolution.n_u <= 0) {
-    double h = lc.target_edge;
-    if (h <= 0) {
-      std::vector<double> areas;
-      for (const auto& s : r.sweep_slices) areas.push_back(component_area(s));
-      std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
-      h = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
-    }
-    lc.resolution = choose_layout_resolution(r.sweep_slices, h);
-    if (config.resolution_u > 0) lc.resolution.n_u = config.resolution_u;
-    if (config.resolution_v > 0) {
-      lc.resolution.n_ring = std::max(1, int(std::lround(double(lc.resolution.n_ring) * config.resolution_v /
-                                                         std::max(1, lc.resolution.n_v))));
-      lc.resolution.n_v = config.resolution_v;
-    }
-  }
+  const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
   r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
   lap("layouts");
 

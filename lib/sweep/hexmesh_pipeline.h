@@ -65,6 +65,11 @@ struct HexmeshPipelineResult {
   double total_seconds() const;
 };
 
+// The layout settings the pipeline uses for a sweep: config.layout, with an
+// automatic resolution (roughly square cells of sqrt(median slice area) /
+// cells_across, overridden by resolution_u / resolution_v) when none is set.
+LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, const HexmeshPipelineConfig& config);
+
 // `name` is used in messages (the input file name). Throws the lib/mesh/error.h
 // classes: InputError for invalid surfaces, ConfigError for bad selectors or
 // resolutions, TopologyError for non-disk or branching level sets.

@@ -89,3 +89,15 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
   r = box.run("run --resolution 3,x,1 --quiet");
   EXPECT_EQ(r.code, 3) << r.err;
 }
+
+TEST(CliSlices, LayoutWritesOneQuadLayoutPerSliceAndTheCornerChains) {
+  test::CliSandbox box("slices_layout");
+  const test::CliResult r = box.run("slices --slices 30 --layout -o sl --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(box.dir / "sl" / "corners.vtp"));
+  EXPECT_TRUE(fs::exists(box.dir / "sl" / "slices.json"));
+  int layouts = 0;
+  for (const auto& e : fs::directory_iterator(box.dir / "sl"))
+    layouts += e.path().filename().string().rfind("layout_", 0) == 0;
+  EXPECT_EQ(layouts, 30);
+}
