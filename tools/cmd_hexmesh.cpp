@@ -7,7 +7,6 @@
 // built-in twisted U-tube is swept from one leg's end cap to the other's.
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,7 +17,9 @@
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
 #include "mesh/error.h"
-#include "shapes/procedural.h"
+#include "pipeline/base_complex_polydata.h"
+#include "pipeline/builtin_example.h"
+#include "pipeline/run_pipeline.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep::cli {
@@ -31,80 +32,6 @@ struct HexmeshOptions {
   bool no_optimize = false;
   bool largest_component = false;
 };
-
-// "U,V,W" with non-negative integers (0: automatic).
-void parse_resolution(const std::string& text, HexmeshPipelineConfig& c) {
-  if (text.empty()) return;
-  int v[3] = {0, 0, 0};
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d,%d,%d%c", &v[0], &v[1], &v[2], &tail) != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0)
-    throw ConfigError("--resolution: expected U,V,W (non-negative integers, 0 = automatic), got '" + text + "'");
-  c.resolution_u = v[0];
-  c.resolution_v = v[1];
-  c.resolution_w = v[2];
-}
-
-Selector halfspace(const Vec3& normal, double offset) {
-  Selector s;
-  s.kind = Selector::Kind::halfspace;
-  s.normal = normal.normalized();
-  s.offset = offset;
-  return s;
-}
-
-// The built-in example's sweep: the two leg ends of shapes::twisted_u_tube()
-// lie in the plane y = 0, one at x < 0 and one at x > 0.
-void builtin_constraints(SweepConfig& sweep) {
-  Selector lo, hi;
-  lo.kind = hi.kind = Selector::Kind::all;
-  lo.children = {halfspace({0, 1, 0}, 1e-3), halfspace({1, 0, 0}, 0)};
-  hi.children = {halfspace({0, 1, 0}, 1e-3), halfspace({-1, 0, 0}, 0)};
-  lo.where = "built-in min";
-  hi.where = "built-in max";
-  sweep.min = {lo};
-  sweep.max = {hi};
-}
-
-// Singular edges (kind 0, their valence) and the 12 edges of every block
-// (kind 1, polylines along the block's grid), for ParaView.
-VtkPolyData base_complex_polydata(const HexMesh& mesh, const BaseComplex& bc) {
-  VtkPolyData p;
-  p.points = mesh.V;
-  std::vector<double> kind, valence, block;
-  for (size_t e = 0; e < bc.singular_edges.size(); ++e) {
-    p.lines.push_back({bc.singular_edges[e][0], bc.singular_edges[e][1]});
-    kind.push_back(0);
-    valence.push_back(bc.singular_edge_valence[e]);
-    block.push_back(-1);
-  }
-  for (size_t b = 0; b < bc.blocks.size(); ++b) {
-    const BaseComplexBlock& B = bc.blocks[b];
-    const int n[3] = {B.a, B.b, B.c};
-    for (int axis = 0; axis < 3; ++axis)
-      for (int s = 0; s < 4; ++s) {
-        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-        std::vector<std::int64_t> line;
-        for (int t = 0; t <= n[axis]; ++t) {
-          int ijk[3];
-          ijk[axis] = t;
-          ijk[a1] = (s & 1) ? n[a1] : 0;
-          ijk[a2] = (s & 2) ? n[a2] : 0;
-          line.push_back(B.vertex(ijk[0], ijk[1], ijk[2]));
-        }
-        p.lines.push_back(line);
-        kind.push_back(1);
-        valence.push_back(-1);
-        block.push_back(double(b));
-      }
-  }
-  auto column = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).eval();
-  };
-  p.cell_data.push_back({"kind", column(kind), true});
-  p.cell_data.push_back({"valence", column(valence), true});
-  p.cell_data.push_back({"block", column(block), true});
-  return p;
-}
 
 void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   auto say = [&](const std::string& line) {
@@ -121,9 +48,9 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   SurfaceMesh surface;
   std::string name = o.input;
   if (o.input.empty()) {
-    surface = shapes::twisted_u_tube();
-    name = "built-in twisted U-tube";
-    if (config.sweep.automatic()) builtin_constraints(config.sweep);
+    surface = builtin_example_surface();
+    name = builtin_example_name();
+    builtin_example_constraints(config.sweep);
   } else {
     std::vector<std::string> notes;
     surface = read_surface(o.input, &notes);
