@@ -10,6 +10,9 @@
 #include <sstream>
 #include <string>
 
+#include "io/write_surface.h"
+#include "mesh/meshes.h"
+
 namespace hexsweep::test {
 
 struct CliResult {
@@ -38,6 +41,11 @@ struct CliSandbox {
   std::string path(const std::string& name) const { return (dir / name).string(); }
   std::string write(const std::string& name, const std::string& content) const {
     std::ofstream(dir / name, std::ios::binary) << content;
+    return path(name);
+  }
+  // Writes `m` in the format of `name`'s extension; returns its path.
+  std::string surface(const std::string& name, const SurfaceMesh& m) const {
+    write_surface(path(name), m);
     return path(name);
   }
   // Runs `hexsweep <args>` with the sandbox as working directory.

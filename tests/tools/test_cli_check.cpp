@@ -1,57 +1,20 @@
 // `hexsweep check` end to end on hex meshes written in each readable format:
 // the report (text and JSON) and the documented exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
+#include <algorithm>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "cli_sandbox.h"
 #include "io/volume_mesh_io.h"
 #include "quality/hex_test_meshes.h"
 
 using namespace hexsweep;
-namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Sandbox {
-  fs::path dir;
-  explicit Sandbox(const std::string& name) {
-    dir = fs::temp_directory_path() / ("hexsweep_check_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Sandbox() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-  RunResult run(const std::string& args) const {
-    const std::string cmd = std::string(HEXSWEEP_BINARY) + " " + args + " > '" + path("stdout") + "' 2> '" +
-                            path("stderr") + "'";
-    RunResult r;
-    const int status = std::system(cmd.c_str());
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir / "stdout");
-    r.err = slurp(dir / "stderr");
-    return r;
-  }
-};
+using test::CliResult;
+using test::slurp;
+using Sandbox = test::CliSandbox;
 
 int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
@@ -63,7 +26,7 @@ TEST(CliCheck, OGridInVtuAndMeshGivesFiveBlocks) {
   for (const std::string ext : {".vtu", ".mesh"}) {
     const std::string file = box.path("ogrid" + ext), json = box.path("report" + ext + ".json");
     write_hex_mesh(file, m);
-    const RunResult r = box.run("check '" + file + "' --json '" + json + "'");
+    const CliResult r = box.run("check '" + file + "' --json '" + json + "'");
     EXPECT_EQ(r.code, 0) << ext << "\n" << r.out << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     EXPECT_NE(r.out.find("base complex: 5 blocks"), std::string::npos) << r.out;
@@ -89,7 +52,7 @@ TEST(CliCheck, InvertedHexGivesQualityExitCodeAndNamesIt) {
   m.V.row(m.H(h, 6)) = m.V.row(m.H(h, 0)) + Eigen::RowVector3d(0.1, 0.1, -0.2);
   const std::string file = box.path("bad.vtu"), json = box.path("bad.json");
   write_hex_mesh(file, m);
-  const RunResult r = box.run("check '" + file + "' --json '" + json + "'");
+  const CliResult r = box.run("check '" + file + "' --json '" + json + "'");
   EXPECT_EQ(r.code, 5) << r.out << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.out.find(" 13 ("), std::string::npos) << r.out;  // listed among the worst
@@ -105,7 +68,7 @@ TEST(CliCheck, InvertedHexGivesQualityExitCodeAndNamesIt) {
 
 TEST(CliCheck, BadInputGivesOneLineAndExitCode2) {
   Sandbox box("badinput");
-  RunResult r = box.run("check '" + box.path("missing.vtu") + "'");
+  CliResult r = box.run("check '" + box.path("missing.vtu") + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   // Non-conforming: a third hex on the face between two others.

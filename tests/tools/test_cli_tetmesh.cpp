@@ -2,15 +2,11 @@
 // exit code, exactly one line on stderr naming the file, and no output file;
 // fixable inputs succeed with a note or warning.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <iterator>
 
+#include "cli_sandbox.h"
 #include "io/volume_mesh_io.h"
-#include "io/write_surface.h"
 #include "shapes/procedural.h"
 
 using namespace hexsweep;
@@ -18,47 +14,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
+using test::CliResult;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Sandbox {
-  fs::path dir;
-  explicit Sandbox(const std::string& name) {
-    dir = fs::temp_directory_path() / ("hexsweep_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir / "out");
-  }
-  ~Sandbox() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string write(const std::string& name, const std::string& content) const {
-    std::ofstream(dir / name, std::ios::binary) << content;
-    return (dir / name).string();
-  }
-  std::string surface(const std::string& name, const SurfaceMesh& m) const {
-    write_surface((dir / name).string(), m);
-    return (dir / name).string();
-  }
-  RunResult run(const std::string& args) const {
-    const std::string cmd = std::string(HEXSWEEP_BINARY) + " " + args + " > '" + (dir / "stdout").string() + "' 2> '" +
-                            (dir / "stderr").string() + "'";
-    RunResult r;
-    const int status = std::system(cmd.c_str());
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir / "stdout");
-    r.err = slurp(dir / "stderr");
-    return r;
-  }
+// Outputs go to out/, so a rejected input can be checked to leave no file.
+struct Sandbox : test::CliSandbox {
+  explicit Sandbox(const std::string& name) : CliSandbox("tetmesh_" + name) { fs::create_directories(dir / "out"); }
   size_t outputs() const { return size_t(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator())); }
   std::string out(const std::string& name) const { return (dir / "out" / name).string(); }
 };
@@ -88,7 +49,7 @@ SurfaceMesh join(const SurfaceMesh& a, const SurfaceMesh& b, int glue_b = -1, in
 // One bad input: exit code 2, one stderr line "hexsweep: <file>: ...<problem>...", no output.
 void expect_rejected(const Sandbox& box, const std::string& input, const std::string& problem, int code = 2) {
   SCOPED_TRACE(input);
-  const RunResult r = box.run("tetmesh '" + input + "' -o '" + box.out("t.vtu") + "' --tet-size 0.2");
+  const CliResult r = box.run("tetmesh '" + input + "' -o '" + box.out("t.vtu") + "' --tet-size 0.2");
   EXPECT_EQ(r.code, code) << r.err;
   EXPECT_EQ(r.err.rfind("hexsweep: " + input + ": ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
@@ -102,7 +63,7 @@ void expect_rejected(const Sandbox& box, const std::string& input, const std::st
 TEST(CliTetmesh, BuiltInExampleToVtuAndMesh) {
   Sandbox box("ok");
   for (const char* name : {"u.vtu", "u.mesh"}) {
-    const RunResult r = box.run("tetmesh -o '" + box.out(name) + "' --tet-size 0.08");
+    const CliResult r = box.run("tetmesh -o '" + box.out(name) + "' --tet-size 0.08");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_NE(r.out.find(" tets "), std::string::npos) << r.out;
@@ -120,7 +81,7 @@ TEST(CliTetmesh, UsageErrors) {
   EXPECT_EQ(box.run("tetmesh").code, 1);  // -o is required
   EXPECT_EQ(box.outputs(), 0u);
   EXPECT_EQ(box.run("--help").code, 0);
-  const RunResult v = box.run("--version");
+  const CliResult v = box.run("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.out.rfind("hexsweep ", 0), 0u) << v.out;
 }
@@ -128,7 +89,7 @@ TEST(CliTetmesh, UsageErrors) {
 TEST(CliTetmesh, UnwritableOutputIsAnOutputError) {
   Sandbox box("unwritable");
   const std::string in = box.surface("box.off", shapes::box(Vec3(0, 0, 0), Vec3(1, 1, 1), 2));
-  const RunResult r = box.run("tetmesh '" + in + "' -o '" + (box.dir / "no_such_dir" / "t.vtu").string() + "' --tet-size 0.2");
+  const CliResult r = box.run("tetmesh '" + in + "' -o '" + (box.dir / "no_such_dir" / "t.vtu").string() + "' --tet-size 0.2");
   EXPECT_EQ(r.code, 6) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
@@ -185,7 +146,7 @@ TEST(CliTetmesh, FixableInputsSucceedWithANote) {
   const std::string cube = box.write("cube.off",
                                      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                                      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
-  RunResult r = box.run("tetmesh '" + cube + "' -o '" + box.out("cube.vtu") + "' --tet-size 0.2");
+  CliResult r = box.run("tetmesh '" + cube + "' -o '" + box.out("cube.vtu") + "' --tet-size 0.2");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("triangulated 6 polygons"), std::string::npos) << r.err;
   // Inward: flipped with a warning; the tets still fill the unit volume.
