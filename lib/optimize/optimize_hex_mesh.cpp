@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "optimize/hex_objective.h"
 #include "optimize/hex_structure.h"
@@ -51,6 +52,21 @@ struct Context {
   bool free_singular_curves = true;
 
   bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
+
+  // (minimum quality of v's hexes, sum of their capped frame qualities) with v at p.
+  std::pair<double, double> local_objective(int v, const Vec3& p, double cap) const {
+    double q = 1.0, soft = 0.0;
+    for (int h : s.vertex_hexes[size_t(v)]) {
+      Vec3 c[8];
+      for (int k = 0; k < 8; ++k) {
+        const int w = mesh.H(h, k);
+        c[k] = w == v ? p : Vec3(mesh.V.row(w).transpose());
+      }
+      q = std::min(q, hex_quality(c));
+      soft += hex_soft_quality(c, cap);
+    }
+    return {q, soft};
+  }
 
   // Minimum quality of v's hexes with v placed at p.
   double local_quality(int v, const Vec3& p) const {
@@ -126,10 +142,12 @@ struct Context {
   }
 
   // Pattern search raising v's local minimum quality.
-  void optimize_vertex(int v) const {
+  // Lexicographic: the minimum never drops; at an equal minimum the capped
+  // frame sum decides (see hex_soft_quality).
+  void optimize_vertex(int v, double cap) const {
     if (s.mobility[size_t(v)] == VertexMobility::fixed) return;
     Vec3 cur = mesh.V.row(v).transpose();
-    double best = local_quality(v, cur);
+    std::pair<double, double> best = local_objective(v, cur, cap);
     std::vector<Vec3> dirs;
     VertexMobility mobility = s.mobility[size_t(v)];
     // Interior singular curves may move off their initial line here: the curve
@@ -164,17 +182,20 @@ struct Context {
     const double edge = mean_edge(v);
     double h = 0.2 * edge;
     for (int it = 0; it < 40 && h > 1e-3 * edge; ++it) {
-      double step_best = best;
+      std::pair<double, double> step_best = best;
       Vec3 step_p = cur;
+      auto better = [](const std::pair<double, double>& a, const std::pair<double, double>& b) {
+        return a.first > b.first + 1e-12 || (a.first >= b.first && a.second > b.second + 1e-12);
+      };
       for (const Vec3& d : dirs) {
         const Vec3 p = mobility == VertexMobility::free ? Vec3(cur + h * d) : constrain(v, cur + h * d);
-        const double q = local_quality(v, p);
-        if (q > step_best) {
+        const std::pair<double, double> q = local_objective(v, p, cap);
+        if (better(q, step_best)) {
           step_best = q;
           step_p = p;
         }
       }
-      if (step_best > best + 1e-12) {
+      if (better(step_best, best)) {
         best = step_best;
         cur = step_p;
         mesh.V.row(v) = cur.transpose();
@@ -246,6 +267,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       });
   auto t1 = Clock::now();
 
+  int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
   for (int pass = 0; pass < config.optimization_passes; ++pass) {
     const Eigen::VectorXd q = all_quality(mesh);
     std::vector<char> active(size_t(nv), 0);
@@ -253,16 +275,32 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     for (int h = 0; h < nh; ++h)
       if (q[h] < config.target)
         for (int c = 0; c < 8; ++c) active[size_t(mesh.H(h, c))] = 1;
+    // One ring more: a bad hex next to the surface or a cap often needs its
+    // neighbours to make room before its own vertices can move.
+    {
+      std::vector<char> ring = active;
+      for (int h = 0; h < nh; ++h) {
+        bool touch = false;
+        for (int c = 0; c < 8 && !touch; ++c) touch = active[size_t(mesh.H(h, c))];
+        if (touch && q[h] < 1.5 * config.target)
+          for (int c = 0; c < 8; ++c) ring[size_t(mesh.H(h, c))] = 1;
+      }
+      active.swap(ring);
+    }
     for (int v = 0; v < nv; ++v) count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
     if (count == 0) break;
     const double before = q.minCoeff();
+    const int bad_before = int((q.array() < config.target).count());
     for (const auto& cls : colours)
       tbb::parallel_for(0, int(cls.size()), [&](int i) {
         const int v = cls[size_t(i)];
-        if (active[size_t(v)]) ctx.optimize_vertex(v);
+        if (active[size_t(v)]) ctx.optimize_vertex(v, config.target);
       });
-    const double after = all_quality(mesh).minCoeff();
-    if (after <= before + 1e-6 && pass > 1) break;
+    const Eigen::VectorXd q1 = all_quality(mesh);
+    const double after = q1.minCoeff();
+    const int bad_after = int((q1.array() < config.target).count());
+    stalled = (after <= before + 1e-6 && bad_after >= bad_before) ? stalled + 1 : 0;
+    if (stalled >= 2) break;
   }
   auto t2 = Clock::now();
 
