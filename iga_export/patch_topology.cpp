@@ -4,7 +4,7 @@
 #include <map>
 #include <numeric>
 
-#include "iga_export/volume_eval.h"
+#include "spline/spline_eval.h"
 
 namespace hexsweep::iga {
 
@@ -88,7 +88,7 @@ std::vector<CornerIds> corner_ids_from_geometry(const Multipatch& mp, double tol
   std::vector<Vec3> x(size_t(8 * n));
   for (int p = 0; p < n; ++p)
     for (int c = 0; c < 8; ++c)
-      x[size_t(8 * p + c)] = evaluate_volume_normalized(mp.patches[size_t(p)], corner_parameter(c)).x;
+      x[size_t(8 * p + c)] = evaluate(mp.patches[size_t(p)], domain_point(mp.patches[size_t(p)], corner_parameter(c)));
   UnionFind uf(8 * n);
   // Sort along x so only nearby candidates are compared.
   std::vector<int> order(x.size());
@@ -163,8 +163,8 @@ double interface_mismatch(const Multipatch& mp, const PatchInterface& f, int n) 
       ta[side_direction(f.side_a)] = side_is_max(f.side_a) ? 1.0 : 0.0;
       ta[t[0]] = n > 1 ? double(i) / (n - 1) : 0.5;
       ta[t[1]] = n > 1 ? double(j) / (n - 1) : 0.5;
-      const Vec3 xa = evaluate_volume_normalized(a, ta).x;
-      const Vec3 xb = evaluate_volume_normalized(b, map_across(f, ta)).x;
+      const Vec3 xa = evaluate(a, domain_point(a, ta));
+      const Vec3 xb = evaluate(b, domain_point(b, map_across(f, ta)));
       worst = std::max(worst, (xa - xb).norm());
     }
   return worst;

@@ -2,11 +2,12 @@
 
 #include <sstream>
 
-#include "iga_export/bezier_extraction.h"
 #include "iga_export/text_scan.h"
 #include "iga_export/volume_check.h"
-#include "iga_export/volume_eval.h"
 #include "mesh/atomic_file.h"
+#include "spline/bezier_extraction.h"
+#include "spline/knot_vector.h"
+#include "spline/spline_eval.h"
 
 namespace hexsweep {
 
@@ -39,36 +40,42 @@ std::string vtk_bezier_string(const Multipatch& mp) {
   long long point_base = 0, cells = 0, offset = 0;
   for (size_t p = 0; p < mp.patches.size(); ++p) {
     const SplineVolume& v = mp.patches[p];
-    const iga::BezierNet net = iga::bezier_extraction(v);
+    // The refined net is every element's Bezier net, boundary points shared.
+    const SplineVolume net = bezier_refinement(v);
+    std::array<int, 3> elements, count;
     // Parameter of each refined point: element start + local lattice fraction.
     std::array<std::vector<double>, 3> par;
     for (int d = 0; d < 3; ++d) {
-      const int deg = net.degree[size_t(d)];
-      for (int s = 0; s < net.count[size_t(d)]; ++s) {
-        const int e = std::min(s / deg, net.elements[size_t(d)] - 1);
-        const double a = net.breaks[size_t(d)][size_t(e)], b = net.breaks[size_t(d)][size_t(e + 1)];
+      const int deg = net.basis[size_t(d)].degree;
+      const std::vector<double> br = breaks(v.basis[size_t(d)]);
+      elements[size_t(d)] = int(br.size()) - 1;
+      count[size_t(d)] = net.count(d);
+      for (int s = 0; s < count[size_t(d)]; ++s) {
+        const int e = std::min(s / deg, elements[size_t(d)] - 1);
+        const double a = br[size_t(e)], b = br[size_t(e + 1)];
         par[size_t(d)].push_back(a + (b - a) * double(s - e * deg) / deg);
       }
     }
-    for (int k = 0; k < net.count[2]; ++k)
-      for (int j = 0; j < net.count[1]; ++j)
-        for (int i = 0; i < net.count[0]; ++i) {
-          const Eigen::Index r = i + net.count[0] * (j + net.count[1] * k);
-          pts << format_double(net.points(r, 0)) << " " << format_double(net.points(r, 1)) << " "
-              << format_double(net.points(r, 2)) << "\n";
-          wts << format_double(net.weights[r]) << "\n";
-          const iga::VolumeSample s = iga::evaluate_volume(v, Vec3(par[0][size_t(i)], par[1][size_t(j)], par[2][size_t(k)]));
-          det << format_double(s.jacobian.determinant()) << "\n";
+    for (int k = 0; k < count[2]; ++k)
+      for (int j = 0; j < count[1]; ++j)
+        for (int i = 0; i < count[0]; ++i) {
+          const Eigen::Index r = net.index(i, j, k);
+          pts << format_double(net.control_points(r, 0)) << " " << format_double(net.control_points(r, 1)) << " "
+              << format_double(net.control_points(r, 2)) << "\n";
+          wts << format_double(net.rational() ? net.weights[r] : 1.0) << "\n";
+          Eigen::Matrix3d J;
+          evaluate_jacobian(v, Vec3(par[0][size_t(i)], par[1][size_t(j)], par[2][size_t(k)]), J);
+          det << format_double(J.determinant()) << "\n";
         }
-    const int P = net.degree[0], Q = net.degree[1], R = net.degree[2];
+    const int P = net.basis[0].degree, Q = net.basis[1].degree, R = net.basis[2].degree;
     std::vector<long long> local(size_t((P + 1) * (Q + 1) * (R + 1)));
-    for (int e2 = 0; e2 < net.elements[2]; ++e2)
-      for (int e1 = 0; e1 < net.elements[1]; ++e1)
-        for (int e0 = 0; e0 < net.elements[0]; ++e0) {
+    for (int e2 = 0; e2 < elements[2]; ++e2)
+      for (int e1 = 0; e1 < elements[1]; ++e1)
+        for (int e0 = 0; e0 < elements[0]; ++e0) {
           for (int c = 0; c <= R; ++c)
             for (int b = 0; b <= Q; ++b)
               for (int a = 0; a <= P; ++a)
-                local[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] = point_base + net.row(e0, e1, e2, a, b, c);
+                local[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] = point_base + net.index(e0 * P + a, e1 * Q + b, e2 * R + c);
           for (size_t m = 0; m < local.size(); ++m) conn << (m ? " " : "") << local[m];
           conn << "\n";
           offset += (long long)local.size();
@@ -78,7 +85,7 @@ std::string vtk_bezier_string(const Multipatch& mp) {
           pid << p << "\n";
           ++cells;
         }
-    point_base += net.points.rows();
+    point_base += net.control_points.rows();
   }
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"

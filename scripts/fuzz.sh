@@ -13,9 +13,10 @@ mkdir -p "$out"
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not installed (apt-get install -y clang)"; exit 1; }
 hdf5_inc=$(pkg-config --cflags hdf5 2>/dev/null || echo -I/usr/include/hdf5/serial)
 hdf5_lib=$(pkg-config --libs-only-L hdf5 2>/dev/null || echo -L/usr/lib/x86_64-linux-gnu/hdf5/serial)
-srcs="$root/iga_export/text_scan.cpp $root/iga_export/volume_check.cpp $root/iga_export/volume_eval.cpp
-      $root/iga_export/patch_topology.cpp $root/iga_export/gismo_xml.cpp $root/iga_export/geopdes_txt.cpp
-      $root/iga_export/mfem_nurbs.cpp $root/iga_export/hdf5_layout.cpp $root/lib/mesh/atomic_file.cpp"
+srcs="$root/iga_export/text_scan.cpp $root/iga_export/volume_check.cpp $root/lib/spline/spline_eval.cpp
+      $root/lib/spline/knot_vector.cpp $root/iga_export/patch_topology.cpp $root/iga_export/gismo_xml.cpp
+      $root/iga_export/geopdes_txt.cpp $root/iga_export/mfem_nurbs.cpp $root/iga_export/hdf5_layout.cpp
+      $root/lib/mesh/atomic_file.cpp"
 declare -A id=([xml]=1 [mfem]=2 [txt]=3 [h5]=4)
 for f in $formats; do
   bin=$out/fuzz_$f

@@ -16,10 +16,10 @@
 #include "commands.h"
 #include "iga_export/multipatch_io.h"
 #include "iga_export/patch_topology.h"
-#include "iga_export/volume_eval.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "spline/certify_jacobian.h"
+#include "spline/spline_eval.h"
 
 namespace hexsweep::cli {
 namespace {
@@ -42,8 +42,9 @@ void sample_det(const SplineVolume& v, int n, double& lo, double& hi) {
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) {
-        const double d = iga::evaluate_volume(v, iga::domain_lower(v) + Vec3(i, j, k).cwiseProduct(iga::domain_upper(v) - iga::domain_lower(v)) / n)
-                             .jacobian.determinant();
+        Eigen::Matrix3d J;
+        evaluate_jacobian(v, domain_point(v, Vec3(i, j, k) / n), J);
+        const double d = J.determinant();
         lo = std::min(lo, d), hi = std::max(hi, d);
       }
 }

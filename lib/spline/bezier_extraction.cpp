@@ -5,21 +5,27 @@
 
 namespace hexsweep {
 
-std::vector<BezierElement> extract_bezier_elements(const SplineVolume& volume) {
+SplineVolume bezier_refinement(const SplineVolume& volume) {
   SplineVolume v = volume;
-  std::vector<double> br[3];
   for (int d = 0; d < 3; ++d) {
     const KnotVector& kv = v.basis[size_t(d)];
-    br[d] = breaks(kv);
+    const std::vector<double> br = breaks(kv);
     std::vector<double> ins;
-    for (size_t e = 1; e + 1 < br[d].size(); ++e) {
-      const double t = br[d][e];
+    for (size_t e = 1; e + 1 < br.size(); ++e) {
+      const double t = br[e];
       int mult = 0;
       for (double k : kv.knots) mult += (k == t);
       for (int r = mult; r < kv.degree; ++r) ins.push_back(t);
     }
     if (!ins.empty()) v = insert_knots(v, d, ins);
   }
+  return v;
+}
+
+std::vector<BezierElement> extract_bezier_elements(const SplineVolume& volume) {
+  const SplineVolume v = bezier_refinement(volume);
+  std::vector<double> br[3];
+  for (int d = 0; d < 3; ++d) br[d] = breaks(volume.basis[size_t(d)]);
   const int p[3] = {v.basis[0].degree, v.basis[1].degree, v.basis[2].degree};
   const int ne[3] = {int(br[0].size()) - 1, int(br[1].size()) - 1, int(br[2].size()) - 1};
   std::vector<BezierElement> out(static_cast<size_t>(ne[0]) * size_t(ne[1]) * size_t(ne[2]));

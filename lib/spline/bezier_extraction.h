@@ -17,6 +17,13 @@ struct BezierElement {
   int index(int i, int j, int k) const { return i + (degree[0] + 1) * (j + (degree[1] + 1) * k); }
 };
 
+// The same volume with every interior break raised to multiplicity = degree
+// (exact knot insertion). Its control net is the Bezier net of all elements with
+// the points on element boundaries shared: element (e0, e1, e2)'s point (i, j, k)
+// is index(e0 p0 + i, e1 p1 + j, e2 p2 + k); weights stay empty unless rational.
+// Precondition: check_volume(volume) passes.
+SplineVolume bezier_refinement(const SplineVolume& volume);
+
 // All elements, direction u fastest (element (e0, e1, e2) at e0 + n0 (e1 + n1 e2)).
 // Precondition: check_volume(volume) passes.
 std::vector<BezierElement> extract_bezier_elements(const SplineVolume& volume);

@@ -21,6 +21,13 @@ inline double domain_hi(const SplineVolume& v, int d) {
   return kv.knots[size_t(kv.size())];
 }
 
+// The parameter at normalized coordinates t in [0,1]^3 of the domain.
+inline Vec3 domain_point(const SplineVolume& v, const Vec3& t) {
+  Vec3 uvw;
+  for (int d = 0; d < 3; ++d) uvw[d] = domain_lo(v, d) + t[d] * (domain_hi(v, d) - domain_lo(v, d));
+  return uvw;
+}
+
 // Throws ConfigError unless knots, control point and weight counts are consistent
 // and weights (if any) are positive.
 void check_volume(const SplineVolume& volume);

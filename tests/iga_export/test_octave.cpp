@@ -12,7 +12,7 @@
 
 #include "iga_export/geopdes_txt.h"
 #include "iga_export/multipatch_io.h"
-#include "iga_export/volume_eval.h"
+#include "spline/spline_eval.h"
 #include "iga_test_shapes.h"
 
 using namespace hexsweep;
@@ -72,7 +72,7 @@ int compare_points(const Multipatch& mp, const std::string& text, double tol) {
     in >> p >> a >> b >> c >> x[0] >> x[1] >> x[2];
     EXPECT_LT(p, int(mp.patches.size()));
     if (p >= int(mp.patches.size())) return count;
-    const Vec3 ours = iga::evaluate_volume_normalized(mp.patches[size_t(p)], Vec3(grid[a], grid[b], grid[c])).x;
+    const Vec3 ours = evaluate(mp.patches[size_t(p)], domain_point(mp.patches[size_t(p)], Vec3(grid[a], grid[b], grid[c])));
     worst = std::max(worst, (ours - x).norm());
     ++count;
   }

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "iga_export/multipatch_io.h"
-#include "iga_export/volume_eval.h"
+#include "spline/spline_eval.h"
 #include "iga_test_shapes.h"
 #include "mesh/error.h"
 
@@ -104,7 +104,7 @@ TEST(RoundTripGeometry, CylinderIsExact) {
   const Multipatch mp = test::ogrid_cylinder(false);
   for (int q = 1; q <= 4; ++q)
     for (double t : {0.0, 0.13, 0.5, 0.77, 1.0}) {
-      const Vec3 x = iga::evaluate_volume_normalized(mp.patches[size_t(q)], Vec3(1.0, t, 0.4)).x;
+      const Vec3 x = evaluate(mp.patches[size_t(q)], domain_point(mp.patches[size_t(q)], Vec3(1.0, t, 0.4)));
       EXPECT_NEAR(std::hypot(x[0], x[1]), 1.0, 1e-14);
     }
 }

@@ -7,11 +7,11 @@
 
 #include <sstream>
 
-#include "iga_export/bezier_extraction.h"
 #include "iga_export/multipatch_io.h"
-#include "iga_export/volume_eval.h"
 #include "iga_export/vtk_bezier.h"
 #include "iga_test_shapes.h"
+#include "spline/bezier_extraction.h"
+#include "spline/spline_eval.h"
 
 using namespace hexsweep;
 
@@ -73,21 +73,12 @@ TEST(VtkBezier, VtkEvaluatesOurCellsLikeOurSplines) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   long long points = 0;
   for (size_t p = 0; p < mp.patches.size(); ++p) {
-    const iga::BezierNet net = iga::bezier_extraction(mp.patches[p]);
-    points += net.points.rows();
-    lo = lo.cwiseMin(net.points.colwise().minCoeff().transpose());
-    hi = hi.cwiseMax(net.points.colwise().maxCoeff().transpose());
-    for (int e2 = 0; e2 < net.elements[2]; ++e2)
-      for (int e1 = 0; e1 < net.elements[1]; ++e1)
-        for (int e0 = 0; e0 < net.elements[0]; ++e0) {
-          const int e[3] = {e0, e1, e2};
-          Cell c{int(p), Vec3(), Vec3()};
-          for (int d = 0; d < 3; ++d) {
-            c.lo[d] = net.breaks[size_t(d)][size_t(e[d])];
-            c.hi[d] = net.breaks[size_t(d)][size_t(e[d] + 1)];
-          }
-          cells.push_back(c);
-        }
+    const SplineVolume net = bezier_refinement(mp.patches[p]);  // shared Bezier points
+    points += net.control_points.rows();
+    lo = lo.cwiseMin(net.control_points.colwise().minCoeff().transpose());
+    hi = hi.cwiseMax(net.control_points.colwise().maxCoeff().transpose());
+    for (const BezierElement& el : extract_bezier_elements(mp.patches[p]))  // e0 fastest, as the writer
+      cells.push_back({int(p), Vec3(el.lo[0], el.lo[1], el.lo[2]), Vec3(el.hi[0], el.hi[1], el.hi[2])});
   }
   std::istringstream in(out);
   std::string tag;
@@ -120,7 +111,7 @@ TEST(VtkBezier, VtkEvaluatesOurCellsLikeOurSplines) {
       const Vec3& r = pc[size_t(checked % int(pc.size()))];
       const Cell& c = cells[size_t(i)];
       const Vec3 uvw = c.lo + r.cwiseProduct(c.hi - c.lo);
-      const Vec3 ours = iga::evaluate_volume(mp.patches[size_t(c.patch)], uvw).x;
+      const Vec3 ours = evaluate(mp.patches[size_t(c.patch)], uvw);
       worst = std::max(worst, (ours - x).norm());
       ++checked;
     } else {
