@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "knot_fixture.h"
 #include "spline/bernstein.h"
 #include "spline/bezier_extraction.h"
 #include "spline/certify_jacobian.h"
@@ -15,14 +16,7 @@ using namespace hexsweep;
 
 namespace {
 
-KnotVector knots(int p, std::vector<double> interior) {
-  KnotVector kv;
-  kv.degree = p;
-  for (int i = 0; i <= p; ++i) kv.knots.push_back(0);
-  for (double t : interior) kv.knots.push_back(t);
-  for (int i = 0; i <= p; ++i) kv.knots.push_back(1);
-  return kv;
-}
+using test::knots;
 
 SplineVolume perturbed_cube(int p, double amplitude, unsigned seed) {
   std::mt19937 rng(seed);

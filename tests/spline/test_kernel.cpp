@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "knot_fixture.h"
 #include "spline/bezier_extraction.h"
 #include "spline/knot_vector.h"
 #include "spline/refine.h"
@@ -13,14 +14,7 @@ using namespace hexsweep;
 
 namespace {
 
-KnotVector knots(int p, std::vector<double> interior) {
-  KnotVector kv;
-  kv.degree = p;
-  for (int i = 0; i <= p; ++i) kv.knots.push_back(0);
-  for (double t : interior) kv.knots.push_back(t);
-  for (int i = 0; i <= p; ++i) kv.knots.push_back(1);
-  return kv;
-}
+using test::knots;
 
 // A curved random volume: a perturbed grid, so every test sees real geometry.
 SplineVolume random_volume(int p0, int p1, int p2, bool rational, unsigned seed) {
