@@ -1,27 +1,18 @@
 #include "skeleton2d/medial_axis.h"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <map>
 
 #include "mesh/error.h"
+#include "skeleton2d/cdt2.h"
 
 namespace hexsweep {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using cdt2::CDT;
+using cdt2::K;
 
 Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c) {
   const Vec2 ab = b - a, ac = c - a;
@@ -33,26 +24,6 @@ Vec2 circumcentre(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 // Faces reachable from the infinite face without crossing a constraint get
 // info -1 (outside); the others get info 0 for now (inside).
-void mark_domain(CDT& cdt) {
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -2;
-  std::deque<CDT::Face_handle> q{cdt.infinite_face()};
-  cdt.infinite_face()->info() = -1;
-  std::vector<CDT::Face_handle> inside_seeds;
-  while (!q.empty()) {
-    auto f = q.front();
-    q.pop_front();
-    for (int i = 0; i < 3; ++i) {
-      auto g = f->neighbor(i);
-      if (g->info() != -2) continue;
-      if (cdt.is_constrained(CDT::Edge(f, i))) continue;
-      g->info() = -1;
-      q.push_back(g);
-    }
-  }
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() == -2) f->info() = 0;
-}
-
 bool triangulate(const Eigen::MatrixX2d& S, MedialAxis& m) {
   const int n = int(S.rows());
   CDT cdt;
@@ -68,7 +39,7 @@ bool triangulate(const Eigen::MatrixX2d& S, MedialAxis& m) {
     return false;  // intersecting constraints: polygon not simple
   }
   if (int(cdt.number_of_vertices()) != n) return false;
-  mark_domain(cdt);
+  cdt2::mark_inside(cdt, 0);
   int count = 0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     if (f->info() >= 0) f->info() = count++;

@@ -1,46 +1,19 @@
 #include "skeleton2d/patch_map.h"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 #include "mesh/error.h"
+#include "skeleton2d/cdt2.h"
 #include "skeleton2d/polygon2d.h"
 
 namespace hexsweep {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
-
-void mark_inside(CDT& cdt) {
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = 0;
-  std::deque<CDT::Face_handle> q{cdt.infinite_face()};
-  cdt.infinite_face()->info() = -1;
-  while (!q.empty()) {
-    auto f = q.front();
-    q.pop_front();
-    for (int i = 0; i < 3; ++i) {
-      auto g = f->neighbor(i);
-      if (g->info() != 0 || cdt.is_constrained(CDT::Edge(f, i))) continue;
-      g->info() = -1;
-      q.push_back(g);
-    }
-  }
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() == 0) f->info() = 1;
-}
+using cdt2::CDT;
+using cdt2::K;
 
 }  // namespace
 
@@ -114,7 +87,7 @@ Eigen::MatrixX2d map_patch_grid(const std::array<Eigen::MatrixX2d, 4>& sides, in
         side_mask.push_back(0);
       }
   }
-  mark_inside(cdt);
+  cdt2::mark_inside(cdt, 1);
   // Split edges joining two vertices of the same side (they would map onto a line).
   for (int guard = 0; guard < 200; ++guard) {
     std::vector<Vec2> mids;
@@ -135,7 +108,7 @@ Eigen::MatrixX2d map_patch_grid(const std::array<Eigen::MatrixX2d, 4>& sides, in
       X.push_back(p);
       side_mask.push_back(0);
     }
-    mark_inside(cdt);
+    cdt2::mark_inside(cdt, 1);
   }
 
   // Mean value coordinates for interior vertices.
