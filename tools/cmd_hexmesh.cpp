@@ -6,13 +6,13 @@
 // (quality_failure) after writing if inverted hexes remain. Without INPUT the
 // built-in twisted U-tube is swept from one leg's end cap to the other's.
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "commands.h"
+#include "mesh_output_validator.h"
 #include "io/read_surface.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
@@ -108,13 +108,7 @@ void add_hexmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global
                 "Keep only the component enclosing the largest volume instead of failing");
   cmd->add_option("-o,--output", opts->output, "Hex mesh to write (.vtu or .mesh)")
       ->required()
-      ->check(CLI::Validator(
-          [](std::string& p) -> std::string {
-            std::string ext = std::filesystem::path(p).extension().string();
-            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-            return ext == ".mesh" || ext == ".vtu" ? "" : "the output must end in .mesh or .vtu";
-          },
-          "hex.(vtu|mesh)"));
+      ->check(mesh_output_validator("hex.(vtu|mesh)"));
   cmd->callback([opts, &run, &global] { run = [opts, &global] { run_hexmesh(*opts, global); }; });
 }
 

@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
+#include "mesh_output_validator.h"
 #include "io/read_surface.h"
 #include "io/volume_mesh_io.h"
 #include "mesh/error.h"
@@ -117,13 +117,7 @@ void add_tetmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global
                   "Closed surface (.off .obj .stl .ply); without it the built-in twisted U-tube is used");
   cmd->add_option("-o,--output", opts->output, "Tet mesh to write (.mesh MEDIT or .vtu VTK XML)")
       ->required()
-      ->check(CLI::Validator(
-          [](std::string& p) -> std::string {
-            std::string ext = std::filesystem::path(p).extension().string();
-            for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-            return ext == ".mesh" || ext == ".vtu" ? "" : "the output must end in .mesh or .vtu";
-          },
-          "OUT.(mesh|vtu)"));
+      ->check(mesh_output_validator("OUT.(mesh|vtu)"));
   cmd->add_option("--tet-size", opts->tet.tet_size, "Target tet edge length relative to the bounding-box diagonal")
       ->check(CLI::Range(0.002, 1.0))
       ->capture_default_str();
