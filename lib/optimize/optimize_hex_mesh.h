@@ -28,7 +28,7 @@ struct OptimizeConfig {
   double relaxation = 0.7;        // fraction of the Laplacian step taken
   bool smart = true;              // reject moves that lower local quality (see above)
   double smart_floor = 1.0;       // 1: a move may never lower its hexes' minimum quality
-  int optimization_passes = 20;
+  int optimization_passes = 60;
   double target = 0.5;            // optimise vertices of hexes below this quality (raising the
                                   // minimum costs mean quality, so only bad hexes are touched)
   double feature_angle = 50.0;    // degrees; boundary dihedral angle that makes a feature curve

@@ -1,0 +1,93 @@
+// Regression for the sweep ends on smooth domes (the femur, blade and bunny
+// trouble): a capsule swept tip to tip, min and max small point-like regions
+// on the two hemispherical domes. The end layouts are carried onto the domes
+// (sweep_caps), which leaves hexes at the rim with two faces on one smooth
+// surface; before the optimiser's untangling was made lexicographic (minimum
+// first, capped frame sum as tie-breaker, one ring of neighbours active) the
+// optimised mesh ended at min SJ 0.086 (the assembled one has 4 inverted
+// hexes); now 0.122. The rim geometry, not the optimiser, bounds it.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include <cmath>
+
+#include "mesh/error.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+namespace {
+
+Selector halfspace(const Vec3& normal, double offset) {
+  Selector s;
+  s.kind = Selector::Kind::halfspace;
+  s.normal = normal.normalized();
+  s.offset = offset;
+  return s;
+}
+
+// Capsule of radius r around the z segment [0, length] as a surface of
+// revolution: pole, latitude rings (hemisphere, cylinder, hemisphere), pole;
+// outward oriented.
+SurfaceMesh capsule(double r, double length, int around = 48, int quarter = 12, int along = 24) {
+  std::vector<Vec3> profile;  // (radius, 0, z) from the bottom pole up, poles excluded
+  const double pi = std::acos(-1.0);
+  for (int i = 1; i <= quarter; ++i) {
+    const double a = -pi / 2 + pi / 2 * i / quarter;
+    profile.emplace_back(r * std::cos(a), 0, r * std::sin(a));
+  }
+  for (int i = 1; i < along; ++i) profile.emplace_back(r, 0, length * i / along);
+  for (int i = 0; i < quarter; ++i) {
+    const double a = pi / 2 * i / quarter;
+    profile.emplace_back(r * std::cos(a), 0, length + r * std::sin(a));
+  }
+  const int nr = int(profile.size());
+  SurfaceMesh m;
+  m.V.resize(2 + Eigen::Index(nr) * around, 3);
+  m.V.row(0) = Vec3(0, 0, -r).transpose();
+  for (int i = 0; i < nr; ++i)
+    for (int j = 0; j < around; ++j) {
+      const double t = 2 * pi * j / around;
+      m.V.row(1 + i * around + j) = Vec3(profile[size_t(i)].x() * std::cos(t), profile[size_t(i)].x() * std::sin(t),
+                                         profile[size_t(i)].z()).transpose();
+    }
+  const int top = 1 + nr * around;
+  m.V.row(top) = Vec3(0, 0, length + r).transpose();
+  std::vector<Eigen::Vector3i> f;
+  auto id = [&](int i, int j) { return 1 + i * around + (j % around); };
+  for (int j = 0; j < around; ++j) {
+    f.emplace_back(0, id(0, j + 1), id(0, j));
+    for (int i = 0; i + 1 < nr; ++i) {
+      f.emplace_back(id(i, j), id(i, j + 1), id(i + 1, j + 1));
+      f.emplace_back(id(i, j), id(i + 1, j + 1), id(i + 1, j));
+    }
+    f.emplace_back(top, id(nr - 1, j), id(nr - 1, j + 1));
+  }
+  m.F.resize(Eigen::Index(f.size()), 3);
+  for (size_t k = 0; k < f.size(); ++k) m.F.row(Eigen::Index(k)) = f[k].transpose();
+  return m;
+}
+
+TEST(DomeCap, CapsuleTipToTip) {
+  const SurfaceMesh surface = capsule(0.6, 2.4);
+  const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
+  HexmeshPipelineConfig config;
+  // Small caps of the two domes: the sweep ends are (nearly) points.
+  config.sweep.min = {halfspace({0, 0, 1}, zmin + 0.08)};
+  config.sweep.max = {halfspace({0, 0, -1}, -(zmax - 0.08))};
+  config.sweep.slices = 40;
+  config.tetra.tet_size = 0.06;
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, "capsule", config);
+  const auto& h = r.hex;
+  std::cout << "capsule: " << h.mesh.H.rows() << " hexes (n_w " << h.sweep.n_w << "), SJ min " << h.quality.min
+            << " mean " << h.quality.mean << ", inverted " << h.quality.inverted << " (assembled "
+            << h.optimization.initial_min_quality << ", " << h.optimization.initial_inverted
+            << " inverted), cap travel " << h.sweep.cap_travel[0] << " / " << h.sweep.cap_travel[1] << "\n";
+  EXPECT_EQ(h.quality.inverted, 0);
+  EXPECT_GE(h.quality.min, 0.1);
+  EXPECT_EQ(h.base_complex.blocks.size(), 5u);
+  EXPECT_LT(h.fidelity.hex_to_input, 1e-6);  // boundary stays on the surface
+}
+
+}  // namespace
+}  // namespace hexsweep
