@@ -16,16 +16,6 @@ namespace hexsweep {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Parameters along direction d: all breaks plus `k - 1` points inside every element.
-std::vector<double> sample_params(const SplineVolume& v, int d, int k) {
-  const std::vector<double> br = breaks(v.basis[size_t(d)]);
-  std::vector<double> t;
-  for (size_t e = 0; e + 1 < br.size(); ++e)
-    for (int s = 0; s < k; ++s) t.push_back(br[e] + (br[e + 1] - br[e]) * s / k);
-  t.push_back(br.back());
-  return t;
-}
 }  // namespace
 
 double interface_gap(const Multipatch& mp, int samples) {
@@ -36,7 +26,8 @@ double interface_gap(const Multipatch& mp, int samples) {
     const SplineVolume& B = mp.patches[size_t(pi.patch_b)];
     const int da = pi.side_a / 2, db = pi.side_b / 2;
     const int t0 = da == 0 ? 1 : 0, t1 = da == 2 ? 1 : 2;
-    const std::vector<double> s0 = sample_params(A, t0, samples), s1 = sample_params(A, t1, samples);
+    const std::vector<double> s0 = element_samples(A.basis[size_t(t0)], samples),
+                              s1 = element_samples(A.basis[size_t(t1)], samples);
     double g = 0;
     for (double y : s1)
       for (double x : s0) {

@@ -162,6 +162,15 @@ std::vector<double> breaks(const KnotVector& kv) {
   return b;
 }
 
+std::vector<double> element_samples(const KnotVector& kv, int k) {
+  const std::vector<double> br = breaks(kv);
+  std::vector<double> t;
+  for (size_t e = 0; e + 1 < br.size(); ++e)
+    for (int s = 0; s < k; ++s) t.push_back(br[e] + (br[e + 1] - br[e]) * s / k);
+  t.push_back(br.back());
+  return t;
+}
+
 std::vector<double> greville(const KnotVector& kv) {
   const int p = kv.degree, n = kv.size();
   std::vector<double> g(static_cast<size_t>(n));

@@ -38,6 +38,10 @@ KnotVector reversed(const KnotVector& kv);
 // Distinct knots U_p < ... < U_n: the element breaks (size = elements + 1).
 std::vector<double> breaks(const KnotVector& kv);
 
+// Sample parameters: every break plus k - 1 uniformly spaced points inside every
+// element, increasing (k * elements + 1 values). Precondition: k >= 1.
+std::vector<double> element_samples(const KnotVector& kv, int k);
+
 // Greville abscissae (averages of p consecutive interior knots), one per basis function.
 std::vector<double> greville(const KnotVector& kv);
 

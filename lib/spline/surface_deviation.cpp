@@ -25,15 +25,6 @@ struct FaceSampling {
   }
 };
 
-std::vector<double> params(const SplineVolume& v, int d, int k) {
-  const std::vector<double> br = breaks(v.basis[size_t(d)]);
-  std::vector<double> t;
-  for (size_t e = 0; e + 1 < br.size(); ++e)
-    for (int s = 0; s < k; ++s) t.push_back(br[e] + (br[e + 1] - br[e]) * s / k);
-  t.push_back(br.back());
-  return t;
-}
-
 }  // namespace
 
 DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surface, int samples,
@@ -59,8 +50,8 @@ DeviationResult surface_deviation(const Multipatch& mp, const SurfaceMesh& surfa
     const int d = b.side / 2;
     f.t0 = d == 0 ? 1 : 0;
     f.t1 = d == 2 ? 1 : 2;
-    f.s0 = params(mp.patches[size_t(b.patch)], f.t0, samples);
-    f.s1 = params(mp.patches[size_t(b.patch)], f.t1, samples);
+    f.s0 = element_samples(mp.patches[size_t(b.patch)].basis[size_t(f.t0)], samples);
+    f.s1 = element_samples(mp.patches[size_t(b.patch)].basis[size_t(f.t1)], samples);
     first_vertex.push_back(nv);
     nv += int(f.s0.size() * f.s1.size());
     faces.push_back(std::move(f));
