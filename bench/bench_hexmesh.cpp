@@ -8,18 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "field/selectors.h"
 #include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
 
 using namespace hexsweep;
-
-static Selector halfspace(const Vec3& normal, double offset) {
-  Selector s;
-  s.kind = Selector::Kind::halfspace;
-  s.normal = normal.normalized();
-  s.offset = offset;
-  return s;
-}
 
 int main(int argc, char** argv) {
   HexmeshPipelineConfig config;
@@ -28,8 +21,8 @@ int main(int argc, char** argv) {
   // The two leg ends of the U lie in y = 0 (x < 0: min, x > 0: max).
   Selector lo, hi;
   lo.kind = hi.kind = Selector::Kind::all;
-  lo.children = {halfspace({0, 1, 0}, 1e-3), halfspace({1, 0, 0}, 0)};
-  hi.children = {halfspace({0, 1, 0}, 1e-3), halfspace({-1, 0, 0}, 0)};
+  lo.children = {halfspace_selector({0, 1, 0}, 1e-3), halfspace_selector({1, 0, 0}, 0)};
+  hi.children = {halfspace_selector({0, 1, 0}, 1e-3), halfspace_selector({-1, 0, 0}, 0)};
   config.sweep.min = {lo};
   config.sweep.max = {hi};
   const auto t0 = std::chrono::steady_clock::now();

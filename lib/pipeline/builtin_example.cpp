@@ -1,17 +1,10 @@
 #include "pipeline/builtin_example.h"
 
+#include "field/selectors.h"
 #include "shapes/procedural.h"
 
 namespace hexsweep {
 namespace {
-
-Selector halfspace(const Vec3& normal, double offset) {
-  Selector s;
-  s.kind = Selector::Kind::halfspace;
-  s.normal = normal.normalized();
-  s.offset = offset;
-  return s;
-}
 
 // The cap selectors reach 1e-3 past the cap plane y = 0: TetGen's Steiner
 // points on a cap sit up to ~1e-6 off it, and one outside the selector would
@@ -27,8 +20,8 @@ void builtin_example_constraints(SweepConfig& sweep) {
   if (!sweep.automatic()) return;
   Selector lo, hi;
   lo.kind = hi.kind = Selector::Kind::all;
-  lo.children = {halfspace({0, 1, 0}, kCapReach), halfspace({1, 0, 0}, 0)};
-  hi.children = {halfspace({0, 1, 0}, kCapReach), halfspace({-1, 0, 0}, 0)};
+  lo.children = {halfspace_selector({0, 1, 0}, kCapReach), halfspace_selector({1, 0, 0}, 0)};
+  hi.children = {halfspace_selector({0, 1, 0}, kCapReach), halfspace_selector({-1, 0, 0}, 0)};
   lo.where = "built-in min";
   hi.where = "built-in max";
   sweep.min = {lo};

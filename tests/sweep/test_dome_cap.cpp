@@ -12,19 +12,12 @@
 
 #include <cmath>
 
+#include "field/selectors.h"
 #include "mesh/error.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep {
 namespace {
-
-Selector halfspace(const Vec3& normal, double offset) {
-  Selector s;
-  s.kind = Selector::Kind::halfspace;
-  s.normal = normal.normalized();
-  s.offset = offset;
-  return s;
-}
 
 // Capsule of radius r around the z segment [0, length] as a surface of
 // revolution: pole, latitude rings (hemisphere, cylinder, hemisphere), pole;
@@ -73,8 +66,8 @@ TEST(DomeCap, CapsuleTipToTip) {
   const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
   HexmeshPipelineConfig config;
   // Small caps of the two domes: the sweep ends are (nearly) points.
-  config.sweep.min = {halfspace({0, 0, 1}, zmin + 0.08)};
-  config.sweep.max = {halfspace({0, 0, -1}, -(zmax - 0.08))};
+  config.sweep.min = {halfspace_selector({0, 0, 1}, zmin + 0.08)};
+  config.sweep.max = {halfspace_selector({0, 0, -1}, -(zmax - 0.08))};
   config.sweep.slices = 40;
   config.tetra.tet_size = 0.06;
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, "capsule", config);

@@ -9,6 +9,7 @@
 
 #include <iostream>
 
+#include "field/selectors.h"
 #include "mesh/error.h"
 #include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
@@ -16,20 +17,8 @@
 namespace hexsweep {
 namespace {
 
-Selector halfspace(const Vec3& normal, double offset) {
-  Selector s;
-  s.kind = Selector::Kind::halfspace;
-  s.normal = normal.normalized();
-  s.offset = offset;
-  return s;
-}
-
-Selector both(const Selector& a, const Selector& b) {
-  Selector s;
-  s.kind = Selector::Kind::all;
-  s.children = {a, b};
-  return s;
-}
+Selector halfspace(const Vec3& normal, double offset) { return halfspace_selector(normal, offset); }
+Selector both(const Selector& a, const Selector& b) { return all_selector({a, b}); }
 
 HexmeshPipelineResult run(const char* name, const SurfaceMesh& surface, const Selector& min, const Selector& max,
                           int slices = 40) {
