@@ -7,6 +7,7 @@
 
 #include "sweep/hexmesh_from_layouts.h"
 #include "synthetic_layouts.h"
+#include "tube_sweep_expectations.h"
 
 namespace hexsweep {
 namespace {
@@ -22,18 +23,8 @@ HexStageResult run(const char* name, const SurfaceMesh& surface, const testing::
             << r.fidelity.volume_error << ", input->hex " << r.fidelity.input_to_hex << ", hex->input "
             << r.fidelity.hex_to_input << ", times " << r.seconds_assemble << " " << r.seconds_optimize << " "
             << r.seconds_quality << " s\n";
-  EXPECT_EQ(r.quality.inverted, 0);
   EXPECT_EQ(r.optimization.inverted, 0);
-  EXPECT_EQ(r.base_complex.blocks.size(), 5u);
-  // The four valence-3 curves along the sweep (boundary edges of valence 1 on the
-  // cap rims are singular by definition too; count only interior ones here).
-  int interior_valence3 = 0;
-  for (size_t e = 0; e < r.base_complex.singular_edges.size(); ++e)
-    interior_valence3 += r.base_complex.singular_edge_valence[e] == 3;
-  EXPECT_EQ(interior_valence3, 4 * r.sweep.n_w);
-  EXPECT_LT(r.fidelity.volume_error, 0.01);
-  EXPECT_LT(r.fidelity.input_to_hex, 0.01);
-  EXPECT_LT(r.fidelity.hex_to_input, 1e-6);  // boundary vertices projected onto the surface
+  test::expect_tube_ogrid_sweep(r);
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include "mesh/error.h"
 #include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
+#include "tube_sweep_expectations.h"
 
 namespace hexsweep {
 namespace {
@@ -37,15 +38,7 @@ HexmeshPipelineResult run(const char* name, const SurfaceMesh& surface, const Se
             << ", input->hex " << h.fidelity.input_to_hex << ", hex->input " << h.fidelity.hex_to_input << "; times";
   for (const auto& t : r.times) std::cout << " " << t.stage << " " << t.seconds;
   std::cout << "\n";
-  EXPECT_EQ(h.quality.inverted, 0);
-  EXPECT_EQ(h.base_complex.blocks.size(), 5u);
-  int interior_valence3 = 0;
-  for (size_t e = 0; e < h.base_complex.singular_edges.size(); ++e)
-    interior_valence3 += h.base_complex.singular_edge_valence[e] == 3;
-  EXPECT_EQ(interior_valence3, 4 * h.sweep.n_w);
-  EXPECT_LT(h.fidelity.volume_error, 0.01);
-  EXPECT_LT(h.fidelity.input_to_hex, 0.01);
-  EXPECT_LT(h.fidelity.hex_to_input, 1e-6);
+  test::expect_tube_ogrid_sweep(h);
   return r;
 }
 
