@@ -9,7 +9,6 @@
 #include "cli_sandbox.h"
 #include "iga_export/multipatch_io.h"
 #include "io/volume_mesh_io.h"
-#include "io/write_surface.h"
 #include "quality/compute_base_complex.h"
 #include "quality/scaled_jacobian.h"
 #include "shapes/procedural.h"
@@ -54,6 +53,13 @@ TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
   EXPECT_EQ(rep["patches"]["count"].get<int>(), 5);
   EXPECT_TRUE(rep["patches"]["jacobian"]["certified_positive"].get<bool>());
   EXPECT_LT(rep["patches"]["surface_deviation"]["max_rel"].get<double>(), 0.005);
+  // The report records what was run and what was delivered.
+  EXPECT_EQ(rep["command_line"].size(), 4u);
+  const Multipatch delivered = read_multipatch((out / "patches.h5").string());
+  for (size_t p = 0; p < delivered.patches.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(rep["patches"]["per_patch"][p]["degree"][size_t(d)].get<int>(),
+                delivered.patches[p].basis[size_t(d)].degree);
   // Every IGA file holds the same five patches.
   const Multipatch h5 = read_multipatch((out / "patches.h5").string());
   for (const char* f : {"patches.xml", "patches.mfem", "patches_geopdes.txt"}) {
@@ -77,7 +83,7 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
   EXPECT_NE(r.err.find("missing.off"), std::string::npos);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   // A torus swept bottom to top has annular slices: unsupported topology.
-  write_surface(box.path("torus.off"), shapes::torus(3.0, 1.0, 16));
+  box.surface("torus.off", shapes::torus(3.0, 1.0, 16));
   box.write("flat.json",
             R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": -0.9}}],)"
             R"( "max": [{"halfspace": {"normal": [0, 0, -1], "offset": -0.9}}], "slices": 40})");
