@@ -109,6 +109,18 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
     res.bound = std::min(res.bound, mn * sp);
     return;
   }
+  // det J at uvw, evaluated on the volume itself: a non-positive value is a
+  // witness that ends the element (returns true).
+  auto witness = [&](const Vec3& uvw) {
+    Eigen::Matrix3d J;
+    evaluate_jacobian(vol, uvw, J);
+    const double det = J.determinant();
+    if (!(det <= 0)) return false;  // NaN is no witness either
+    res.state = -1;
+    res.point = uvw;
+    res.bound = std::min(res.bound, det);
+    return true;
+  };
   // Corner coefficients are values of det J: a non-positive one is a witness.
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
@@ -121,14 +133,7 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
             const double s = ijk[d] ? hi[size_t(d)] : lo[size_t(d)];
             uvw[d] = el.lo[size_t(d)] + s * (el.hi[size_t(d)] - el.lo[size_t(d)]);
           }
-          Eigen::Matrix3d J;
-          evaluate_jacobian(vol, uvw, J);
-          if (J.determinant() <= 0) {
-            res.state = -1;
-            res.point = uvw;
-            res.bound = std::min(res.bound, J.determinant());
-            return;
-          }
+          if (witness(uvw)) return;
         }
       }
   // The box centre is a cheap extra witness candidate: folds inside an element
@@ -137,14 +142,7 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
     Vec3 uvw;
     for (int d = 0; d < 3; ++d)
       uvw[d] = el.lo[size_t(d)] + 0.5 * (lo[size_t(d)] + hi[size_t(d)]) * (el.hi[size_t(d)] - el.lo[size_t(d)]);
-    Eigen::Matrix3d J;
-    evaluate_jacobian(vol, uvw, J);
-    if (J.determinant() <= 0) {
-      res.state = -1;
-      res.point = uvw;
-      res.bound = std::min(res.bound, J.determinant());
-      return;
-    }
+    if (witness(uvw)) return;
   }
   if (depth >= cfg.max_depth) {
     res.state = 0;
