@@ -65,6 +65,7 @@ void add_run_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
       auto say = [&global](const std::string& line) {
         if (!global.quiet) std::cerr << "hexsweep: " << line << "\n";
       };
+      opts->command_line = global.argv;
       const RunResult r = run_pipeline(*opts, say);
       if (!global.quiet) print_summary(r, opts->output_dir);
       if (!r.quality_ok)

@@ -4,6 +4,8 @@
 // throws hexsweep::Error on failure; main() maps errors to exit codes.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace hexsweep::cli {
 
@@ -13,6 +15,7 @@ using Runner = std::function<void()>;
 struct GlobalOptions {
   bool quiet = false;
   int threads = 0;  // 0: all cores
+  std::vector<std::string> argv;  // the command line as given (recorded in reports)
 };
 
 void add_tetmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global);

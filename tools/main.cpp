@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand
   cli::GlobalOptions global;
+  global.argv.assign(argv, argv + argc);
   app.add_flag("--quiet", global.quiet, "No progress output on stderr");
   app.add_option("--threads", global.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
 

@@ -81,6 +81,7 @@ PatchesReport patches_section(const Multipatch& mp, const FitReport& fit, int de
       e.deviation_rms_rel = q.deviation_rms_rel;
     }
     e.remedy = q.remedy;
+    for (int d = 0; d < 3; ++d) e.degree[size_t(d)] = mp.patches[i].basis[size_t(d)].degree;
     all = all && q.status == "certified";
     p.per_patch.push_back(e);
   }

@@ -229,7 +229,7 @@ void patch_table(std::ostringstream& out, const RunReport& r) {
   out << "<p class=\"muted\">Click a column heading to sort.</p><table id=\"patch-table\" class=\"data sortable\"><thead><tr>"
          "<th data-type=\"num\">patch</th><th class=\"l\">status</th><th data-type=\"num\">min det J bound</th>"
          "<th data-type=\"num\">min SJ</th><th data-type=\"num\">mean SJ</th><th data-type=\"num\">max deviation</th>"
-         "<th data-type=\"num\">rms deviation</th><th class=\"l\">remedy</th></tr></thead><tbody>";
+         "<th data-type=\"num\">rms deviation</th><th class=\"l\">degree</th><th class=\"l\">remedy</th></tr></thead><tbody>";
   for (const PatchEntry& e : p.per_patch) {
     out << "<tr data-status=\"" << escape(e.status) << "\"><td data-sort=\"" << e.id << "\">" << e.id
         << "</td><td class=\"l\">" << status_badge(e.status) << "</td>";
@@ -238,6 +238,7 @@ void patch_table(std::ostringstream& out, const RunReport& r) {
         << ">" << format_number(e.scaled_min) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.scaled_mean) << "\">" << format_number(e.scaled_mean) << "</td>";
     out << deviation_cell(e.deviation_max_rel) << deviation_cell(e.deviation_rms_rel);
+    out << "<td class=\"l\">" << e.degree[0] << "," << e.degree[1] << "," << e.degree[2] << "</td>";
     out << "<td class=\"l\">" << escape(e.remedy) << "</td></tr>";
   }
   out << "</tbody></table></section>";

@@ -179,7 +179,8 @@ nlohmann::json to_json(const RunReport& r) {
                      {"scaled_mean", number(e.scaled_mean)},
                      {"deviation_max_rel", optional_number(e.deviation_max_rel)},
                      {"deviation_rms_rel", optional_number(e.deviation_rms_rel)},
-                     {"remedy", e.remedy}});
+                     {"remedy", e.remedy},
+                     {"degree", {e.degree[0], e.degree[1], e.degree[2]}}});
     j["patches"] = {
         {"count", p.count},
         {"degree", p.degree},
@@ -318,6 +319,14 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       q.deviation_max_rel = rd.opt_real(e, path, "deviation_max_rel");
       q.deviation_rms_rel = rd.opt_real(e, path, "deviation_rms_rel");
       q.remedy = rd.text(e, path, "remedy");
+      if (const json* d = rd.maybe(e, "degree")) {  // absent in reports written before it existed
+        if (!d->is_array() || d->size() != 3) rd.fail(path + ".degree", "must be [p_u, p_v, p_w]");
+        for (int k = 0; k < 3; ++k) {
+          const json& v = (*d)[size_t(k)];
+          if (!v.is_number_integer()) rd.fail(path + ".degree", "must be [p_u, p_v, p_w] integers");
+          q.degree[size_t(k)] = v.get<int>();
+        }
+      }
       x.per_patch.push_back(q);
     }
     r.patches = x;

@@ -88,6 +88,9 @@ struct PatchEntry {
   std::optional<double> deviation_max_rel;  // empty: the patch has no face on the outer surface
   std::optional<double> deviation_rms_rel;
   std::string remedy = "none";
+  // Degree per direction (u, v, w) of the delivered patch: the fitter lowers it
+  // where an edge class has too few cells or as a remedy.
+  std::array<int, 3> degree{{0, 0, 0}};
 };
 
 struct PatchesReport {

@@ -53,6 +53,13 @@ TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
   EXPECT_EQ(rep["patches"]["count"].get<int>(), 5);
   EXPECT_TRUE(rep["patches"]["jacobian"]["certified_positive"].get<bool>());
   EXPECT_LT(rep["patches"]["surface_deviation"]["max_rel"].get<double>(), 0.005);
+  // The report records what was run and what was delivered.
+  EXPECT_EQ(rep["command_line"].size(), 4u);
+  const Multipatch delivered = read_multipatch((out / "patches.h5").string());
+  for (size_t p = 0; p < delivered.patches.size(); ++p)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(rep["patches"]["per_patch"][p]["degree"][size_t(d)].get<int>(),
+                delivered.patches[p].basis[size_t(d)].degree);
   // Every IGA file holds the same five patches.
   const Multipatch h5 = read_multipatch((out / "patches.h5").string());
   for (const char* f : {"patches.xml", "patches.mfem", "patches_geopdes.txt"}) {
