@@ -3,6 +3,7 @@
 // it runs the built-in twisted U-tube into ./hexsweep-out/. Exit 0 when every hex
 // is valid and every patch certified, 5 (quality_failure) when the files were
 // written but the report shows inverted hexes or uncertified patches.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -25,7 +26,12 @@ void print_summary(const RunResult& r, const std::string& outdir) {
       << "\n";
   if (rep.patches) {
     s << "patches: " << certified_patch_count(*rep.patches) << "/" << rep.patches->count
-      << " certified det J > 0 (degree " << rep.patches->degree << "), scaled Jacobian min "
+      << " certified det J > 0 (degree " << rep.patches->degree;
+    int lowest = rep.patches->degree;
+    for (const PatchEntry& e : rep.patches->per_patch)
+      for (int d : e.degree) lowest = std::min(lowest, d);
+    if (lowest < rep.patches->degree) s << ", lowered to " << lowest << " in some directions, see report.json";
+    s << "), scaled Jacobian min "
       << rep.patches->jacobian.scaled_min << " mean " << rep.patches->jacobian.scaled_mean;
     if (rep.patches->surface_deviation)
       s << ", surface deviation max " << 100 * rep.patches->surface_deviation->max_rel << "% rms "
