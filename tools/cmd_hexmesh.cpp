@@ -13,12 +13,10 @@
 
 #include "commands.h"
 #include "mesh_output_validator.h"
-#include "io/read_surface.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
 #include "mesh/error.h"
 #include "pipeline/base_complex_polydata.h"
-#include "pipeline/builtin_example.h"
 #include "pipeline/run_pipeline.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -37,25 +35,10 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   auto say = [&](const std::string& line) {
     if (!global.quiet) std::cerr << "hexsweep: " << line << "\n";
   };
-  HexmeshPipelineConfig config;
-  if (!o.config.empty()) config.sweep = read_sweep_config(o.config);
-  parse_resolution(o.resolution, config);
-  if (o.slices > 0) config.sweep.slices = o.slices;
-  if (o.tet_size > 0) config.sweep.tet_size = o.tet_size;
+  HexmeshPipelineConfig config = hexmesh_config(o.config, o.resolution, o.slices, o.tet_size, o.largest_component);
   config.hex.optimize_mesh = !o.no_optimize;
-  config.validation.largest_component = o.largest_component;
-
-  SurfaceMesh surface;
-  std::string name = o.input;
-  if (o.input.empty()) {
-    surface = builtin_example_surface();
-    name = builtin_example_name();
-    builtin_example_constraints(config.sweep);
-  } else {
-    std::vector<std::string> notes;
-    surface = read_surface(o.input, &notes);
-    for (const auto& n : notes) say(n);
-  }
+  std::string name;
+  const SurfaceMesh surface = load_input_surface(o.input, config.sweep, name, say);
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   for (const auto& w : r.surface.warnings) say("warning: " + w);
   const HexStageResult& h = r.hex;

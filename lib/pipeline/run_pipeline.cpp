@@ -104,31 +104,43 @@ void parse_resolution(const std::string& text, HexmeshPipelineConfig& c) {
   c.resolution_w = v[2];
 }
 
+HexmeshPipelineConfig hexmesh_config(const std::string& config_file, const std::string& resolution, int slices,
+                                     double tet_size, bool largest_component) {
+  HexmeshPipelineConfig config;
+  if (!config_file.empty()) config.sweep = read_sweep_config(config_file);
+  parse_resolution(resolution, config);
+  if (slices > 0) config.sweep.slices = slices;
+  if (tet_size > 0) config.sweep.tet_size = tet_size;
+  config.validation.largest_component = largest_component;
+  return config;
+}
+
+SurfaceMesh load_input_surface(const std::string& input, SweepConfig& sweep, std::string& name,
+                               const std::function<void(const std::string&)>& say) {
+  if (input.empty()) {
+    name = builtin_example_name();
+    builtin_example_constraints(sweep);
+    return builtin_example_surface();
+  }
+  name = input;
+  std::vector<std::string> notes;
+  SurfaceMesh surface = read_surface(input, &notes);
+  for (const auto& n : notes) say(n);
+  return surface;
+}
+
 RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::string&)>& say) {
   const auto t_start = Clock::now();
   if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
-  HexmeshPipelineConfig config;
-  if (!rc.config_file.empty()) config.sweep = read_sweep_config(rc.config_file);
-  parse_resolution(rc.resolution, config);
-  if (rc.slices > 0) config.sweep.slices = rc.slices;
-  if (rc.tet_size > 0) config.sweep.tet_size = rc.tet_size;
-  config.validation.largest_component = rc.largest_component;
+  HexmeshPipelineConfig config =
+      hexmesh_config(rc.config_file, rc.resolution, rc.slices, rc.tet_size, rc.largest_component);
 
   // Fail on an unwritable output folder before hours of work, not after.
   StagedDirectory out(rc.output_dir);
 
-  SurfaceMesh surface;
-  std::string name = rc.input;
+  std::string name;
   const auto t_read = Clock::now();
-  if (rc.input.empty()) {
-    surface = builtin_example_surface();
-    name = builtin_example_name();
-    builtin_example_constraints(config.sweep);
-  } else {
-    std::vector<std::string> notes;
-    surface = read_surface(rc.input, &notes);
-    for (const auto& n : notes) say(n);
-  }
+  const SurfaceMesh surface = load_input_surface(rc.input, config.sweep, name, say);
   const double seconds_read = seconds_since(t_read);
 
   RunResult result;

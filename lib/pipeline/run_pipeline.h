@@ -43,6 +43,18 @@ struct RunResult {
 // Parses "U,V,W" into config (non-negative integers; 0 = automatic). Throws ConfigError.
 void parse_resolution(const std::string& text, HexmeshPipelineConfig& config);
 
+// The hex-mesh settings `hexsweep hexmesh` and `hexsweep run` share: the sweep
+// config file (empty: automatic constraints), "U,V,W", and the overrides
+// (0 / false: keep the config's or the default value).
+HexmeshPipelineConfig hexmesh_config(const std::string& config_file, const std::string& resolution, int slices,
+                                     double tet_size, bool largest_component);
+
+// The surface a command works on: `input` read from file (reader notes go to
+// `say`), or the built-in example with its constraints set in `sweep` when
+// `input` is empty. `name` receives the name used in messages.
+SurfaceMesh load_input_surface(const std::string& input, SweepConfig& sweep, std::string& name,
+                               const std::function<void(const std::string&)>& say);
+
 // `say(line)` receives progress lines (stage k/N, percent) and warnings.
 // Throws the lib/mesh/error.h classes for bad input, config, topology or output.
 RunResult run_pipeline(const RunConfig& config, const std::function<void(const std::string&)>& say);
