@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "hexmesh_options.h"
 #include "mesh_output_validator.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
@@ -23,19 +24,16 @@
 namespace hexsweep::cli {
 namespace {
 
-struct HexmeshOptions {
-  std::string input, output, config, resolution;
-  int slices = 0;
-  double tet_size = 0;
+struct HexmeshOptions : HexmeshSettings {
+  std::string output;
   bool no_optimize = false;
-  bool largest_component = false;
 };
 
 void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   auto say = [&](const std::string& line) {
     if (!global.quiet) std::cerr << "hexsweep: " << line << "\n";
   };
-  HexmeshPipelineConfig config = hexmesh_config(o.config, o.resolution, o.slices, o.tet_size, o.largest_component);
+  HexmeshPipelineConfig config = hexmesh_config(o);
   config.hex.optimize_mesh = !o.no_optimize;
   std::string name;
   const SurfaceMesh surface = load_input_surface(o.input, config.sweep, name, say);
@@ -65,8 +63,9 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   std::cout << line.str() << std::endl;
   if (h.quality.inverted > 0) {
     std::ostringstream ids;
-    for (size_t i = 0; i < h.optimization.inverted_hexes.size() && i < 10; ++i)
-      ids << (i ? " " : "") << h.optimization.inverted_hexes[i];
+    int listed = 0;
+    for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && listed < 10; ++e)
+      if (h.scaled_jacobian[e] <= 0) ids << (listed++ ? " " : "") << e;
     throw QualityError(std::to_string(h.quality.inverted) + " inverted hexes remain (first ids: " + ids.str() +
                        "); the mesh was written for inspection");
   }
@@ -77,18 +76,8 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
 void add_hexmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   auto opts = std::make_shared<HexmeshOptions>();
   auto* cmd = app.add_subcommand("hexmesh", "Structured all-hex mesh of a closed surface by generalized sweeping");
-  cmd->add_option("input", opts->input,
-                  "Closed surface (.off .obj .stl .ply); without it the built-in twisted U-tube is used");
-  cmd->add_option("-c,--config", opts->config, "Sweep config JSON (min/max constraints, slices; docs/config.md)");
-  cmd->add_option("--resolution", opts->resolution,
-                  "U,V,W: inner-quad cells U x V per slice and W layers along the sweep (0: automatic)");
-  cmd->add_option("--slices", opts->slices, "Number of level sets (overrides the config)")
-      ->check(CLI::Range(2, 100000));
-  cmd->add_option("--tet-size", opts->tet_size, "Tet edge length relative to the bounding-box diagonal")
-      ->check(CLI::Range(0.002, 1.0));
+  add_hexmesh_options(cmd, *opts);
   cmd->add_flag("--no-optimize", opts->no_optimize, "Skip smoothing and optimisation (the assembled mesh)");
-  cmd->add_flag("--largest-component", opts->largest_component,
-                "Keep only the component enclosing the largest volume instead of failing");
   cmd->add_option("-o,--output", opts->output, "Hex mesh to write (.vtu or .mesh)")
       ->required()
       ->check(mesh_output_validator("hex.(vtu|mesh)"));

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "hexmesh_options.h"
 #include "mesh/error.h"
 #include "pipeline/run_pipeline.h"
 
@@ -51,21 +52,11 @@ void print_summary(const RunResult& r, const std::string& outdir) {
 void add_run_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   auto opts = std::make_shared<RunConfig>();
   auto* cmd = app.add_subcommand("run", "Whole pipeline: surface -> hex mesh -> certified spline patches -> IGA files");
-  cmd->add_option("input", opts->input,
-                  "Closed surface (.off .obj .stl .ply); without it the built-in twisted U-tube is used");
-  cmd->add_option("-c,--config", opts->config_file, "Sweep config JSON (docs/config.md)");
+  add_hexmesh_options(cmd, *opts);
   cmd->add_option("-o,--output", opts->output_dir, "Output folder (default ./hexsweep-out)");
-  cmd->add_option("--resolution", opts->resolution,
-                  "U,V,W: inner-quad cells U x V per slice and W layers along the sweep (0: automatic)");
   cmd->add_option("--degree", opts->degree, "Spline degree per direction (default 3)")->check(CLI::Range(1, 6));
   cmd->add_option("--spans", opts->spans, "Knot spans per edge class (0: from the block resolution)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--slices", opts->slices, "Number of level sets (overrides the config)")
-      ->check(CLI::Range(2, 100000));
-  cmd->add_option("--tet-size", opts->tet_size, "Tet edge length relative to the bounding-box diagonal")
-      ->check(CLI::Range(0.002, 1.0));
-  cmd->add_flag("--largest-component", opts->largest_component,
-                "Keep only the largest component instead of failing on several");
   cmd->callback([opts, &run, &global] {
     run = [opts, &global] {
       auto say = [&global](const std::string& line) {

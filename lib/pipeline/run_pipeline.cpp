@@ -50,6 +50,12 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   hx.inverted = h.quality.inverted;
   for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && hx.inverted_ids.size() < 20; ++e)
     if (h.scaled_jacobian[e] <= 0) hx.inverted_ids.push_back(e);
+  hx.volume_error = h.fidelity.volume_error;
+  hx.input_to_hex = h.fidelity.input_to_hex;
+  hx.hex_to_input = h.fidelity.hex_to_input;
+  for (int end = 0; end < 2; ++end)
+    hx.ends.push_back({end == 0 ? "min" : "max", h.sweep.padded[size_t(end)] ? "padded" : "cap",
+                       h.sweep.rim_angle[size_t(end)]});
   rep.hex = hx;
 
   BaseComplexReport bc;
@@ -104,14 +110,21 @@ void parse_resolution(const std::string& text, HexmeshPipelineConfig& c) {
   c.resolution_w = v[2];
 }
 
-HexmeshPipelineConfig hexmesh_config(const std::string& config_file, const std::string& resolution, int slices,
-                                     double tet_size, bool largest_component) {
+SweepEnd parse_sweep_end(const std::string& text) {
+  if (text == "auto") return SweepEnd::automatic;
+  if (text == "cap") return SweepEnd::cap;
+  if (text == "padded") return SweepEnd::padded;
+  throw ConfigError("--ends must be auto, cap or padded (got \"" + text + "\")");
+}
+
+HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   HexmeshPipelineConfig config;
-  if (!config_file.empty()) config.sweep = read_sweep_config(config_file);
-  parse_resolution(resolution, config);
-  if (slices > 0) config.sweep.slices = slices;
-  if (tet_size > 0) config.sweep.tet_size = tet_size;
-  config.validation.largest_component = largest_component;
+  if (!s.config_file.empty()) config.sweep = read_sweep_config(s.config_file);
+  parse_resolution(s.resolution, config);
+  if (s.slices > 0) config.sweep.slices = s.slices;
+  if (s.tet_size > 0) config.sweep.tet_size = s.tet_size;
+  config.validation.largest_component = s.largest_component;
+  config.hex.assemble.ends = parse_sweep_end(s.ends);
   return config;
 }
 
@@ -132,8 +145,7 @@ SurfaceMesh load_input_surface(const std::string& input, SweepConfig& sweep, std
 RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::string&)>& say) {
   const auto t_start = Clock::now();
   if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
-  HexmeshPipelineConfig config =
-      hexmesh_config(rc.config_file, rc.resolution, rc.slices, rc.tet_size, rc.largest_component);
+  HexmeshPipelineConfig config = hexmesh_config(rc);
 
   // Fail on an unwritable output folder before hours of work, not after.
   StagedDirectory out(rc.output_dir);

@@ -20,16 +20,22 @@
 
 namespace hexsweep {
 
-struct RunConfig {
+// The hex-mesh settings `hexsweep hexmesh` and `hexsweep run` share, as given
+// on the command line (0 / empty / false: the config's or the default value).
+struct HexmeshSettings {
   std::string input;        // closed surface file; empty: the built-in example
   std::string config_file;  // sweep config JSON (docs/config.md); empty: automatic
-  std::string output_dir = "hexsweep-out";
   std::string resolution;   // "U,V,W" (0 = automatic per direction); empty: automatic
-  int degree = 3;           // spline degree per direction
-  int spans = 0;            // knot spans per edge class; 0: from the block resolution
   int slices = 0;           // level sets; 0: config or default
   double tet_size = 0;      // relative to the bbox diagonal; 0: config or default
   bool largest_component = false;
+  std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
+};
+
+struct RunConfig : HexmeshSettings {
+  std::string output_dir = "hexsweep-out";
+  int degree = 3;           // spline degree per direction
+  int spans = 0;            // knot spans per edge class; 0: from the block resolution
   std::vector<std::string> command_line;  // recorded in report.json
 };
 
@@ -43,11 +49,13 @@ struct RunResult {
 // Parses "U,V,W" into config (non-negative integers; 0 = automatic). Throws ConfigError.
 void parse_resolution(const std::string& text, HexmeshPipelineConfig& config);
 
-// The hex-mesh settings `hexsweep hexmesh` and `hexsweep run` share: the sweep
-// config file (empty: automatic constraints), "U,V,W", and the overrides
-// (0 / false: keep the config's or the default value).
-HexmeshPipelineConfig hexmesh_config(const std::string& config_file, const std::string& resolution, int slices,
-                                     double tet_size, bool largest_component);
+// Parses "auto", "cap" or "padded". Throws ConfigError naming the choices.
+SweepEnd parse_sweep_end(const std::string& text);
+
+// The pipeline configuration for `settings`: the sweep config file read (empty:
+// automatic constraints), "U,V,W" parsed, the overrides applied. Throws
+// ConfigError (and InputError for an unreadable config file).
+HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& settings);
 
 // The surface a command works on: `input` read from file (reader notes go to
 // `say`), or the built-in example with its constraints set in `sweep` when

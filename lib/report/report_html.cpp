@@ -82,6 +82,20 @@ void headline(std::ostringstream& out, const RunReport& r) {
                                                 format_number(h.scaled_jacobian.mean)));
     out << card("inverted hexes", checked("hl-inverted", "hex.inverted", double(h.inverted), count_text(h.inverted)),
                 "scaled Jacobian &le; 0", h.inverted == 0 ? "good" : "bad");
+    if (h.volume_error)
+      out << card("volume error",
+                  checked("hl-volume-error", "hex.fidelity.volume_error", *h.volume_error, percent(*h.volume_error)),
+                  "|hex &minus; input| / input volume", *h.volume_error <= 0.01 ? "good" : "bad");
+    if (h.input_to_hex)
+      out << card("input to hex distance",
+                  checked("hl-input-to-hex", "hex.fidelity.input_to_hex", *h.input_to_hex, percent(*h.input_to_hex)),
+                  "max, of the bounding-box diagonal", *h.input_to_hex <= 0.01 ? "good" : "bad");
+    if (!h.ends.empty()) {
+      std::string ends;
+      for (const HexReport::End& e : h.ends)
+        ends += (ends.empty() ? "" : ", ") + e.end + " " + e.style + " (rim " + format_number(e.rim_angle_deg) + "&deg;)";
+      out << card("sweep ends", ends, "padded: an end block where the end surface continues the wall smoothly");
+    }
   } else {
     out << card("hexes", not_computed("hl-hexes")) << card("min scaled Jacobian", not_computed("hl-sj-min"))
         << card("mean scaled Jacobian", not_computed("hl-sj-mean")) << card("inverted hexes", not_computed("hl-inverted"));

@@ -156,6 +156,16 @@ nlohmann::json to_json(const RunReport& r) {
                  {{"min", number(sj.min)}, {"mean", number(sj.mean)}, {"histogram", histogram_json(sj.histogram)}}},
                 {"inverted", r.hex->inverted},
                 {"inverted_ids", r.hex->inverted_ids}};
+    if (r.hex->volume_error || r.hex->input_to_hex || r.hex->hex_to_input)
+      j["hex"]["fidelity"] = {{"volume_error", optional_number(r.hex->volume_error)},
+                              {"input_to_hex", optional_number(r.hex->input_to_hex)},
+                              {"hex_to_input", optional_number(r.hex->hex_to_input)}};
+    if (!r.hex->ends.empty()) {
+      json ends = json::array();
+      for (const HexReport::End& e : r.hex->ends)
+        ends.push_back({{"end", e.end}, {"style", e.style}, {"rim_angle_deg", number(e.rim_angle_deg)}});
+      j["hex"]["ends"] = ends;
+    }
   } else {
     j["hex"] = nullptr;
   }
@@ -281,6 +291,24 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       for (const json& id : *ids) {
         if (!id.is_number_integer()) rd.fail("hex.inverted_ids", "must hold integers");
         x.inverted_ids.push_back(id.get<long long>());
+      }
+    }
+    if (const json* f = rd.maybe(*h, "fidelity")) {
+      x.volume_error = rd.opt_real(*f, "hex.fidelity", "volume_error");
+      x.input_to_hex = rd.opt_real(*f, "hex.fidelity", "input_to_hex");
+      x.hex_to_input = rd.opt_real(*f, "hex.fidelity", "hex_to_input");
+    }
+    if (const json* ends = rd.maybe(*h, "ends")) {
+      if (!ends->is_array()) rd.fail("hex.ends", "must be an array");
+      for (const json& e : *ends) {
+        HexReport::End x_end;
+        const json& end = rd.need(e, "hex.ends[]", "end");
+        const json& style = rd.need(e, "hex.ends[]", "style");
+        if (!end.is_string() || !style.is_string()) rd.fail("hex.ends[]", "end and style must be strings");
+        x_end.end = end.get<std::string>();
+        x_end.style = style.get<std::string>();
+        x_end.rim_angle_deg = rd.real(e, "hex.ends[]", "rim_angle_deg");
+        x.ends.push_back(x_end);
       }
     }
     r.hex = x;

@@ -58,6 +58,16 @@ struct HexReport {
   ScaledJacobianReport scaled_jacobian;
   long long inverted = 0;                // elements with scaled Jacobian <= 0
   std::vector<long long> inverted_ids;   // the first few of them (ids into hex.vtu)
+  // Fidelity to the input surface (sweep/hex_fidelity.h): |V_hex - V_input| /
+  // V_input, and the one-sided distances input -> hex boundary and hex boundary
+  // vertices -> input, relative to the input's bounding-box diagonal.
+  std::optional<double> volume_error, input_to_hex, hex_to_input;
+  struct End {
+    std::string end;    // "min" or "max"
+    std::string style;  // "cap" or "padded" (sweep/padded_end.h)
+    double rim_angle_deg = 0;
+  };
+  std::vector<End> ends;  // how the sweep ends were closed (empty: not a sweep)
 };
 
 struct BaseComplexReport {

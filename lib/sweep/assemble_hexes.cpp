@@ -1,6 +1,11 @@
 #include "sweep/assemble_hexes.h"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 #include "mesh/error.h"
+#include "sweep/padded_end.h"
 #include "sweep/layer_sampling.h"
 #include "sweep/smooth_layout.h"
 #include "sweep/sweep_caps.h"
@@ -19,36 +24,127 @@ double hex_volume6(const HexMesh& m, int h) {
 }
 }  // namespace
 
-SweepHexes join_layouts(const std::vector<SliceLayout>& layers) {
+SweepHexes join_layouts(const std::vector<SliceLayout>& layers, std::array<bool, 2> padded) {
   if (layers.size() < 2) throw InternalError("join_layouts: need at least two layouts");
   const LayoutTopology topo = layout_topology(layers.front().resolution);
   const int nv = topo.vertex_count, nq = int(topo.quads.rows()), nl = int(layers.size());
+  const int nu = topo.resolution.n_u, nvv = topo.resolution.n_v, m = topo.resolution.n_ring;
+  for (int l = 0; l < nl; ++l)
+    if (!(layers[size_t(l)].resolution == topo.resolution) || layers[size_t(l)].V.rows() != nv)
+      throw ConfigError("slice layouts of one sweep must share one resolution");
   SweepHexes out;
   out.layers = layers;
   out.n_w = nl - 1;
-  out.mesh.V.resize(Eigen::Index(nl) * nv, 3);
-  out.vertex_label.resize(Eigen::Index(nl) * nv, 4);
-  for (int l = 0; l < nl; ++l) {
-    if (!(layers[size_t(l)].resolution == topo.resolution) || layers[size_t(l)].V.rows() != nv)
-      throw ConfigError("slice layouts of one sweep must share one resolution");
-    out.mesh.V.middleRows(Eigen::Index(l) * nv, nv) = layers[size_t(l)].V;
-    out.vertex_label.middleRows(Eigen::Index(l) * nv, nv).leftCols(3) = topo.vertex_label;
-    out.vertex_label.middleRows(Eigen::Index(l) * nv, nv).col(3).setConstant(l);
+  out.padded = padded;
+  const int pad_min = padded[0] ? m : 0, pad_max = padded[1] ? m : 0;
+  const int W = out.n_w - pad_min - pad_max;  // body layers
+  const int pads = int(padded[0]) + int(padded[1]);
+  if (pads > 0 && W < m + 1)
+    throw ConfigError("padded sweep ends need at least " + std::to_string(pads * m + m + 1) +
+                      " hex layers along the sweep (" + std::to_string(out.n_w) + " given)");
+  out.body_layers = W;
+
+  // Body: W + 1 full layouts. Q vertices sit on layer pad_min + w; ring-r
+  // vertices at the fractional layer s_r(w), which runs r layers further out at
+  // a padded end (ring r ends on disk r of the end block) and blends back to
+  // pad_min + w over the last `ramp` body layers.
+  const int ramp = pads > 0 ? std::clamp(2 * m, 1, std::max(1, W / pads)) : 1;
+  auto ring_layer = [&](int r, int w) {
+    double s = pad_min + w;
+    if (padded[0]) s -= r * std::max(0.0, 1.0 - double(w) / ramp);
+    if (padded[1]) s += r * std::max(0.0, 1.0 - double(W - w) / ramp);
+    return s;
+  };
+  auto stack_point = [&](double s, int v) {
+    const int l = std::clamp(int(std::floor(s)), 0, nl - 2);
+    const double f = std::clamp(s - l, 0.0, 1.0);
+    return Eigen::RowVector3d((1 - f) * layers[size_t(l)].V.row(v) + f * layers[size_t(l) + 1].V.row(v));
+  };
+  const int n_inner = (nu - 1) * (nvv - 1);  // new vertices per end-block disk t >= 1
+  const Eigen::Index n_body = Eigen::Index(W + 1) * nv;
+  const Eigen::Index n_vertices = n_body + Eigen::Index(pads) * m * n_inner;
+  out.mesh.V.resize(n_vertices, 3);
+  out.vertex_label.resize(n_vertices, 4);
+  for (int w = 0; w <= W; ++w)
+    for (int v = 0; v < nv; ++v) {
+      const Eigen::Index id = Eigen::Index(w) * nv + v;
+      const int r = topo.vertex_label(v, 0) == 0 ? 0 : topo.vertex_label(v, 2);
+      out.mesh.V.row(id) = r == 0 ? Eigen::RowVector3d(layers[size_t(pad_min + w)].V.row(v)) : stack_point(ring_layer(r, w), v);
+      out.vertex_label.row(id) << topo.vertex_label(v, 0), topo.vertex_label(v, 1), topo.vertex_label(v, 2), pad_min + w;
+    }
+  std::vector<Eigen::Matrix<int, 1, 8>> hexes;
+  std::vector<int> patch, layer;
+  hexes.reserve(size_t(W) * size_t(nq) + size_t(pads * m * nu * nvv));
+  for (int w = 0; w < W; ++w)
+    for (int q = 0; q < nq; ++q) {
+      Eigen::Matrix<int, 1, 8> h;
+      for (int c = 0; c < 4; ++c) {
+        h[c] = w * nv + topo.quads(q, c);
+        h[4 + c] = (w + 1) * nv + topo.quads(q, c);
+      }
+      hexes.push_back(h);
+      patch.push_back(topo.quad_patch[q]);
+      layer.push_back(pad_min + w);
+    }
+
+  // End blocks: disk t on layer e + t (max end) or e - t (min end), perimeter
+  // shared with ring t of the first / last body layer, interior new.
+  std::vector<int> perimeter_index(size_t((nu + 1) * (nvv + 1)), -1);
+  for (int k = 0; k < topo.loop_length(); ++k) perimeter_index[size_t(topo.perimeter[size_t(k)])] = k;
+  Eigen::Index next = n_body;
+  for (int end = 0; end < 2; ++end) {
+    if (!padded[size_t(end)]) continue;
+    const int body_w = end == 0 ? 0 : W;
+    const int sign = end == 0 ? -1 : 1;
+    std::vector<std::vector<int>> disk(size_t(m) + 1, std::vector<int>(perimeter_index.size()));
+    for (int t = 0; t <= m; ++t) {
+      const int l = pad_min + body_w + sign * t;
+      const Eigen::MatrixX3d D = t == 0 ? Eigen::MatrixX3d() : end_block_disk(layers[size_t(l)], topo, t);
+      for (int b = 0; b <= nvv; ++b)
+        for (int a = 0; a <= nu; ++a) {
+          const int g = topo.inner_id(a, b);
+          const int k = perimeter_index[size_t(g)];
+          if (t == 0) {
+            disk[0][size_t(g)] = body_w * nv + g;
+          } else if (k >= 0) {
+            disk[size_t(t)][size_t(g)] = body_w * nv + topo.ring_id(t, k);
+          } else {
+            out.mesh.V.row(next) = D.row(g);
+            out.vertex_label.row(next) << 5 + end, a, b, l;
+            disk[size_t(t)][size_t(g)] = int(next++);
+          }
+        }
+    }
+    for (int t = 0; t < m; ++t) {
+      // Along the sweep: the max end's disk t comes before disk t + 1, the min end's after.
+      const auto& low = disk[size_t(end == 0 ? t + 1 : t)];
+      const auto& high = disk[size_t(end == 0 ? t : t + 1)];
+      for (int b = 0; b < nvv; ++b)
+        for (int a = 0; a < nu; ++a) {
+          const int quad[4] = {topo.inner_id(a, b), topo.inner_id(a + 1, b), topo.inner_id(a + 1, b + 1),
+                               topo.inner_id(a, b + 1)};
+          Eigen::Matrix<int, 1, 8> h;
+          for (int c = 0; c < 4; ++c) {
+            h[c] = low[size_t(quad[c])];
+            h[4 + c] = high[size_t(quad[c])];
+          }
+          hexes.push_back(h);
+          patch.push_back(5 + end);
+          layer.push_back(end == 0 ? pad_min - t - 1 : pad_min + W + t);
+        }
+    }
   }
-  const Eigen::Index nh = Eigen::Index(nl - 1) * nq;
+  if (next != n_vertices) throw InternalError("join_layouts: end-block vertex count");
+
+  const Eigen::Index nh = Eigen::Index(hexes.size());
   out.mesh.H.resize(nh, 8);
   out.hex_patch.resize(nh);
   out.hex_layer.resize(nh);
-  for (int l = 0; l + 1 < nl; ++l)
-    for (int q = 0; q < nq; ++q) {
-      const Eigen::Index h = Eigen::Index(l) * nq + q;
-      for (int c = 0; c < 4; ++c) {
-        out.mesh.H(h, c) = l * nv + topo.quads(q, c);
-        out.mesh.H(h, 4 + c) = (l + 1) * nv + topo.quads(q, c);
-      }
-      out.hex_patch[h] = topo.quad_patch[q];
-      out.hex_layer[h] = l;
-    }
+  for (Eigen::Index h = 0; h < nh; ++h) {
+    out.mesh.H.row(h) = hexes[size_t(h)];
+    out.hex_patch[h] = patch[size_t(h)];
+    out.hex_layer[h] = layer[size_t(h)];
+  }
   double total = 0;
   for (Eigen::Index h = 0; h < nh; ++h) total += hex_volume6(out.mesh, int(h));
   if (total < 0) {
@@ -57,6 +153,8 @@ SweepHexes join_layouts(const std::vector<SliceLayout>& layers) {
     out.mesh.H.leftCols(4) = out.mesh.H.rightCols(4);
     out.mesh.H.rightCols(4) = low;
   }
+  for (int w : {0, W})
+    for (int v : topo.boundary_corner) out.corner_vertices.push_back(w * nv + v);
   return out;
 }
 
@@ -97,7 +195,26 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
             layers[l].V.row(v) = projector->closest(layers[l].V.row(v).transpose()).point.transpose();
     }
   }
-  SweepHexes out = join_layouts(layers);
+  // Pad an end where the cap would leave rim hexes with two faces on one
+  // smooth surface (padded_end.h), if there are layers enough for it.
+  std::array<bool, 2> padded = {false, false};
+  std::array<double, 2> rim = {0, 0};
+  const int m = layers.front().resolution.n_ring;
+  rim[0] = end_rim_angle(layers[0], layers[1]);
+  rim[1] = end_rim_angle(layers[layers.size() - 1], layers[layers.size() - 2]);
+  for (int end = 0; end < 2; ++end) {
+    const bool capped = projector && (end == 0 ? config.cap_min : config.cap_max);
+    if (config.ends == SweepEnd::padded) padded[size_t(end)] = true;
+    if (config.ends == SweepEnd::automatic) padded[size_t(end)] = capped && rim[size_t(end)] > config.padding_angle;
+  }
+  if (config.ends == SweepEnd::automatic)
+    while ((padded[0] || padded[1]) && n_w - m * (int(padded[0]) + int(padded[1])) < m + 1) {
+      // Too few layers to pad both ends: pad the worse one, or none.
+      if (padded[0] && padded[1]) padded[rim[0] < rim[1] ? 0 : 1] = false;
+      else padded = {false, false};
+    }
+  SweepHexes out = join_layouts(layers, padded);
+  out.rim_angle = rim;
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];
   out.cap_travel[1] = travel[1];

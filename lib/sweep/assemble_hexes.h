@@ -2,7 +2,9 @@
 // Hex assembly of a bifurcation-free sweep (paper §6): choose n_W + 1 layouts
 // by arc length, carry the ends onto the surface (sweep_caps.h), and join quad k
 // of layer l with quad k of layer l + 1 into hex (nodes 0-3 on layer l, 4-7 on
-// layer l + 1), which the SliceLayout contract makes positively oriented.
+// layer l + 1), which the SliceLayout contract makes positively oriented. Ends
+// where the surface runs on smoothly past the rim are padded (padded_end.h).
+#include <array>
 #include <vector>
 
 #include "geometry/surface_projector.h"
@@ -10,21 +12,39 @@
 
 namespace hexsweep {
 
+// How a sweep end is closed: `cap` puts the last hex layer on the end surface
+// (5 blocks); `padded` adds an end block so no rim edge has a single hex
+// (padded_end.h); `automatic` pads an end whose rim angle exceeds padding_angle.
+enum class SweepEnd { automatic, cap, padded };
+
 struct AssembleConfig {
   int n_w = 0;              // hex layers along the sweep; 0: from arc length (below)
   double layer_scale = 1.0; // with n_w = 0: layer thickness / mean in-slice edge length
   bool cap_min = true;      // carry the first layout onto the surface before it
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
+  SweepEnd ends = SweepEnd::automatic;  // both ends
+  double padding_angle = 150.0;  // degrees; automatic: pad where end_rim_angle exceeds it
 };
 
 struct SweepHexes {
   HexMesh mesh;
-  Eigen::VectorXi hex_patch;      // layout patch (0 = inner quad Q, 1..4 ring) per hex
-  Eigen::VectorXi hex_layer;      // layer 0..n_w-1 along the sweep per hex
-  Eigen::MatrixX4i vertex_label;  // (patch, i, j, layer) per vertex (layout labels + layer)
+  // Layout patch per hex: 0 = inner quad Q, 1..4 ring, 5 / 6 = end block of a
+  // padded min / max end.
+  Eigen::VectorXi hex_patch;
+  Eigen::VectorXi hex_layer;      // layer 0..n_w-1 along the sweep per hex (end blocks: the
+                                  // layer their disk t sits on, counted along the sweep)
+  // (patch, i, j, layer) per vertex: layout labels and layer; end-block vertices
+  // (interior of disks 1..n_ring) have patch 5 / 6 and their grid (i, j).
+  Eigen::MatrixX4i vertex_label;
   std::vector<SliceLayout> layers;  // the n_w + 1 layouts that were joined
-  int n_w = 0;
+  int n_w = 0;                    // layers along the sweep through Q
+  int body_layers = 0;            // layers of the ring patches: n_w minus n_ring per padded end
+  std::array<bool, 2> padded = {false, false};  // (min, max) end padded
+  std::array<double, 2> rim_angle = {0, 0};     // end_rim_angle of the (min, max) end, degrees
+  // The base complex's corners on the end rims (boundary corners p_c of the
+  // first and last body layer): the optimiser keeps them.
+  std::vector<int> corner_vertices;
   double sweep_length = 0;        // arc length of the capped chain
   double cap_travel[2] = {0, 0};  // mean distance the end layouts were carried (min, max)
   int cap_ray_misses = 0;
@@ -34,8 +54,10 @@ struct SweepHexes {
 // Joins consecutive layouts of one numbering into hexes. If the stack is
 // negatively oriented overall (layouts clockwise with respect to the sweep,
 // against the contract) node rows 0-3 and 4-7 are swapped and `flipped` is set.
-// Preconditions: at least two layouts, one resolution.
-SweepHexes join_layouts(const std::vector<SliceLayout>& layers);
+// `padded` (min, max): the first / last n_ring layers form an end block
+// (padded_end.h). Preconditions: at least two layouts, one resolution; with
+// padding, at least n_ring + 1 layers beyond the padded end blocks (ConfigError).
+SweepHexes join_layouts(const std::vector<SliceLayout>& layers, std::array<bool, 2> padded = {false, false});
 
 // The whole assembly from the layout graph. `projector` (the input surface) is
 // needed for caps; pass nullptr to join the chain as it is. Throws TopologyError

@@ -8,10 +8,7 @@ namespace hexsweep {
 
 std::vector<char> sweep_locked_vertices(const SweepHexes& sweep) {
   std::vector<char> locked(size_t(sweep.mesh.V.rows()), 0);
-  if (sweep.layers.empty()) return locked;
-  const LayoutTopology topo = layout_topology(sweep.layers.front().resolution);
-  for (int layer : {0, sweep.n_w})
-    for (int v : topo.boundary_corner) locked[size_t(layer * topo.vertex_count + v)] = 1;
+  for (int v : sweep.corner_vertices) locked[size_t(v)] = 1;
   return locked;
 }
 

@@ -96,6 +96,11 @@ void check_capped_tube(const TubeCase& c, const LayoutResolution& res, int slice
   const SweepHexes sh = assemble_hexes(chain_graph(layouts), &projector);
   EXPECT_EQ(count_non_positive(sh.mesh), 0);
   EXPECT_EQ(sh.cap_ray_misses, 0);
+  // Flat end disks meet the wall at a crease: the automatic choice keeps plain caps.
+  for (int end = 0; end < 2; ++end) {
+    EXPECT_FALSE(sh.padded[size_t(end)]);
+    EXPECT_LT(sh.rim_angle[size_t(end)], 120.0);
+  }
   EXPECT_GT(sh.cap_travel[0], 0);
   EXPECT_GT(sh.cap_travel[1], 0);
   const HexFidelity f = measure_fidelity(sh.mesh, c.surface, projector);
@@ -141,6 +146,11 @@ TEST(AssembleHexes, PointCapFillsDome) {
   const auto layouts = testing::tube_layouts(spec, {6, 6, 3}, 40, 0.02, 0.8);
   const SweepHexes sh = assemble_hexes(chain_graph(layouts), &projector);
   EXPECT_EQ(count_non_positive(sh.mesh), 0);
+  // The dome continues the wall smoothly: the automatic choice pads the top end
+  // (and keeps the flat bottom disk a plain cap).
+  EXPECT_FALSE(sh.padded[0]);
+  EXPECT_TRUE(sh.padded[1]);
+  EXPECT_GT(sh.rim_angle[1], 150.0);
   const HexFidelity f = measure_fidelity(sh.mesh, dome, projector);
   double qmin = 1;
   for (int h = 0; h < sh.mesh.H.rows(); ++h) qmin = std::min(qmin, hex_quality(sh.mesh, h));

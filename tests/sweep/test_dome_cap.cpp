@@ -5,7 +5,8 @@
 // surface; before the optimiser's untangling was made lexicographic (minimum
 // first, capped frame sum as tie-breaker, one ring of neighbours active) the
 // optimised mesh ended at min SJ 0.086 (the assembled one has 4 inverted
-// hexes); now 0.122. The rim geometry, not the optimiser, bounds it.
+// hexes), after it 0.122: the rim geometry, not the optimiser, bounds it.
+// Padded ends (sweep/padded_end.h) give every rim edge a second hex.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -61,7 +62,7 @@ SurfaceMesh capsule(double r, double length, int around = 48, int quarter = 12, 
   return m;
 }
 
-TEST(DomeCap, CapsuleTipToTip) {
+HexmeshPipelineResult sweep_capsule(SweepEnd ends) {
   const SurfaceMesh surface = capsule(0.6, 2.4);
   const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
   HexmeshPipelineConfig config;
@@ -70,16 +71,36 @@ TEST(DomeCap, CapsuleTipToTip) {
   config.sweep.max = {halfspace_selector({0, 0, -1}, -(zmax - 0.08))};
   config.sweep.slices = 40;
   config.tetra.tet_size = 0.06;
-  const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, "capsule", config);
-  const auto& h = r.hex;
-  std::cout << "capsule: " << h.mesh.H.rows() << " hexes (n_w " << h.sweep.n_w << "), SJ min " << h.quality.min
+  config.hex.assemble.ends = ends;
+  return run_hexmesh_pipeline(surface, "capsule", config);
+}
+
+void print(const char* what, const HexStageResult& h) {
+  std::cout << what << ": " << h.mesh.H.rows() << " hexes (n_w " << h.sweep.n_w << "), SJ min " << h.quality.min
             << " mean " << h.quality.mean << ", inverted " << h.quality.inverted << " (assembled "
             << h.optimization.initial_min_quality << ", " << h.optimization.initial_inverted
-            << " inverted), cap travel " << h.sweep.cap_travel[0] << " / " << h.sweep.cap_travel[1] << "\n";
-  EXPECT_EQ(h.quality.inverted, 0);
-  EXPECT_GE(h.quality.min, 0.1);
-  EXPECT_EQ(h.base_complex.blocks.size(), 5u);
-  EXPECT_LT(h.fidelity.hex_to_input, 1e-6);  // boundary stays on the surface
+            << " inverted), rim angles " << h.sweep.rim_angle[0] << " / " << h.sweep.rim_angle[1] << ", blocks "
+            << h.base_complex.blocks.size() << "\n";
+}
+
+TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
+  const HexStageResult padded = sweep_capsule(SweepEnd::automatic).hex;
+  print("capsule, automatic ends", padded);
+  EXPECT_TRUE(padded.sweep.padded[0]);
+  EXPECT_TRUE(padded.sweep.padded[1]);
+  EXPECT_EQ(padded.quality.inverted, 0);
+  EXPECT_GE(padded.quality.min, 0.4);
+  EXPECT_GE(padded.quality.mean, 0.9);
+  EXPECT_EQ(padded.base_complex.blocks.size(), 7u);  // Q, four ring patches, two end blocks
+  EXPECT_LT(padded.fidelity.hex_to_input, 1e-6);     // boundary stays on the surface
+  EXPECT_LT(padded.fidelity.volume_error, 0.01);
+
+  // Plain caps: the rim hexes have two faces on the smooth dome and stay poor.
+  const HexStageResult capped = sweep_capsule(SweepEnd::cap).hex;
+  print("capsule, plain caps", capped);
+  EXPECT_FALSE(capped.sweep.padded[0] || capped.sweep.padded[1]);
+  EXPECT_EQ(capped.base_complex.blocks.size(), 5u);
+  EXPECT_LT(capped.quality.min, padded.quality.min - 0.2);
 }
 
 }  // namespace

@@ -7,11 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_sandbox.h"
+#include "geometry/surface_projector.h"
 #include "iga_export/multipatch_io.h"
 #include "io/volume_mesh_io.h"
+#include "pipeline/builtin_example.h"
 #include "quality/compute_base_complex.h"
 #include "quality/scaled_jacobian.h"
 #include "shapes/procedural.h"
+#include "sweep/hex_fidelity.h"
 
 using namespace hexsweep;
 namespace fs = std::filesystem;
@@ -46,6 +49,20 @@ TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
   const HexMesh medit = read_hex_mesh((out / "hex.mesh").string());
   EXPECT_EQ(medit.H, hex.H);
   EXPECT_LT((medit.V - hex.V).cwiseAbs().maxCoeff(), 1e-12);
+  // Fidelity to the input, recomputed from the written mesh: within 1 %.
+  const SurfaceMesh input = builtin_example_surface();
+  const SurfaceProjector projector(input);
+  const HexFidelity fidelity = measure_fidelity(hex, input, projector);
+  EXPECT_LT(fidelity.volume_error, 0.01);
+  EXPECT_LT(fidelity.input_to_hex, 0.01);
+  EXPECT_NEAR(rep["hex"]["fidelity"]["volume_error"].get<double>(), fidelity.volume_error, 1e-9);
+  EXPECT_NEAR(rep["hex"]["fidelity"]["input_to_hex"].get<double>(), fidelity.input_to_hex, 1e-9);
+  // The U-tube's legs end in flat disks (a crease at the rim): plain caps.
+  ASSERT_EQ(rep["hex"]["ends"].size(), 2u);
+  for (const auto& end : rep["hex"]["ends"]) {
+    EXPECT_EQ(end["style"].get<std::string>(), "cap");
+    EXPECT_LT(end["rim_angle_deg"].get<double>(), 150.0);
+  }
   // A bifurcation-free sweep: the five-patch structure, one patch per block.
   const BaseComplex bc = compute_base_complex(hex);
   EXPECT_EQ(bc.blocks.size(), 5u);
@@ -94,6 +111,10 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
   // Bad config value: exit 3.
   r = box.run("run --resolution 3,x,1 --quiet");
   EXPECT_EQ(r.code, 3) << r.err;
+  // Unknown end style: a usage error naming the choices.
+  r = box.run("run --ends round --quiet");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("padded"), std::string::npos) << r.err;
 }
 
 TEST(CliSlices, LayoutWritesOneQuadLayoutPerSliceAndTheCornerChains) {

@@ -1,0 +1,23 @@
+#include "hexmesh_options.h"
+
+namespace hexsweep::cli {
+
+void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
+  cmd->add_option("input", s.input,
+                  "Closed surface (.off .obj .stl .ply); without it the built-in twisted U-tube is used");
+  cmd->add_option("-c,--config", s.config_file, "Sweep config JSON (min/max constraints, slices; docs/config.md)");
+  cmd->add_option("--resolution", s.resolution,
+                  "U,V,W: inner-quad cells U x V per slice and W layers along the sweep (0: automatic)");
+  cmd->add_option("--slices", s.slices, "Number of level sets (overrides the config)")->check(CLI::Range(2, 100000));
+  cmd->add_option("--tet-size", s.tet_size, "Tet edge length relative to the bounding-box diagonal")
+      ->check(CLI::Range(0.002, 1.0));
+  cmd->add_option("--ends", s.ends,
+                  "Sweep ends: cap (last hex layer on the end surface), padded (an end block, so rim hexes "
+                  "do not fold on smooth ends), auto (pad where the end surface continues the wall smoothly; "
+                  "default)")
+      ->check(CLI::IsMember({"auto", "cap", "padded"}));
+  cmd->add_flag("--largest-component", s.largest_component,
+                "Keep only the component enclosing the largest volume instead of failing");
+}
+
+}  // namespace hexsweep::cli
