@@ -57,7 +57,10 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
        << " layers), scaled Jacobian min " << h.quality.min << " mean " << h.quality.mean << ", inverted "
        << h.quality.inverted << ", blocks " << h.base_complex.blocks.size() << ", singular curves "
        << h.base_complex.singular_curves << ", volume error " << 100 * h.fidelity.volume_error
-       << "%, input->hex distance " << 100 * h.fidelity.input_to_hex << "% of diagonal; times";
+       << "%, input->hex distance " << 100 * h.fidelity.input_to_hex << "% of diagonal, feature curves "
+       << h.optimization.feature_chains_snapped << "/" << h.feature_chains << " ("
+       << h.optimization.feature_chains_short << " below the mesh resolution) and corners "
+       << h.optimization.feature_corners_snapped << "/" << h.feature_corners << " snapped; times";
   for (const auto& t : r.times) line << " " << t.stage << " " << t.seconds << "s";
   line << " -> " << o.output << ", " << vtp;
   std::cout << line.str() << std::endl;

@@ -11,6 +11,7 @@
 
 #include "optimize/hex_objective.h"
 #include "optimize/hex_structure.h"
+#include "optimize/snap_features.h"
 
 namespace hexsweep {
 namespace {
@@ -50,6 +51,10 @@ struct Context {
   const SurfaceProjector* projector;
   std::vector<std::vector<int>> boundary_quads_of;  // per vertex
   bool free_singular_curves = true;
+  const FeatureCurves* features = nullptr;
+  const FeatureSnap* snap = nullptr;
+
+  int feature_chain(int v) const { return snap ? snap->vertex_chain[size_t(v)] : -1; }
 
   bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
 
@@ -111,6 +116,7 @@ struct Context {
       case VertexMobility::surface:
         return projector ? projector->closest(p).point : cur;
       case VertexMobility::curve: {
+        if (feature_chain(v) >= 0) return closest_on_chain(*features, feature_chain(v), p);
         const Vec3 t = curve_tangent(v);
         const Vec3 q = cur + (p - cur).dot(t) * t;
         if (!on_boundary(v)) return q;
@@ -215,11 +221,42 @@ Eigen::VectorXd all_quality(const HexMesh& mesh) {
 }  // namespace
 
 OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config,
-                                 const std::vector<char>* locked) {
+                                 const std::vector<char>* locked, const FeatureCurves* features) {
   OptimizeResult r;
   const int nv = int(mesh.V.rows()), nh = int(mesh.H.rows());
   if (nh == 0) return r;
-  const HexStructure s = hex_structure(mesh, config.feature_angle, locked);
+  HexStructure s = hex_structure(mesh, config.feature_angle, locked);
+  {
+    const Eigen::VectorXd q0 = all_quality(mesh);
+    r.initial_min_quality = q0.minCoeff();
+    r.initial_mean_quality = q0.mean();
+    r.initial_inverted = int((q0.array() <= 0).count());
+  }
+  auto t0 = Clock::now();
+  // Boundary vertices start on the surface (layouts may sit slightly off it);
+  // fixed ones too: they stay where they are afterwards, so they must start right.
+  if (config.project_boundary && projector)
+    tbb::parallel_for(0, nv, [&](int v) {
+      if (!s.boundary_neighbours[size_t(v)].empty())
+        mesh.V.row(v) = projector->closest(mesh.V.row(v).transpose()).point.transpose();
+    });
+  FeatureSnap snap;
+  if (features && projector && !features->chains.empty()) {
+    snap = snap_to_features(mesh, s, *features);
+    for (int v = 0; v < nv; ++v) {
+      if (snap.fixed[size_t(v)]) s.mobility[size_t(v)] = VertexMobility::fixed;
+      else if (snap.vertex_chain[size_t(v)] >= 0 && s.mobility[size_t(v)] != VertexMobility::fixed) {
+        s.mobility[size_t(v)] = VertexMobility::curve;
+        s.curve_neighbours[size_t(v)] = snap.path_neighbours[size_t(v)];
+      }
+    }
+    r.feature_corners_snapped = snap.snapped_corners;
+    r.feature_corners_missed = snap.missed_corners;
+    r.feature_chains_snapped = snap.snapped_chains;
+    r.feature_chains_missed = snap.missed_chains;
+    r.feature_chains_short = snap.short_chains;
+    r.feature_curve_vertices = snap.curve_vertices;
+  }
   r.singular_edges = s.singular_edge_count;
   r.feature_edges = s.feature_edge_count;
   for (int v = 0; v < nv; ++v) {
@@ -230,29 +267,16 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       case VertexMobility::free: ++r.free_vertices; break;
     }
   }
-  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv)), config.free_singular_curves};
+  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv)), config.free_singular_curves, features,
+              snap.vertex_chain.empty() ? nullptr : &snap};
   for (int q = 0; q < s.boundary_quads.rows(); ++q)
     for (int c = 0; c < 4; ++c) ctx.boundary_quads_of[size_t(s.boundary_quads(q, c))].push_back(q);
 
-  {
-    const Eigen::VectorXd q0 = all_quality(mesh);
-    r.initial_min_quality = q0.minCoeff();
-    r.initial_mean_quality = q0.mean();
-    r.initial_inverted = int((q0.array() <= 0).count());
-  }
   std::vector<int> movable;
   for (int v = 0; v < nv; ++v)
     if (s.mobility[size_t(v)] != VertexMobility::fixed) movable.push_back(v);
   const std::vector<std::vector<int>> colours = colour_vertices(mesh, s, movable);
 
-  auto t0 = Clock::now();
-  // Boundary vertices start on the surface (layouts may sit slightly off it);
-  // fixed ones too: they stay where they are afterwards, so they must start right.
-  if (config.project_boundary && projector)
-    tbb::parallel_for(0, nv, [&](int v) {
-      if (ctx.on_boundary(v))
-        mesh.V.row(v) = projector->closest(mesh.V.row(v).transpose()).point.transpose();
-    });
   for (int it = 0; it < config.smoothing_iterations; ++it)
     for (const auto& cls : colours)
       tbb::parallel_for(0, int(cls.size()), [&](int i) {

@@ -14,10 +14,13 @@
 //    below `target` does a pattern search (within its mobility) maximising the
 //    minimum scaled Jacobian of its hexes; inverted hexes are below any target,
 //    so they are untangled first by the same rule.
+// Before 1, with input feature curves given, boundary vertices are snapped
+// onto them (snap_features.h) and from then on slide along them.
 // 3. The result names every hex that is still inverted (scaled Jacobian <= 0);
 //    nothing is hidden.
 #include <vector>
 
+#include "geometry/feature_curves.h"
 #include "geometry/surface_projector.h"
 #include "mesh/meshes.h"
 
@@ -46,14 +49,22 @@ struct OptimizeResult {
   int initial_inverted = 0;
   int fixed_vertices = 0, curve_vertices = 0, surface_vertices = 0, free_vertices = 0;
   int singular_edges = 0, feature_edges = 0;
+  // Input feature curves (snap_features.h): what was matched and what was not.
+  int feature_corners_snapped = 0, feature_corners_missed = 0;
+  int feature_chains_snapped = 0, feature_chains_missed = 0;
+  int feature_chains_short = 0;  // shorter than 5 boundary edges: below the mesh's resolution, ignored
+  int feature_curve_vertices = 0;
   double max_boundary_distance = 0;  // max distance of a boundary vertex to the surface, after
   double seconds_smoothing = 0, seconds_optimization = 0;
 };
 
 // Moves mesh.V in place. `locked` (optional, per vertex) keeps vertices fixed.
-// Preconditions: conforming hex mesh; projector on the surface the boundary
-// should follow (nullptr: boundary vertices stay where they are).
+// `features` (optional): sharp curves of the projector's surface; boundary
+// vertices are snapped onto them first (snap_features.h) and then slide along
+// them, corners stay. Preconditions: conforming hex mesh; projector on the
+// surface the boundary should follow (nullptr: boundary vertices stay where
+// they are; features are then ignored).
 OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config = {},
-                                 const std::vector<char>* locked = nullptr);
+                                 const std::vector<char>* locked = nullptr, const FeatureCurves* features = nullptr);
 
 }  // namespace hexsweep

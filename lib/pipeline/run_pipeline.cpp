@@ -56,6 +56,9 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   for (int end = 0; end < 2; ++end)
     hx.ends.push_back({end == 0 ? "min" : "max", h.sweep.padded[size_t(end)] ? "padded" : "cap",
                        h.sweep.rim_angle[size_t(end)]});
+  hx.features = HexReport::Features{h.feature_chains, h.optimization.feature_chains_snapped,
+                                    h.optimization.feature_chains_short, h.feature_corners,
+                                    h.optimization.feature_corners_snapped};
   rep.hex = hx;
 
   BaseComplexReport bc;

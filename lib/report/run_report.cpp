@@ -166,6 +166,10 @@ nlohmann::json to_json(const RunReport& r) {
         ends.push_back({{"end", e.end}, {"style", e.style}, {"rim_angle_deg", number(e.rim_angle_deg)}});
       j["hex"]["ends"] = ends;
     }
+    if (const auto& f = r.hex->features)
+      j["hex"]["features"] = {{"chains", f->chains},   {"chains_snapped", f->chains_snapped},
+                              {"chains_short", f->chains_short}, {"corners", f->corners},
+                              {"corners_snapped", f->corners_snapped}};
   } else {
     j["hex"] = nullptr;
   }
@@ -297,6 +301,15 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x.volume_error = rd.opt_real(*f, "hex.fidelity", "volume_error");
       x.input_to_hex = rd.opt_real(*f, "hex.fidelity", "input_to_hex");
       x.hex_to_input = rd.opt_real(*f, "hex.fidelity", "hex_to_input");
+    }
+    if (const json* f = rd.maybe(*h, "features")) {
+      HexReport::Features x_f;
+      x_f.chains = int(rd.integer(*f, "hex.features", "chains"));
+      x_f.chains_snapped = int(rd.integer(*f, "hex.features", "chains_snapped"));
+      x_f.chains_short = int(rd.integer(*f, "hex.features", "chains_short"));
+      x_f.corners = int(rd.integer(*f, "hex.features", "corners"));
+      x_f.corners_snapped = int(rd.integer(*f, "hex.features", "corners_snapped"));
+      x.features = x_f;
     }
     if (const json* ends = rd.maybe(*h, "ends")) {
       if (!ends->is_array()) rd.fail("hex.ends", "must be an array");

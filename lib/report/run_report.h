@@ -68,6 +68,11 @@ struct HexReport {
     double rim_angle_deg = 0;
   };
   std::vector<End> ends;  // how the sweep ends were closed (empty: not a sweep)
+  struct Features {
+    int chains = 0, chains_snapped = 0, chains_short = 0;  // input feature curves (optimize/snap_features.h)
+    int corners = 0, corners_snapped = 0;
+  };
+  std::optional<Features> features;
 };
 
 struct BaseComplexReport {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "geometry/feature_curves.h"
 #include "quality/compute_base_complex.h"
 
 namespace hexsweep {
@@ -22,7 +23,17 @@ HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& 
   auto t1 = Clock::now();
   if (config.optimize_mesh) {
     const std::vector<char> locked = sweep_locked_vertices(r.sweep);
-    r.optimization = optimize_hex_mesh(r.mesh, &projector, config.optimize, &locked);
+    FeatureCurves features;
+    if (config.feature_angle > 0) {
+      FeatureOptions fo;
+      fo.angle_degrees = config.feature_angle;
+      fo.min_length = config.feature_min_length *
+                      (surface.V.colwise().maxCoeff() - surface.V.colwise().minCoeff()).norm();
+      features = detect_feature_curves(surface, fo);
+    }
+    r.feature_chains = int(features.chains.size());
+    r.feature_corners = int(features.corners.size());
+    r.optimization = optimize_hex_mesh(r.mesh, &projector, config.optimize, &locked, &features);
   }
   auto t2 = Clock::now();
   r.scaled_jacobian = scaled_jacobians(r.mesh);

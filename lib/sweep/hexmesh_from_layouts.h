@@ -18,12 +18,18 @@ struct HexStageConfig {
   AssembleConfig assemble;
   OptimizeConfig optimize;
   bool optimize_mesh = true;
+  // Sharp input creases the hex boundary is snapped onto (geometry/feature_curves.h,
+  // optimize/snap_features.h): normal deviation in degrees (0: no snapping) and
+  // the shortest chain kept, relative to the bounding-box diagonal.
+  double feature_angle = 45.0;
+  double feature_min_length = 0.02;
 };
 
 struct HexStageResult {
   SweepHexes sweep;          // as assembled (before optimisation): labels, layers, caps
   HexMesh mesh;              // final (optimised) mesh
   OptimizeResult optimization;
+  int feature_chains = 0, feature_corners = 0;  // detected on the input (snapping: see optimization)
   Eigen::VectorXd scaled_jacobian;  // per hex, lib/quality (Verdict)
   QualitySummary quality;
   BaseComplex base_complex;

@@ -5,6 +5,7 @@
 
 #include "optimize/hex_objective.h"
 #include "optimize/hex_structure.h"
+#include "geometry/feature_curves.h"
 #include "optimize/optimize_hex_mesh.h"
 #include "quality/scaled_jacobian.h"
 #include "shapes/procedural.h"
@@ -97,6 +98,66 @@ TEST(OptimizeHexMesh, RestoresPerturbedBoxAndKeepsItsShape) {
                          : s.mobility[size_t(v)] == VertexMobility::curve ? 2
                          : s.mobility[size_t(v)] == VertexMobility::surface ? 1 : 0;
     EXPECT_GE(on_side, expected) << "vertex " << v;
+  }
+}
+
+double mesh_volume(const HexMesh& m) {
+  static constexpr int tets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6},
+                                     {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  double v = 0;
+  for (int h = 0; h < m.H.rows(); ++h)
+    for (const auto& t : tets)
+      v += tet_volume(m.V.row(m.H(h, t[0])), m.V.row(m.H(h, t[1])), m.V.row(m.H(h, t[2])), m.V.row(m.H(h, t[3])));
+  return v;
+}
+
+// The unit-box grid with its 12 edges chamfered: every vertex on a box edge
+// moved inwards by a third of a cell along the edge's bisector, so the hex
+// boundary cuts the creases as a sweep mesh does on CAD parts.
+HexMesh chamfered_box(int n, std::vector<int>& edge_vertices) {
+  HexMesh m = box_grid(n);
+  const double d = 1.0 / (3.0 * n);
+  for (int v = 0; v < m.V.rows(); ++v) {
+    int on_sides = 0;
+    for (int a = 0; a < 3; ++a) on_sides += m.V(v, a) == 0 || m.V(v, a) == 1;
+    if (on_sides < 2) continue;
+    edge_vertices.push_back(v);
+    for (int a = 0; a < 3; ++a) {
+      if (m.V(v, a) == 0) m.V(v, a) = d;
+      else if (m.V(v, a) == 1) m.V(v, a) = 1 - d;
+    }
+  }
+  return m;
+}
+
+TEST(OptimizeHexMesh, SnapsAChamferedBoxBackOntoItsEdgesAndCorners) {
+  const int n = 8;
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
+  const SurfaceProjector projector(box);
+  const FeatureCurves features = detect_feature_curves(box);
+  ASSERT_EQ(features.chains.size(), 12u);
+
+  // Without the features the projection leaves the creases cut.
+  std::vector<int> edge_vertices;
+  HexMesh plain = chamfered_box(n, edge_vertices);
+  optimize_hex_mesh(plain, &projector);
+  EXPECT_LT(mesh_volume(plain), 1 - 1e-3);
+
+  edge_vertices.clear();
+  HexMesh m = chamfered_box(n, edge_vertices);
+  const OptimizeResult r = optimize_hex_mesh(m, &projector, {}, nullptr, &features);
+  EXPECT_EQ(r.feature_corners_snapped, 8);
+  EXPECT_EQ(r.feature_chains_snapped, 12);
+  EXPECT_EQ(r.feature_chains_missed + r.feature_corners_missed, 0);
+  EXPECT_EQ(r.feature_curve_vertices, 12 * (n - 1));
+  EXPECT_EQ(r.inverted, 0);
+  EXPECT_GT(r.min_quality, 0.9);
+  EXPECT_NEAR(mesh_volume(m), 1.0, 1e-9);
+  // Every vertex that started on a box edge is back on one (two coordinates at 0 or 1).
+  for (int v : edge_vertices) {
+    int on_sides = 0;
+    for (int a = 0; a < 3; ++a) on_sides += std::abs(m.V(v, a)) < 1e-12 || std::abs(m.V(v, a) - 1) < 1e-12;
+    EXPECT_GE(on_sides, 2) << "vertex " << v << ": " << m.V.row(v);
   }
 }
 

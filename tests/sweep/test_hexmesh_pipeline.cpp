@@ -7,9 +7,12 @@
 // U-tube drift in the bend (a skeleton2d matter), so that case uses 100.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <iostream>
 
 #include "field/selectors.h"
+#include "field/sweep_config.h"
+#include "io/read_surface.h"
 #include "mesh/error.h"
 #include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
@@ -65,6 +68,35 @@ TEST(HexmeshPipeline, RejectsNegativeResolution) {
   HexmeshPipelineConfig config;
   config.resolution_u = -1;
   EXPECT_THROW(run_hexmesh_pipeline(shapes::cylinder(), "cylinder", config), ConfigError);
+}
+
+}  // namespace
+}  // namespace hexsweep
+
+namespace hexsweep {
+namespace {
+
+// CGAL's u.off (fetched by scripts/fetch-data.sh) is a CAD-like block with 90
+// degree creases: without feature snapping the hex boundary cut its corners
+// (volume -1.9 %, input->hex distance 5.1 % of the diagonal).
+TEST(HexmeshPipeline, CgalUBlockFollowsItsCreases) {
+  const std::string path = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/u.off";
+  if (!std::ifstream(path)) GTEST_SKIP() << path << " not fetched (scripts/fetch-data.sh)";
+  HexmeshPipelineConfig config;
+  config.sweep = read_sweep_config(std::string(HEXSWEEP_TEST_DATA_DIR) + "/../../examples/cgal_u.json");
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(read_surface(path), path, config);
+  const HexStageResult& h = r.hex;
+  std::cout << "u.off: " << h.mesh.H.rows() << " hexes, SJ min " << h.quality.min << " mean " << h.quality.mean
+            << ", volume error " << h.fidelity.volume_error << ", input->hex " << h.fidelity.input_to_hex
+            << ", chains " << h.optimization.feature_chains_snapped << "/" << h.feature_chains << ", corners "
+            << h.optimization.feature_corners_snapped << "/" << h.feature_corners << "\n";
+  EXPECT_EQ(h.quality.inverted, 0);
+  EXPECT_GT(h.quality.min, 0.2);
+  EXPECT_EQ(h.feature_corners, 12);
+  EXPECT_EQ(h.optimization.feature_corners_snapped, 12);
+  EXPECT_LT(h.fidelity.volume_error, 0.01);
+  EXPECT_LT(h.fidelity.input_to_hex, 0.01);
+  EXPECT_LT(h.fidelity.hex_to_input, 1e-6);
 }
 
 }  // namespace
