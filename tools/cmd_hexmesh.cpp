@@ -69,7 +69,7 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
     int listed = 0;
     for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && listed < 10; ++e)
       if (h.scaled_jacobian[e] <= 0) ids << (listed++ ? " " : "") << e;
-    throw QualityError(std::to_string(h.quality.inverted) + " inverted hexes remain (first ids: " + ids.str() +
+    throw QualityError(inverted_hex_summary(h) + " (first ids: " + ids.str() +
                        "); the mesh was written for inspection");
   }
 }

@@ -8,6 +8,10 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
   cmd->add_option("-c,--config", s.config_file, "Sweep config JSON (min/max constraints, slices; docs/config.md)");
   cmd->add_option("--resolution", s.resolution,
                   "U,V,W: inner-quad cells U x V per slice and W layers along the sweep (0: automatic)");
+  cmd->add_option("--element-size", s.element_size,
+                  "Target hex edge length in model units, in the slices and along the sweep (default: "
+                  "sqrt(median slice area) / 12); --resolution overrides the directions it gives")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--slices", s.slices, "Number of level sets (overrides the config)")->check(CLI::Range(2, 100000));
   cmd->add_option("--tet-size", s.tet_size, "Tet edge length relative to the bounding-box diagonal")
       ->check(CLI::Range(0.002, 1.0));

@@ -1,6 +1,7 @@
 #include "pipeline/run_pipeline.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -124,6 +125,9 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   HexmeshPipelineConfig config;
   if (!s.config_file.empty()) config.sweep = read_sweep_config(s.config_file);
   parse_resolution(s.resolution, config);
+  if (s.element_size < 0 || !std::isfinite(s.element_size))
+    throw ConfigError("--element-size must be a positive length in model units");
+  config.layout.target_edge = s.element_size;
   if (s.slices > 0) config.sweep.slices = s.slices;
   if (s.tet_size > 0) config.sweep.tet_size = s.tet_size;
   config.validation.largest_component = s.largest_component;
@@ -222,7 +226,7 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   // Quality verdict: every hex checked (scaled Jacobian of all elements) and
   // every patch certified by its Bernstein bound.
   std::ostringstream problem;
-  if (h.quality.inverted > 0) problem << h.quality.inverted << " inverted hexes";
+  if (h.quality.inverted > 0) problem << inverted_hex_summary(h);
   const int certified = certified_patch_count(*rep.patches);
   if (certified < rep.patches->count)
     problem << (problem.tellp() > 0 ? ", " : "") << (rep.patches->count - certified) << " of "

@@ -26,6 +26,8 @@ struct HexmeshSettings {
   std::string input;        // closed surface file; empty: the built-in example
   std::string config_file;  // sweep config JSON (docs/config.md); empty: automatic
   std::string resolution;   // "U,V,W" (0 = automatic per direction); empty: automatic
+  double element_size = 0;  // target hex edge in model units (in-slice cells and layers); 0: automatic;
+                            // a direction given in `resolution` overrides it
   int slices = 0;           // level sets; 0: config or default
   double tet_size = 0;      // relative to the bbox diagonal; 0: config or default
   bool largest_component = false;

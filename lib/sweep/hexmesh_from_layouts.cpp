@@ -1,6 +1,8 @@
 #include "sweep/hexmesh_from_layouts.h"
 
+#include <algorithm>
 #include <chrono>
+#include <sstream>
 
 #include "geometry/feature_curves.h"
 #include "quality/compute_base_complex.h"
@@ -11,6 +13,42 @@ std::vector<char> sweep_locked_vertices(const SweepHexes& sweep) {
   std::vector<char> locked(size_t(sweep.mesh.V.rows()), 0);
   for (int v : sweep.corner_vertices) locked[size_t(v)] = 1;
   return locked;
+}
+
+std::string inverted_hex_summary(const HexStageResult& r) {
+  std::vector<int> layers;
+  for (Eigen::Index e = 0; e < r.scaled_jacobian.size(); ++e)
+    if (r.scaled_jacobian[e] <= 0) layers.push_back(e < r.sweep.hex_layer.size() ? r.sweep.hex_layer[e] : -1);
+  if (layers.empty()) return "";
+  std::sort(layers.begin(), layers.end());
+  layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
+  std::ostringstream s;
+  const int n_w = r.sweep.n_w;
+  s << (r.scaled_jacobian.array() <= 0).count() << " inverted hexes";
+  if (layers.front() < 0 || n_w <= 0) return s.str();
+  s << ", in layer" << (layers.size() > 1 ? "s " : " ");
+  bool near_min = false, near_max = false, middle = false;
+  for (size_t i = 0; i < layers.size();) {
+    size_t j = i;
+    while (j + 1 < layers.size() && layers[j + 1] == layers[j] + 1) ++j;
+    s << (i ? ", " : "") << layers[i];
+    if (j > i) s << "-" << layers[j];
+    i = j + 1;
+  }
+  for (int l : layers) {
+    const int end_zone = std::max(2, n_w / 8);  // "near an end": within an eighth of the sweep
+    const bool lo = l < end_zone, hi = l >= n_w - end_zone;
+    near_min |= lo;
+    near_max |= hi;
+    middle |= !lo && !hi;
+  }
+  s << " of " << n_w << " (";
+  std::string where;
+  if (near_min) where += "min end";
+  if (middle) where += std::string(where.empty() ? "" : ", ") + "mid-sweep";
+  if (near_max) where += std::string(where.empty() ? "" : ", ") + "max end";
+  s << where << ")";
+  return s.str();
 }
 
 HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& surface,

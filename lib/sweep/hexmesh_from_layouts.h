@@ -3,6 +3,7 @@
 // smoothed and optimised mesh -> quality, base complex and fidelity. The full
 // pipeline (hexmesh_pipeline.h) calls this after computing the layouts; tests
 // call it with analytic layouts.
+#include <string>
 #include <vector>
 
 #include "geometry/surface_projector.h"
@@ -41,6 +42,11 @@ struct HexStageResult {
 // graph layouts on that surface's interior slices (SliceLayout contract).
 HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& surface,
                                     const SurfaceProjector& projector, const HexStageConfig& config = {});
+
+// One line saying how many hexes are inverted and where along the sweep, e.g.
+// "98 inverted hexes, in layers 0-6 and 64-65 of 66 (min end, max end)";
+// empty when none is.
+std::string inverted_hex_summary(const HexStageResult& result);
 
 // Vertices the optimiser must keep: the boundary corners p_c of the first and
 // last layer (the base-complex corners on the cap rims; the singular curves'

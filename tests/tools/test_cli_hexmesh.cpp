@@ -1,0 +1,72 @@
+// `hexsweep hexmesh` as a user runs it: the built-in example at default and
+// chosen sizes and end styles, every written mesh re-read and re-checked with
+// the library, and the usage errors.
+#include <gtest/gtest.h>
+
+#include "cli_sandbox.h"
+#include "io/volume_mesh_io.h"
+#include "quality/compute_base_complex.h"
+#include "quality/scaled_jacobian.h"
+
+namespace hexsweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Written {
+  HexMesh mesh;
+  QualitySummary quality;
+  size_t blocks = 0;
+};
+
+Written reread(const fs::path& p) {
+  Written w;
+  w.mesh = read_hex_mesh(p.string());
+  w.quality = summarize_quality(scaled_jacobians(w.mesh));
+  w.blocks = compute_base_complex(w.mesh).blocks.size();
+  return w;
+}
+
+TEST(CliHexmesh, BuiltInExampleAtTwoElementSizesAndBothEndStyles) {
+  test::CliSandbox box("hexmesh_builtin");
+  const test::CliResult fine = box.run("hexmesh --slices 100 --element-size 0.2 -o fine.vtu");
+  ASSERT_EQ(fine.code, 0) << fine.err;
+  EXPECT_TRUE(fs::exists(box.dir / "base_complex.vtp"));
+  const std::string vtu = test::slurp(box.dir / "fine.vtu");
+  for (const char* array : {"scaled_jacobian", "block", "layout_patch", "layer"})
+    EXPECT_NE(vtu.find(array), std::string::npos) << array;
+  const Written f = reread(box.dir / "fine.vtu");
+  EXPECT_EQ(f.quality.inverted, 0);
+  EXPECT_EQ(f.blocks, 5u);  // flat leg ends: plain caps
+
+  // Twice the element size: about an eighth of the hexes.
+  const test::CliResult coarse = box.run("hexmesh --slices 100 --element-size 0.4 -o coarse.mesh");
+  ASSERT_EQ(coarse.code, 0) << coarse.err;
+  const Written c = reread(box.dir / "coarse.mesh");
+  EXPECT_EQ(c.quality.inverted, 0);
+  const double ratio = double(f.mesh.H.rows()) / double(c.mesh.H.rows());
+  EXPECT_GT(ratio, 4.0);
+  EXPECT_LT(ratio, 16.0);
+
+  // Padded ends on request: an end block at each end, 7 blocks, still valid.
+  const test::CliResult padded = box.run("hexmesh --slices 100 --element-size 0.4 --ends padded -o padded.vtu");
+  ASSERT_EQ(padded.code, 0) << padded.err;
+  const Written p = reread(box.dir / "padded.vtu");
+  EXPECT_EQ(p.quality.inverted, 0);
+  EXPECT_EQ(p.blocks, 7u);
+}
+
+TEST(CliHexmesh, UsageErrorsNameTheOption) {
+  test::CliSandbox box("hexmesh_usage");
+  for (const char* args : {"hexmesh --ends round -o a.vtu", "hexmesh --element-size 0 -o a.vtu",
+                           "hexmesh --element-size -1 -o a.vtu", "hexmesh -o a.stl"}) {
+    const test::CliResult r = box.run(args);
+    EXPECT_EQ(r.code, 1) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(box.dir / "a.vtu")) << args;
+  }
+  const test::CliResult r = box.run("hexmesh --ends round -o a.vtu");
+  EXPECT_NE(r.err.find("--ends"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace hexsweep
