@@ -39,6 +39,7 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   const SurfaceMesh surface = load_input_surface(o.input, config.sweep, name, say);
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   for (const auto& w : r.surface.warnings) say("warning: " + w);
+  for (const auto& w : r.warnings) say("warning: " + w);
   const HexStageResult& h = r.hex;
 
   Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();

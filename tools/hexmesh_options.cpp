@@ -20,6 +20,10 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "do not fold on smooth ends), auto (pad where the end surface continues the wall smoothly; "
                   "default)")
       ->check(CLI::IsMember({"auto", "cap", "padded"}));
+  cmd->add_option("--feature-angle", s.feature_angle,
+                  "Input edges whose faces' normals differ by more than this (degrees) are creases the hex "
+                  "boundary is snapped onto (default 45; 0: no snapping)")
+      ->check(CLI::Range(0.0, 179.0));
   cmd->add_flag("--largest-component", s.largest_component,
                 "Keep only the component enclosing the largest volume instead of failing");
 }

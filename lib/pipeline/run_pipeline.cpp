@@ -132,6 +132,9 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (s.tet_size > 0) config.sweep.tet_size = s.tet_size;
   config.validation.largest_component = s.largest_component;
   config.hex.assemble.ends = parse_sweep_end(s.ends);
+  if (!(s.feature_angle >= 0 && s.feature_angle < 180))
+    throw ConfigError("--feature-angle must be in [0, 180) degrees (0: no feature snapping)");
+  config.hex.feature_angle = s.feature_angle;
   return config;
 }
 
@@ -183,7 +186,9 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
     line << "[" << stage << "/" << stage_count << "] " << what << " (" << (100 * (stage - 1)) / stage_count << "%)";
     say(line.str());
   };
-  for (const auto& w : r.surface.warnings) {
+  std::vector<std::string> all_warnings = r.surface.warnings;
+  all_warnings.insert(all_warnings.end(), r.warnings.begin(), r.warnings.end());
+  for (const auto& w : all_warnings) {
     say("warning: " + w);
     rep.warnings.push_back(w);
   }

@@ -32,6 +32,7 @@ struct HexmeshSettings {
   double tet_size = 0;      // relative to the bbox diagonal; 0: config or default
   bool largest_component = false;
   std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
+  double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
 };
 
 struct RunConfig : HexmeshSettings {

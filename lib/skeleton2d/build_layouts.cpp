@@ -113,20 +113,52 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
   t0 = std::chrono::steady_clock::now();
   std::vector<SliceLayout> layouts(N);
   st.slices.resize(N);
+  std::vector<std::string> failure(N);
   parallel_each(N, sweep, [&](size_t i) {
-    layouts[i] = five_patch_layout(sweep[i], curves[i], st.chains.smoothed[i], res, cfg.patches, &st.slices[i]);
+    try {
+      layouts[i] = five_patch_layout(sweep[i], curves[i], st.chains.smoothed[i], res, cfg.patches, &st.slices[i]);
+    } catch (const TopologyError& e) {
+      if (!cfg.drop_failed_slices) throw;
+      failure[i] = e.what();
+      return;
+    }
     layouts[i].lambda = st.corners[i].lambda;
     layouts[i].corner_rule = st.chains.rule[i];
   });
+  std::vector<char> lowered(N, 0);
+  for (size_t i = 0; i < N; ++i) lowered[i] = failure[i].empty() && layouts[i].contour_lowered;
+  {
+    size_t failed = 0, run = 0, longest = 0, first = N;
+    for (size_t i = 0; i < N; ++i) {
+      run = failure[i].empty() ? 0 : run + 1;
+      longest = std::max(longest, run);
+      if (!failure[i].empty()) {
+        ++failed;
+        first = std::min(first, i);
+      }
+    }
+    if (failed > 0 && (failed > N / 10 || longest > 3 || failed == N))
+      throw TopologyError(slice_name(sweep[first]) + ": " + failure[first] + " (" + std::to_string(failed) + " of " +
+                          std::to_string(N) + " slice layouts failed, too many to leave out)");
+    if (failed > 0) {
+      std::vector<SliceLayout> kept;
+      for (size_t i = 0; i < N; ++i) {
+        if (failure[i].empty()) kept.push_back(std::move(layouts[i]));
+        else st.dropped.push_back({sweep[i].level, failure[i]});
+      }
+      layouts = std::move(kept);
+    }
+  }
   st.seconds_layouts = seconds_since(t0);
 
   st.min_quad_area_uv = 1e300;
   for (size_t i = 0; i < N; ++i) {
+    if (!failure[i].empty()) continue;
     const auto& r = st.chains.rule[i];
     st.two_ends += r == "two-ends";
     st.pca_box += r == "pca-box";
     st.matched_previous += r == "matched-previous";
-    st.contour_lowered += layouts[i].contour_lowered;
+    st.contour_lowered += lowered[i];
     st.folded_quads += st.slices[i].folded_quads;
     st.degenerate_quads_3d += st.slices[i].degenerate_quads_3d;
     st.flipped_map_triangles += st.slices[i].flipped_map_triangles;

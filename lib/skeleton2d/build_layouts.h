@@ -12,7 +12,8 @@
 //     Every returned layout has the same resolution (identical connectivity);
 //     quad k of layout i and quad k of layout i+1 form hex k of that layer.
 //   Throws TopologyError naming the slice when a slice is not a flattened disk
-//   or a patch cannot be built.
+//   or a patch cannot be built (beyond what drop_failed_slices allows; then
+//   the result has fewer layouts than `sweep`, each naming its slice in `level`).
 //
 //   LayoutResolution choose_layout_resolution(slices, target_edge)
 //     Roughly square cells of edge target_edge (3D): each slice is modelled as a
@@ -38,6 +39,17 @@ struct LayoutConfig {
   LayoutResolution resolution{0, 0, 0};  // n_u = 0: choose from target_edge
   double target_edge = 0;   // 3D cell size for the automatic resolution (<= 0: automatic)
   bool keep_diagnostics = true;  // fill LayoutStats::slices / chains
+  // A slice whose five-patch layout cannot be built (a patch boundary that
+  // intersects itself on a very non-convex slice) is dropped from the result
+  // and listed in LayoutStats::dropped, as long as at most a tenth of the
+  // slices and no more than 3 consecutive ones fail: the dense slices are
+  // resampled into hex layers anyway. false: any failure throws.
+  bool drop_failed_slices = true;
+};
+
+struct DroppedSlice {
+  int level = -1;      // SliceComponent::level
+  std::string reason;  // the error the layout gave
 };
 
 struct LayoutStats {
@@ -51,6 +63,7 @@ struct LayoutStats {
   int folded_quads = 0, degenerate_quads_3d = 0, flipped_map_triangles = 0;
   double min_quad_area_uv = 0;
   double seconds_corners = 0, seconds_matching = 0, seconds_layouts = 0;
+  std::vector<DroppedSlice> dropped;   // slices left out of the result (drop_failed_slices)
 };
 
 LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double target_edge);

@@ -111,6 +111,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   starting("layouts");
   const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
   r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
+  for (const DroppedSlice& d : r.layout_stats.dropped)
+    r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" + d.reason +
+                         ")");
   lap("layouts");
 
   starting("hexes");

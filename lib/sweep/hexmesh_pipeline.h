@@ -62,6 +62,9 @@ struct HexmeshPipelineResult {
   LayoutStats layout_stats;
   HexStageResult hex;                       // mesh, quality, base complex, fidelity
   std::vector<StageTime> times;
+  // What the run left out or worked around, one line each (the input's own
+  // warnings are in surface.warnings): e.g. slices whose layout was dropped.
+  std::vector<std::string> warnings;
   double total_seconds() const;
 };
 
