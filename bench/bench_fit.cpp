@@ -14,6 +14,7 @@
 #include "../tests/spline/spline_fixtures.h"
 #include "quality/compute_base_complex.h"
 #include "shapes/procedural.h"
+#include "report/run_report.h"
 #include "spline/fit_multipatch.h"
 
 using namespace hexsweep;
@@ -23,14 +24,6 @@ double cpu_seconds() {
   rusage u;
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-long peak_rss_kb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
 }
 
 void run(const char* name, const testing::MeshWithBlocks& m, const SurfaceMesh& surface) {
@@ -66,7 +59,7 @@ void run(const char* name, const testing::MeshWithBlocks& m, const SurfaceMesh& 
   std::printf("  solver: %s, %.3f s\n", rep.solver_iterations ? ("CG + Jacobi, " + std::to_string(rep.solver_iterations) + " iterations").c_str() : "SimplicialLDLT", rep.seconds_solve);
   std::printf("  time: fit %.3f s, certify %.3f s, fit+certify %.3f s, measure (SJ, gap, deviation) %.3f s, total %.3f s; peak RSS %.1f MB\n",
               rep.seconds_fit, rep.seconds_certify, rep.seconds_fit + rep.seconds_certify, rep.seconds_measure, t_all,
-              peak_rss_kb() / 1024.0);
+              peak_memory_mb());
 }
 }  // namespace
 

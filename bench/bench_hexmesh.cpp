@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "field/selectors.h"
+#include "report/run_report.h"
 #include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -29,8 +30,6 @@ int main(int argc, char** argv) {
   const HexmeshPipelineResult r = run_hexmesh_pipeline(shapes::twisted_u_tube(), "twisted U-tube", config);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const HexStageResult& h = r.hex;
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
   std::printf("twisted U-tube: %ld tets, %zu slices, layout %dx%d+%d, %ld hexes (%d layers)\n", long(r.tets.T.rows()),
               r.levels.size(), r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v,
               r.layout_stats.resolution.n_ring, long(h.mesh.H.rows()), h.sweep.n_w);
@@ -40,6 +39,6 @@ int main(int argc, char** argv) {
   std::printf("volume error %.3f%%, input->hex %.4f%% of diagonal, hex->input %.2e\n", 100 * h.fidelity.volume_error,
               100 * h.fidelity.input_to_hex, h.fidelity.hex_to_input);
   for (const auto& t : r.times) std::printf("  %-15s %7.3f s\n", t.stage.c_str(), t.seconds);
-  std::printf("total %.3f s (wall %.3f s), peak RSS %.1f MB\n", r.total_seconds(), wall, ru.ru_maxrss / 1024.0);
+  std::printf("total %.3f s (wall %.3f s), peak RSS %.1f MB\n", r.total_seconds(), wall, peak_memory_mb());
   return 0;
 }

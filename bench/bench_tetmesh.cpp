@@ -11,17 +11,13 @@
 
 #include "io/read_surface.h"
 #include "mesh/error.h"
+#include "report/run_report.h"
 #include "tetra/tetrahedralize.h"
 #include "validate/validate_surface.h"
 
 using namespace hexsweep;
 
 namespace {
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;  // Linux: kilobytes
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,7 +39,7 @@ int main(int argc, char** argv) {
       const TetMesh m = tetrahedralize(v.mesh);
       const auto t3 = clock::now();
       std::printf("%-40s %9ld %9.3f %9.3f %9.3f %9.3f %9ld %9ld %10.1f\n", path.c_str(), long(v.mesh.F.rows()),
-                  sec(t0, t1), sec(t1, t2), sec(t2, t3), sec(t0, t3), long(m.V.rows()), long(m.T.rows()), peak_rss_mb());
+                  sec(t0, t1), sec(t1, t2), sec(t2, t3), sec(t0, t3), long(m.V.rows()), long(m.T.rows()), peak_memory_mb());
     } catch (const Error& e) {
       std::fprintf(stderr, "bench_tetmesh: %s\n", e.what());
       ++failures;

@@ -67,8 +67,8 @@ echo "Machine: $(nproc) cores ($cpu, $mhz MHz), $(awk '/MemTotal/ {printf "%.0f 
   "load average $(cut -d' ' -f1 /proc/loadavg) at the start; $("$hexsweep" --version) (source $rev); $(date -u +%Y-%m-%d)."
 echo "Times are wall times of sequential runs (report.json timings_s.total)."
 echo
-echo "| model | exit | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| model | exit | input faces | tets | blocks | hexes | hex SJ min / mean | inverted | volume error (%) | input→hex (% diag) | patches certified | deviation max / rms (% diag) | total time (s) | peak memory (MiB) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 notes=()
 i=0
 for m in "${models[@]}"; do
@@ -87,7 +87,7 @@ for m in "${models[@]}"; do
   "$hexsweep" --quiet "${args[@]}" >"$work/model$i.out" 2>"$work/model$i.err"
   rc=$?
   if [ ! -f "$out/report.json" ]; then
-    echo "| $name | $rc | — | — | — | — | — | — | — | — | — | — |"
+    echo "| $name | $rc | — | — | — | — | — | — | — | — | — | — | — | — |"
     notes+=("$name: exit $rc: $(tail -n 1 "$work/model$i.err" | sed "s|$work/model$i|OUTDIR|g")")
     continue
   fi
@@ -120,6 +120,8 @@ cells = [
     num(get("hex", "elements"), "d"),
     "%s / %s" % (num(sj_min, ".3f"), num(sj_mean, ".3f")),
     num(get("hex", "inverted"), "d"),
+    pct(get("hex", "fidelity", "volume_error")),
+    pct(get("hex", "fidelity", "input_to_hex")),
     "—" if count is None else "%d / %d" % (cert, count),
     "%s / %s" % (pct(get("patches", "surface_deviation", "max_rel")),
                  pct(get("patches", "surface_deviation", "rms_rel"))),

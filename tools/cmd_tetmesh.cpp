@@ -91,7 +91,7 @@ void run_tetmesh(const TetmeshOptions& o, const GlobalOptions& global) {
   const ValidatedSurface valid = validate_surface(surface, name, vopt);
   for (const auto& w : valid.warnings) say("warning: " + w);
   const auto t1 = clock::now();
-  const TetMesh tets = tetrahedralize(valid.mesh, o.tet);
+  const TetMesh tets = tetrahedralize_input(valid.mesh, o.tet, name);
   const auto t2 = clock::now();
   Eigen::MatrixXd on_surface = tets.vertex_surface_triangle.cast<double>();
   write_tet_mesh(o.output, tets, {{"surface_triangle", on_surface, true}});

@@ -36,7 +36,7 @@ SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(co
   TetrahedralizeConfig tc;
   if (o.tet_size > 0) tc.tet_size = o.tet_size;
   else if (s.config.tet_size > 0) tc.tet_size = s.config.tet_size;
-  s.tet = tetrahedralize(s.surface, tc);
+  s.tet = tetrahedralize_input(s.surface, tc, s.name);
   const auto t2 = clock::now();
   s.constraints = resolve_constraints(s.config, s.surface, s.tet, valid.input_vertex);
   s.field = solve_harmonic(s.tet, s.constraints.min_vertices, s.constraints.max_vertices);

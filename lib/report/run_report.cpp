@@ -1,5 +1,7 @@
 #include "report/run_report.h"
 
+#include <algorithm>
+
 #include <sys/resource.h>
 
 #include <cmath>
@@ -405,17 +407,22 @@ RunReport read_report_file(const std::string& path) {
 }
 
 double peak_memory_mb() {
+  // The largest finished child counts too: TetGen runs in one (tetra/tetrahedralize.h).
+  rusage children{};
+  const double child_mb =
+      getrusage(RUSAGE_CHILDREN, &children) == 0 && children.ru_maxrss > 0 ? double(children.ru_maxrss) / 1024.0 : 0.0;
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {
     if (line.rfind("VmHWM:", 0) == 0) {
       std::istringstream in(line.substr(6));
       double kb = 0;
-      if (in >> kb) return kb / 1024.0;
+      if (in >> kb) return std::max(kb / 1024.0, child_mb);
     }
   }
   rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) == 0 && usage.ru_maxrss > 0) return double(usage.ru_maxrss) / 1024.0;
+  if (getrusage(RUSAGE_SELF, &usage) == 0 && usage.ru_maxrss > 0)
+    return std::max(double(usage.ru_maxrss) / 1024.0, child_mb);
   return std::numeric_limits<double>::quiet_NaN();
 }
 

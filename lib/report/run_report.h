@@ -153,8 +153,9 @@ RunReport report_from_json(const nlohmann::json& json, const std::string& source
 // missing, not JSON, or does not follow the schema.
 RunReport read_report_file(const std::string& path);
 
-// Peak resident set size of this process so far, in MiB (VmHWM from
-// /proc/self/status, falling back to getrusage's ru_maxrss); NaN if neither is available.
+// Peak resident set size so far, in MiB: the larger of this process's (VmHWM
+// from /proc/self/status, falling back to getrusage's ru_maxrss) and that of
+// its largest finished child process (TetGen runs in one); NaN if unavailable.
 double peak_memory_mb();
 
 }  // namespace hexsweep

@@ -77,7 +77,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   TetrahedralizeConfig tc = config.tetra;
   if (config.sweep.tet_size > 0) tc.tet_size = config.sweep.tet_size;
   starting("tetrahedralize");
-  r.tets = tetrahedralize(r.surface.mesh, tc);
+  r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
   lap("tetrahedralize");
 
   starting("field");

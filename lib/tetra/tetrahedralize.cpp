@@ -25,7 +25,7 @@ std::string tetgen_failure(int code) {
 
 }  // namespace
 
-TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
+TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
   const int nv = int(surface.V.rows()), nf = int(surface.F.rows());
   if (nv < 4 || nf < 4) throw TopologyError("tetrahedralize: the surface has too few elements");
 

@@ -1,6 +1,8 @@
 #pragma once
 // Quality tetrahedral mesh of the volume enclosed by a validated surface,
 // by the TetGen library (TetGen headers stay in tetrahedralize.cpp).
+#include <string>
+
 #include "mesh/meshes.h"
 
 namespace hexsweep {
@@ -26,6 +28,17 @@ struct TetrahedralizeConfig {
 // every input vertex is a tet vertex (input_vertex); the tet volume equals the
 // enclosed volume.
 // Throws InputError-like hexsweep::Error when TetGen rejects the input.
+//
+// TetGen runs in a child process (tetrahedralize_isolated.cpp): on some inputs
+// it fails an assert() or calls exit(), which would end the whole program. A
+// child that dies that way becomes an InputError naming TetGen's message.
 TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {});
+
+// tetrahedralize() for a surface read from file `name`: errors about the input
+// (ExitCode::bad_input) are prefixed with the name, so the message names the file.
+TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name);
+
+// The same in this process (no protection against TetGen's assert/exit).
+TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {});
 
 }  // namespace hexsweep

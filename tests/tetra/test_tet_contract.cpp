@@ -10,6 +10,7 @@
 #include <map>
 
 #include "io/read_surface.h"
+#include "mesh/error.h"
 #include "shapes/procedural.h"
 #include "tetra/tetrahedralize.h"
 
@@ -165,3 +166,31 @@ TEST(TetContract, CgalModels) {
   }
   if (checked == 0) GTEST_SKIP() << "fetched data missing";
 }
+
+namespace hexsweep {
+namespace {
+
+// CGAL's pipe.off passes validation, but TetGen 1.5 fails an assert() on it,
+// which used to abort the whole program (exit 134). It runs in a child process
+// now: the failure is an input error naming TetGen's message.
+TEST(TetContract, TetGenAssertionIsAnInputErrorNotACrash) {
+  const std::string path = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/pipe.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not fetched";
+  const SurfaceMesh s = read_surface(path);
+  try {
+    tetrahedralize_input(s, {}, path);
+    FAIL() << "TetGen accepted pipe.off: pick another input for this test";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::bad_input);
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path + ": TetGen failed", 0), 0u) << what;
+    EXPECT_NE(what.find("Assertion"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  // The same process goes on working: a valid surface still meshes.
+  const TetMesh m = tetrahedralize(shapes::cylinder(1.0, 2.0, 24));
+  EXPECT_GT(m.T.rows(), 100);
+}
+
+}  // namespace
+}  // namespace hexsweep

@@ -1,0 +1,194 @@
+// tetrahedralize(): TetGen in a forked child process. The child computes the
+// TetMesh and streams it back through a pipe; an hexsweep::Error it throws is
+// sent back and rethrown here; if it dies (TetGen's assert() aborts, or it
+// calls exit()), the parent reports an InputError with the last line TetGen
+// printed. Fork keeps the parent's memory copy-on-write, so nothing is copied
+// in; the child is single-threaded (TetGen does not use TBB).
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mesh/error.h"
+#include "tetra/tetrahedralize.h"
+
+namespace hexsweep {
+namespace {
+
+bool write_all(int fd, const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= size_t(w);
+  }
+  return true;
+}
+
+template <class M>
+bool write_matrix(int fd, const M& m) {
+  const long long dims[2] = {(long long)m.rows(), (long long)m.cols()};
+  return write_all(fd, dims, sizeof dims) &&
+         write_all(fd, m.data(), sizeof(typename M::Scalar) * size_t(m.rows()) * size_t(m.cols()));
+}
+
+struct Reader {
+  const std::string& buf;
+  size_t pos = 0;
+  bool ok = true;
+  void read(void* out, size_t n) {
+    if (!ok || pos + n > buf.size()) {
+      ok = false;
+      return;
+    }
+    std::memcpy(out, buf.data() + pos, n);
+    pos += n;
+  }
+  template <class M>
+  void matrix(M& m) {
+    long long dims[2] = {0, 0};
+    read(dims, sizeof dims);
+    if (!ok || dims[0] < 0 || dims[1] < 0 || (M::ColsAtCompileTime > 0 && dims[1] != M::ColsAtCompileTime)) {
+      ok = false;
+      return;
+    }
+    m.resize(Eigen::Index(dims[0]), Eigen::Index(dims[1]));
+    read(m.data(), sizeof(typename M::Scalar) * size_t(dims[0]) * size_t(dims[1]));
+  }
+};
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  return last;
+}
+
+}  // namespace
+
+TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
+  int fds[2];
+  if (::pipe(fds) != 0) return tetrahedralize_in_process(surface, config);
+  char err_path[] = "/tmp/hexsweep-tetgen-XXXXXX";
+  const int err_fd = ::mkstemp(err_path);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {  // no process to spare: run here, unprotected
+    ::close(fds[0]);
+    ::close(fds[1]);
+    if (err_fd >= 0) {
+      ::close(err_fd);
+      ::unlink(err_path);
+    }
+    return tetrahedralize_in_process(surface, config);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    if (err_fd >= 0) {
+      ::dup2(err_fd, STDOUT_FILENO);  // TetGen's messages go to stdout and stderr
+      ::dup2(err_fd, STDERR_FILENO);
+    }
+    const int out = fds[1];
+    char status = 0;
+    try {
+      const TetMesh m = tetrahedralize_in_process(surface, config);
+      bool ok = write_all(out, &status, 1) && write_matrix(out, m.V) && write_matrix(out, m.T) &&
+                write_matrix(out, m.boundary_faces) && write_matrix(out, m.boundary_face_triangle) &&
+                write_matrix(out, m.vertex_surface_triangle) && write_matrix(out, m.input_vertex);
+      std::fflush(nullptr);
+      ::_exit(ok ? 0 : 3);
+    } catch (const Error& e) {
+      status = 1;
+      const int code = int(e.code());
+      const std::string what = e.what();
+      const long long len = (long long)what.size();
+      write_all(out, &status, 1);
+      write_all(out, &code, sizeof code);
+      write_all(out, &len, sizeof len);
+      write_all(out, what.data(), what.size());
+      std::fflush(nullptr);
+      ::_exit(0);
+    } catch (...) {
+      std::fflush(nullptr);
+      ::_exit(4);
+    }
+  }
+  ::close(fds[1]);
+  std::string buf;
+  {
+    char chunk[1 << 16];
+    while (true) {
+      const ssize_t r = ::read(fds[0], chunk, sizeof chunk);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) break;
+      buf.append(chunk, size_t(r));
+    }
+    ::close(fds[0]);
+  }
+  int wstatus = 0;
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  std::string tetgen_said;
+  if (err_fd >= 0) {
+    ::close(err_fd);
+    tetgen_said = last_line(err_path);
+    ::unlink(err_path);
+  }
+  Reader rd{buf};
+  char status = 2;
+  rd.read(&status, 1);
+  if (rd.ok && status == 1) {
+    int code = 0;
+    long long len = 0;
+    rd.read(&code, sizeof code);
+    rd.read(&len, sizeof len);
+    std::string what(rd.ok && len >= 0 && size_t(len) <= buf.size() ? size_t(len) : 0, '\0');
+    rd.read(what.data(), what.size());
+    if (rd.ok) throw Error(ExitCode(code), what);
+  }
+  if (rd.ok && status == 0 && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0) {
+    TetMesh m;
+    rd.matrix(m.V);
+    rd.matrix(m.T);
+    rd.matrix(m.boundary_faces);
+    rd.matrix(m.boundary_face_triangle);
+    rd.matrix(m.vertex_surface_triangle);
+    rd.matrix(m.input_vertex);
+    if (rd.ok && rd.pos == buf.size()) return m;
+    throw InternalError("tetrahedralize: the TetGen process sent a damaged result");
+  }
+  std::ostringstream msg;
+  msg << "TetGen failed on this surface";
+  if (WIFSIGNALED(wstatus)) msg << " (it stopped with signal " << WTERMSIG(wstatus) << ")";
+  else if (WIFEXITED(wstatus)) msg << " (it exited with status " << WEXITSTATUS(wstatus) << ")";
+  if (!tetgen_said.empty()) {
+    // An assert message names TetGen's source file; keep the part after it.
+    const size_t at = tetgen_said.find("Assertion");
+    msg << ": " << (at != std::string::npos ? tetgen_said.substr(at) : tetgen_said);
+  }
+  msg << "; nearly touching or very thin parts can cause this: try another --tet-size or repair the surface";
+  throw Error(ExitCode::bad_input, msg.str());
+}
+
+TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name) {
+  try {
+    return tetrahedralize(surface, config);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::bad_input || name.empty()) throw;
+    throw Error(e.code(), name + ": " + e.what());
+  }
+}
+
+}  // namespace hexsweep
