@@ -1,5 +1,7 @@
 #include "field/constraints.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -155,7 +157,9 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
     boundary.V = tet.V;
     boundary.F = tet.boundary_faces;
     const auto g = edge_graph(boundary);
-    const double radius = 0.02 * bounding_box_diagonal(surface.V);
+    if (!(config.automatic_radius > 0 && config.automatic_radius < 1))
+      throw ConfigError(src + ": the automatic end-region radius must be in (0, 1) of the diagonal");
+    const double radius = config.automatic_radius * bounding_box_diagonal(surface.V);
     std::vector<char> seen(boundary.V.rows(), 0);
     for (int seed = 0; seed < int(boundary.V.rows()); ++seed) {
       if (seen[seed] || g[seed].empty()) continue;
@@ -180,7 +184,9 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
       c.diameter_ends.push_back(a);
       c.diameter_ends.push_back(b);
     }
-    c.description = "automatic: geodesic diameter ends, regions of radius 2% of the diagonal";
+    std::ostringstream d;
+    d << "automatic: geodesic diameter ends, regions of radius " << 100 * config.automatic_radius << "% of the diagonal";
+    c.description = d.str();
   } else {
     auto collect = [&](const std::vector<Selector>& list, std::vector<int>& out) {
       for (const Selector& s : list) {

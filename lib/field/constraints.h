@@ -35,7 +35,7 @@ std::vector<int> select_tet_vertices(const Selector& selector, const SurfaceMesh
 // the input surface at tet resolution), two Dijkstra passes along edges (from
 // the component's first vertex to the farthest vertex a, from a to the farthest
 // vertex b) give the geodesic diameter a-b; the minimum is the set of boundary
-// vertices within geodesic distance 2% of the bounding-box diagonal of a (a
+// vertices within geodesic distance config.automatic_radius (default 2%) of the bounding-box diagonal of a (a
 // connected patch, always including a), the maximum likewise around b.
 // Throws ConfigError when a selector selects no vertex, when min and max share a
 // vertex, or when a connected component of the tet mesh lacks a min or a max

@@ -42,6 +42,9 @@ struct SweepConfig {
   // Optional tet size for the tetrahedralization stage (0: its default).
   double tet_size = 0;
   std::string source = "<config>";  // file name used in error messages
+  // Automatic default only: end-region radius relative to the bounding-box
+  // diagonal (field/constraints.h). Not read from the JSON file.
+  double automatic_radius = 0.02;
   bool automatic() const { return min.empty() && max.empty(); }
 };
 

@@ -1,10 +1,16 @@
 #include "sweep/hexmesh_pipeline.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <optional>
 #include <sstream>
 
+#include "field/selectors.h"
 #include "mesh/error.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
@@ -26,6 +32,32 @@ double component_area(const SliceComponent& c) {
     a += 0.5 * (q - p).cross(r - p).norm();
   }
   return a;
+}
+
+struct PrincipalAxes {
+  std::array<Vec3, 3> axis;  // unit, largest spread first
+};
+
+// Principal axes of the surface (area-weighted triangle centroids).
+PrincipalAxes principal_axes(const SurfaceMesh& s) {
+  double total = 0;
+  Vec3 mean = Vec3::Zero();
+  std::vector<std::pair<Vec3, double>> pts;
+  for (int f = 0; f < s.F.rows(); ++f) {
+    const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    pts.push_back({(a + b + c) / 3.0, w});
+    mean += w * pts.back().first;
+    total += w;
+  }
+  PrincipalAxes out{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}};
+  if (!(total > 0)) return out;
+  mean /= total;
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& [p, w] : pts) C += w * (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+  for (int k = 0; k < 3; ++k) out.axis[size_t(k)] = eig.eigenvectors().col(2 - k).normalized();
+  return out;
 }
 
 }  // namespace
@@ -80,51 +112,156 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
   lap("tetrahedralize");
 
-  starting("field");
-  // Config vertex indices are rows of the input file; validation may renumber.
-  r.constraints = resolve_constraints(config.sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
-  r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
-  {
-    std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
-    for (int v : r.constraints.min_vertices) constrained[size_t(v)] = 1;
-    for (int v : r.constraints.max_vertices) constrained[size_t(v)] = 1;
-    r.critical = classify_critical_points(r.tets, r.field.u, constrained);
-  }
-  lap("field");
-
-  starting("slices");
-  r.levels = extract_level_sets(r.tets, r.field.u, config.sweep.slices);
-  for (const LevelSet& ls : r.levels)
-    if (ls.components.size() != 1) {
-      std::ostringstream msg;
-      msg << name << ": level set " << ls.level << " (u = " << ls.value << ") has " << ls.components.size()
-          << " components: the sweep bifurcates";
-      if (!r.critical.saddles.empty()) msg << " (" << r.critical.saddles.size() << " saddles in the field)";
-      msg << "; bifurcations are not supported yet, choose other min/max constraints";
-      throw TopologyError(msg.str());
+  // Stages 3-6 for one set of sweep constraints.
+  auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
+    auto starting = [&](const char* what) {
+      if (config.progress) config.progress(tag.empty() ? std::string(what) : std::string(what) + " " + tag, ++stage,
+                                           hexmesh_pipeline_stages);
+    };
+    auto lap = [&](const char* what) {
+      const auto now = Clock::now();
+      r.times.push_back({what, std::chrono::duration<double>(now - t).count()});
+      t = now;
+    };
+    starting("field");
+    // Config vertex indices are rows of the input file; validation may renumber.
+    r.constraints = resolve_constraints(sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
+    r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
+    {
+      std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
+      for (int v : r.constraints.min_vertices) constrained[size_t(v)] = 1;
+      for (int v : r.constraints.max_vertices) constrained[size_t(v)] = 1;
+      r.critical = classify_critical_points(r.tets, r.field.u, constrained);
     }
-  require_disk_slices(r.levels);
-  flatten_level_sets(r.levels);
-  for (const LevelSet& ls : r.levels) r.sweep_slices.push_back(ls.components[0]);
-  lap("slices");
+    lap("field");
 
-  starting("layouts");
-  const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
-  r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
-  for (const DroppedSlice& d : r.layout_stats.dropped)
-    r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" + d.reason +
-                         ")");
-  lap("layouts");
+    starting("slices");
+    r.levels = extract_level_sets(r.tets, r.field.u, sweep.slices);
+    for (const LevelSet& ls : r.levels)
+      if (ls.components.size() != 1) {
+        std::ostringstream msg;
+        msg << name << ": level set " << ls.level << " (u = " << ls.value << ") has " << ls.components.size()
+            << " components: the sweep bifurcates";
+        if (!r.critical.saddles.empty()) msg << " (" << r.critical.saddles.size() << " saddles in the field)";
+        msg << "; bifurcations are not supported yet, choose other min/max constraints";
+        throw TopologyError(msg.str());
+      }
+    require_disk_slices(r.levels);
+    flatten_level_sets(r.levels);
+    for (const LevelSet& ls : r.levels) r.sweep_slices.push_back(ls.components[0]);
+    lap("slices");
 
-  starting("hexes");
-  HexStageConfig hc = config.hex;
-  if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
-  const SurfaceProjector projector(r.surface.mesh);
-  r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
-  r.times.push_back({"assemble", r.hex.seconds_assemble});
-  r.times.push_back({"optimize", r.hex.seconds_optimize});
-  r.times.push_back({"quality", r.hex.seconds_quality});
-  t = Clock::now();
+    starting("layouts");
+    const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
+    r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
+    for (const DroppedSlice& d : r.layout_stats.dropped)
+      r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" + d.reason +
+                           ")");
+    lap("layouts");
+
+    starting("hexes");
+    HexStageConfig hc = config.hex;
+    if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
+    const SurfaceProjector projector(r.surface.mesh);
+    r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
+    r.times.push_back({"assemble", r.hex.seconds_assemble});
+    r.times.push_back({"optimize", r.hex.seconds_optimize});
+    r.times.push_back({"quality", r.hex.seconds_quality});
+  };
+
+  if (!config.sweep.automatic() || (config.automatic_radii.size() < 2 && !config.automatic_axes)) {
+    SweepConfig sweep = config.sweep;
+    if (sweep.automatic() && !config.automatic_radii.empty()) sweep.automatic_radius = config.automatic_radii.front();
+    run_sweep(r, sweep, "");
+    return r;
+  }
+  // Automatic constraints: the end regions' size decides how the sweep starts
+  // and ends (tiny regions give tiny bowl-shaped end slices, large ones cut
+  // into the shape), and no single size suits every shape. Try the candidates
+  // in order and keep the first with no inverted hex and a minimum scaled
+  // Jacobian of at least automatic_good_enough, else the best seen (fewest
+  // inverted hexes, then highest minimum); a candidate that fails (a
+  // bifurcation, a layout) is skipped; if all fail, the first one's error stands.
+  // Candidates: geodesic-diameter end regions of each radius, then slabs at
+  // both ends of each principal axis of the surface (largest first): the
+  // natural sweep of a box or a beam is face to face, not corner to corner.
+  struct Candidate {
+    SweepConfig sweep;
+    std::string label;
+  };
+  std::vector<Candidate> candidates;
+  for (double radius : config.automatic_radii) {
+    Candidate c{config.sweep, ""};
+    c.sweep.automatic_radius = radius;
+    std::ostringstream l;
+    l << "end regions " << 100 * radius << "%";
+    c.label = l.str();
+    candidates.push_back(c);
+  }
+  if (config.automatic_axes) {
+    const PrincipalAxes axes = principal_axes(r.surface.mesh);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 n = axes.axis[k];
+      double lo = 1e300, hi = -1e300;
+      for (int v = 0; v < r.surface.mesh.V.rows(); ++v) {
+        const double p = n.dot(r.surface.mesh.V.row(v).transpose());
+        lo = std::min(lo, p);
+        hi = std::max(hi, p);
+      }
+      const double slab = config.automatic_slab * (hi - lo);
+      Candidate c{config.sweep, ""};
+      c.sweep.min = {halfspace_selector(n, lo + slab)};
+      c.sweep.max = {halfspace_selector(-n, -(hi - slab))};
+      std::ostringstream l;
+      l << "slabs across principal axis " << k + 1 << " (" << n.x() << ", " << n.y() << ", " << n.z() << ")";
+      c.label = l.str();
+      candidates.push_back(c);
+    }
+  }
+  const HexmeshPipelineResult base = r;
+  const int base_stage = stage;
+  std::optional<HexmeshPipelineResult> best;
+  std::string best_label;
+  std::exception_ptr first_error;
+  std::ostringstream tried;
+  double other_seconds = 0;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const SweepConfig& sweep = candidates[i].sweep;
+    HexmeshPipelineResult candidate = base;
+    stage = base_stage;
+    std::ostringstream tag;
+    tag << "(automatic, " << candidates[i].label << ", " << i + 1 << " of " << candidates.size() << ")";
+    const auto started = Clock::now();
+    t = started;
+    tried << (i ? "; " : "") << candidates[i].label << ": ";
+    try {
+      run_sweep(candidate, sweep, tag.str());
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::unsupported_topology && e.code() != ExitCode::bad_config) throw;
+      if (!first_error) first_error = std::current_exception();
+      tried << e.what();
+      other_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+      continue;
+    }
+    const QualitySummary& q = candidate.hex.quality;
+    tried << q.inverted << " inverted, min SJ " << q.min;
+    const auto better = [](const QualitySummary& a, const QualitySummary& b) {
+      return a.inverted < b.inverted || (a.inverted == b.inverted && a.min > b.min);
+    };
+    if (!best || better(q, best->hex.quality)) {
+      if (best) other_seconds += best->total_seconds() - base.total_seconds();
+      best = std::move(candidate);
+      best_label = candidates[i].label;
+    } else {
+      other_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+    }
+    if (q.inverted == 0 && q.min >= config.automatic_good_enough) break;
+  }
+  if (!best) std::rethrow_exception(first_error);
+  r = std::move(*best);
+  r.constraints.description = "automatic: " + best_label;
+  r.warnings.push_back("automatic constraints tried: " + tried.str() + "; kept " + best_label);
+  if (other_seconds > 0) r.times.push_back({"other candidates", other_seconds});
   return r;
 }
 

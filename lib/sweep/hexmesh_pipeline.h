@@ -7,7 +7,9 @@
 // Reading files is the caller's job (stages never read files).
 //
 // Only bifurcation-free sweeps are supported for now: every level set must be
-// one disk, else TopologyError names the first level that splits.
+// one disk, else TopologyError names the first level that splits. With
+// automatic constraints, stages 3-6 run once per candidate end-region size
+// (automatic_radii) and the best mesh is kept; `warnings` says what was tried.
 #include <functional>
 #include <string>
 #include <vector>
@@ -34,6 +36,16 @@ struct HexmeshPipelineConfig {
   int resolution_u = 0, resolution_v = 0, resolution_w = 0;
   // Automatic in-slice cell size: sqrt(median slice area) / cells_across.
   double cells_across = 12;
+  // Automatic constraints only (sweep.automatic()): end-region radii (relative
+  // to the bounding-box diagonal) tried in order; the first candidate with no
+  // inverted hex and min scaled Jacobian >= automatic_good_enough is kept, else
+  // the best (fewest inverted, then highest minimum). One entry: no search.
+  std::vector<double> automatic_radii = {0.02, 0.05, 0.08};
+  // Then (automatic_axes) slabs of automatic_slab x the extent at both ends of
+  // each principal axis of the surface, largest spread first.
+  bool automatic_axes = true;
+  double automatic_slab = 0.02;
+  double automatic_good_enough = 0.3;
   HexStageConfig hex;
   // Called when each stage starts with (stage name, k, hexmesh_pipeline_stages),
   // k = 1, 2, ...; empty: silent.

@@ -15,6 +15,7 @@
 
 #include "field/selectors.h"
 #include "mesh/error.h"
+#include "shapes/procedural.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep {
@@ -101,6 +102,41 @@ TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
   EXPECT_FALSE(capped.sweep.padded[0] || capped.sweep.padded[1]);
   EXPECT_EQ(capped.base_complex.blocks.size(), 5u);
   EXPECT_LT(capped.quality.min, padded.quality.min - 0.2);
+}
+
+}  // namespace
+}  // namespace hexsweep
+
+namespace hexsweep {
+namespace {
+
+// Automatic constraints (no min/max given): the pipeline tries end-region
+// sizes and principal-axis slabs and keeps the first valid mesh
+// (HexmeshPipelineConfig::automatic_radii, automatic_axes).
+HexmeshPipelineResult sweep_automatically(const SurfaceMesh& surface) {
+  HexmeshPipelineConfig config;
+  config.sweep.slices = 60;
+  config.tetra.tet_size = 0.05;
+  return run_hexmesh_pipeline(surface, "automatic", config);
+}
+
+TEST(AutomaticConstraints, BoxIsSweptFaceToFace) {
+  // The geodesic diameter of a box runs corner to corner, where no hex fits.
+  const HexmeshPipelineResult r = sweep_automatically(shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6));
+  std::cout << r.constraints.description << "; " << r.warnings.back() << "\n";
+  EXPECT_EQ(r.hex.quality.inverted, 0);
+  EXPECT_GE(r.hex.quality.min, 0.3);
+  EXPECT_EQ(r.hex.base_complex.blocks.size(), 5u);  // flat end faces: plain caps
+  EXPECT_LT(r.hex.fidelity.volume_error, 0.01);
+  EXPECT_NE(r.warnings.back().find("automatic constraints tried"), std::string::npos);
+}
+
+TEST(AutomaticConstraints, CapsuleIsValidFromTipToTip) {
+  const HexmeshPipelineResult r = sweep_automatically(capsule(0.6, 2.4));
+  std::cout << r.constraints.description << "\n";
+  EXPECT_EQ(r.hex.quality.inverted, 0);
+  EXPECT_GE(r.hex.quality.min, 0.3);
+  EXPECT_LT(r.hex.fidelity.volume_error, 0.01);
 }
 
 }  // namespace
