@@ -47,8 +47,14 @@ models=(
   "u.off (CGAL)|$cgal/u.off|examples/cgal_u.json"
   "blade.off (local)|$surfaces/blade.off|examples/blade.json"
   "femur.off (local)|$surfaces/femur.off|examples/femur.json"
+  "femur.off, automatic (local)|$surfaces/femur.off|"
+  "ellipsoid.off, automatic (CGAL)|$cgal/ellipsoid.off|"
+  "sphere.off, automatic (CGAL)|$cgal/sphere.off|"
+  "cube.off, automatic (CGAL)|$cgal/cube.off|"
+  "bear.off, automatic (CGAL)|$cgal/bear.off|"
 )
-# Not supported yet: each must fail with a clear one-line error (listed under the table).
+# Not supported yet or known to fail: each must end with a clear one-line error
+# (listed under the table).
 unsupported=(
   "blade.off (CGAL)|$cgal/blade.off|"
   "femur.off (CGAL)|$cgal/femur.off|examples/cgal_femur.json"
@@ -56,6 +62,8 @@ unsupported=(
   "bunny.off body (local)|$surfaces/bunny.off|examples/bunny_body.json"
   "kitten.off (local)|$surfaces/kitten.off|"
   "rockerarm.off (local)|$surfaces/rockerarm.off|"
+  "fandisk.off, automatic (CGAL)|$cgal/fandisk.off|"
+  "pipe.off (CGAL)|$cgal/pipe.off|"
 )
 [ "$extra" = 1 ] && models+=("${unsupported[@]}")
 

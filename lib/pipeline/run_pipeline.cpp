@@ -228,10 +228,15 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   progress("report");
   rep.output_files = {"hex.vtu",      "hex.mesh",           "base_complex.vtp", "patches.xml", "patches.mfem",
                       "patches_geopdes.txt", "patches.vtu", "patches.h5",       "report.json", "report.html"};
-  // Quality verdict: every hex checked (scaled Jacobian of all elements) and
-  // every patch certified by its Bernstein bound.
+  // Quality verdict: every hex checked (scaled Jacobian of all elements),
+  // every patch certified by its Bernstein bound, and the hex mesh fills the
+  // input (volume error and input->hex distance within fidelity_limit).
   std::ostringstream problem;
   if (h.quality.inverted > 0) problem << inverted_hex_summary(h);
+  if (!fills_shape(h.fidelity, config.fidelity_limit))
+    problem << (problem.tellp() > 0 ? ", " : "") << "the hex mesh misses part of the shape (volume error "
+            << 100 * h.fidelity.volume_error << "%, input->hex distance " << 100 * h.fidelity.input_to_hex
+            << "% of the diagonal; limit " << 100 * config.fidelity_limit << "%)";
   const int certified = certified_patch_count(*rep.patches);
   if (certified < rep.patches->count)
     problem << (problem.tellp() > 0 ? ", " : "") << (rep.patches->count - certified) << " of "

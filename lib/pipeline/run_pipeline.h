@@ -45,7 +45,7 @@ struct RunConfig : HexmeshSettings {
 struct RunResult {
   RunReport report;
   std::vector<std::string> files;  // final paths of the written files
-  bool quality_ok = false;         // no inverted hex and every patch certified
+  bool quality_ok = false;         // no inverted hex, every patch certified, the mesh fills the shape (fills_shape)
   std::string quality_problem;     // one line when !quality_ok
 };
 

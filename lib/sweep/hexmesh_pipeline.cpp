@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "field/selectors.h"
 #include "mesh/error.h"
@@ -61,6 +62,10 @@ PrincipalAxes principal_axes(const SurfaceMesh& s) {
 }
 
 }  // namespace
+
+bool fills_shape(const HexFidelity& f, double limit) {
+  return f.volume_error <= limit && f.input_to_hex <= limit;
+}
 
 LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, const HexmeshPipelineConfig& config) {
   LayoutConfig lc = config.layout;
@@ -244,18 +249,24 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       continue;
     }
     const QualitySummary& q = candidate.hex.quality;
-    tried << q.inverted << " inverted, min SJ " << q.min;
-    const auto better = [](const QualitySummary& a, const QualitySummary& b) {
-      return a.inverted < b.inverted || (a.inverted == b.inverted && a.min > b.min);
+    const HexFidelity& f = candidate.hex.fidelity;
+    tried << q.inverted << " inverted, min SJ " << q.min << ", volume error " << 100 * f.volume_error << "%";
+    // Fewest inverted hexes, then a mesh that fills the shape (with the best
+    // minimum), else the one that misses least of it.
+    const auto rank = [&](const HexStageResult& h) {
+      const bool fills = fills_shape(h.fidelity, config.fidelity_limit);
+      const double miss = std::max(h.fidelity.volume_error, h.fidelity.input_to_hex);
+      return std::make_tuple(-h.quality.inverted, fills, fills ? h.quality.min : -miss);
     };
-    if (!best || better(q, best->hex.quality)) {
+    const bool filled = fills_shape(f, config.fidelity_limit);
+    if (!best || rank(candidate.hex) > rank(best->hex)) {
       if (best) other_seconds += best->total_seconds() - base.total_seconds();
       best = std::move(candidate);
       best_label = candidates[i].label;
     } else {
       other_seconds += std::chrono::duration<double>(Clock::now() - started).count();
     }
-    if (q.inverted == 0 && q.min >= config.automatic_good_enough) break;
+    if (q.inverted == 0 && q.min >= config.automatic_good_enough && filled) break;
   }
   if (!best) std::rethrow_exception(first_error);
   r = std::move(*best);

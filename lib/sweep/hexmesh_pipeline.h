@@ -8,8 +8,8 @@
 //
 // Only bifurcation-free sweeps are supported for now: every level set must be
 // one disk, else TopologyError names the first level that splits. With
-// automatic constraints, stages 3-6 run once per candidate end-region size
-// (automatic_radii) and the best mesh is kept; `warnings` says what was tried.
+// automatic constraints, stages 3-6 run once per candidate (end-region sizes,
+// principal-axis slabs) and the best mesh is kept; `warnings` says what was tried.
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,6 +46,11 @@ struct HexmeshPipelineConfig {
   bool automatic_axes = true;
   double automatic_slab = 0.02;
   double automatic_good_enough = 0.3;
+  // A hex mesh "fills the shape" when its volume error and input->hex
+  // distance (hex_fidelity.h) are both within this fraction (of the input
+  // volume, of the diagonal). Ranks automatic candidates; run_pipeline's
+  // quality verdict uses it too.
+  double fidelity_limit = 0.05;
   HexStageConfig hex;
   // Called when each stage starts with (stage name, k, hexmesh_pipeline_stages),
   // k = 1, 2, ...; empty: silent.
@@ -79,6 +84,10 @@ struct HexmeshPipelineResult {
   std::vector<std::string> warnings;
   double total_seconds() const;
 };
+
+// True when the hex mesh misses no more of the shape than `limit` allows:
+// volume_error <= limit and input_to_hex <= limit.
+bool fills_shape(const HexFidelity& fidelity, double limit);
 
 // The layout settings the pipeline uses for a sweep: config.layout, with an
 // automatic resolution (roughly square cells of sqrt(median slice area) /
