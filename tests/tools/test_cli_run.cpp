@@ -117,6 +117,26 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
   EXPECT_NE(r.err.find("padded"), std::string::npos) << r.err;
 }
 
+TEST(CliRun, CoarseMeshThatMissesTheShapeIsAQualityFailure) {
+  // 2 x 2 cells across the U-tube's round section: a square of hexes inside a
+  // circle loses about a sixth of the volume. Valid hexes, certified patches,
+  // but not the shape: exit 5, files written, the message says why.
+  test::CliSandbox box("run_coarse");
+  const test::CliResult r = box.run("run --slices 80 --resolution 2,2,8 --quiet");
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_NE(r.err.find("misses part of the shape"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const fs::path out = box.dir / "hexsweep-out";
+  const nlohmann::json rep = nlohmann::json::parse(test::slurp(out / "report.json"));
+  const HexMesh hex = read_hex_mesh((out / "hex.vtu").string());
+  EXPECT_EQ(summarize_quality(scaled_jacobians(hex)).inverted, 0);
+  const SurfaceMesh input = builtin_example_surface();
+  const SurfaceProjector projector(input);
+  const HexFidelity fidelity = measure_fidelity(hex, input, projector);
+  EXPECT_GT(fidelity.volume_error, 0.05);
+  EXPECT_NEAR(rep["hex"]["fidelity"]["volume_error"].get<double>(), fidelity.volume_error, 1e-9);
+}
+
 TEST(CliSlices, LayoutWritesOneQuadLayoutPerSliceAndTheCornerChains) {
   test::CliSandbox box("slices_layout");
   const test::CliResult r = box.run("slices --slices 30 --layout -o sl --quiet");
