@@ -208,13 +208,18 @@ FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const Feature
       continue;
     }
     const std::vector<int> first = path_between(c, a, b, 0, mid);
+    Eigen::MatrixX3d first_positions(Eigen::Index(first.size()), 3);
+    for (size_t i = 0; i < first.size(); ++i) first_positions.row(Eigen::Index(i)) = mesh.V.row(first[i]);
     if (first.size() < 2 || !claim(c, first)) {  // its inner vertices now block the second half's search
       ++out.missed_chains;
       continue;
     }
     const std::vector<int> second = path_between(c, b, a, mid, ch.size() - 1);
     if (second.size() < 2 || !claim(c, second)) {
-      for (size_t i = 1; i + 1 < first.size(); ++i) out.vertex_chain[size_t(first[i])] = -1;  // undo the claim
+      for (size_t i = 1; i + 1 < first.size(); ++i) {  // undo the first half: the loop is matched whole or not at all
+        out.vertex_chain[size_t(first[i])] = -1;
+        mesh.V.row(first[i]) = first_positions.row(Eigen::Index(i));
+      }
       ++out.missed_chains;
       continue;
     }
