@@ -51,6 +51,16 @@ void parallel_each(size_t n, const std::vector<SliceComponent>& slices, F f) {
 
 }  // namespace
 
+bool can_leave_out(const std::vector<char>& failed) {
+  size_t count = 0, run = 0, longest = 0;
+  for (char f : failed) {
+    run = f ? run + 1 : 0;
+    longest = std::max(longest, run);
+    count += f != 0;
+  }
+  return count < failed.size() && count <= failed.size() / 10 && longest <= 3;
+}
+
 LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double h) {
   std::vector<double> as, bs, areas;
   for (const auto& s : slices) {
@@ -128,16 +138,15 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
   std::vector<char> lowered(N, 0);
   for (size_t i = 0; i < N; ++i) lowered[i] = failure[i].empty() && layouts[i].contour_lowered;
   {
-    size_t failed = 0, run = 0, longest = 0, first = N;
-    for (size_t i = 0; i < N; ++i) {
-      run = failure[i].empty() ? 0 : run + 1;
-      longest = std::max(longest, run);
+    std::vector<char> failed_slice(N, 0);
+    size_t failed = 0, first = N;
+    for (size_t i = 0; i < N; ++i)
       if (!failure[i].empty()) {
+        failed_slice[i] = 1;
         ++failed;
         first = std::min(first, i);
       }
-    }
-    if (failed > 0 && (failed > N / 10 || longest > 3 || failed == N))
+    if (failed > 0 && !can_leave_out(failed_slice))
       throw TopologyError(slice_name(sweep[first]) + ": " + failure[first] + " (" + std::to_string(failed) + " of " +
                           std::to_string(N) + " slice layouts failed, too many to leave out)");
     if (failed > 0) {

@@ -68,6 +68,11 @@ struct LayoutStats {
 
 LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double target_edge);
 
+// The drop_failed_slices rule: slices whose layout failed (nonzero entries, in
+// sweep order) may be left out when they are at most a tenth of all slices, no
+// more than 3 in a row, and not all of them.
+bool can_leave_out(const std::vector<char>& failed);
+
 std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& config,
                                        LayoutStats* stats = nullptr);
 

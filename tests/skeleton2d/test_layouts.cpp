@@ -145,3 +145,24 @@ TEST(Layouts, ResolutionIsRoughlySquare) {
   EXPECT_LE(r.n_v, 8);
   EXPECT_GE(r.n_ring, 1);
 }
+
+namespace hexsweep {
+namespace {
+
+TEST(BuildLayouts, FailedSlicesAreLeftOutOnlyWhenFewAndScattered) {
+  std::vector<char> f(40, 0);
+  EXPECT_TRUE(can_leave_out(f));  // nothing failed
+  f[5] = f[20] = 1;
+  EXPECT_TRUE(can_leave_out(f));
+  f[21] = f[22] = 1;  // 4 failures, 3 in a row: still a tenth at most
+  EXPECT_TRUE(can_leave_out(f));
+  f[23] = 1;  // 4 in a row
+  EXPECT_FALSE(can_leave_out(f));
+  std::vector<char> many(40, 0);
+  for (int i = 0; i < 40; i += 8) many[size_t(i)] = 1;  // 5 of 40, scattered: more than a tenth
+  EXPECT_FALSE(can_leave_out(many));
+  EXPECT_FALSE(can_leave_out(std::vector<char>(1, 1)));  // the only slice
+}
+
+}  // namespace
+}  // namespace hexsweep
