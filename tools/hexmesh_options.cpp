@@ -5,7 +5,9 @@ namespace hexsweep::cli {
 void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
   cmd->add_option("input", s.input,
                   "Closed surface (.off .obj .stl .ply); without it the built-in twisted U-tube is used");
-  cmd->add_option("-c,--config", s.config_file, "Sweep config JSON (min/max constraints, slices; docs/config.md)");
+  cmd->add_option("-c,--config", s.config_file,
+                  "Sweep config JSON (min/max constraints, slices; docs/config.md); without it the end regions "
+                  "are chosen automatically, trying several candidates");
   cmd->add_option("--resolution", s.resolution,
                   "U,V,W: inner-quad cells U x V per slice and W layers along the sweep (0: automatic)");
   cmd->add_option("--element-size", s.element_size,
