@@ -95,10 +95,15 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& s, const FeatureOptions& 
 }
 
 Vec3 closest_on_chain(const FeatureCurves& f, int c, const Vec3& p, double* distance) {
+  return closest_on_chain_part(f, c, 0, f.chains[size_t(c)].size() - 1, p, distance);
+}
+
+Vec3 closest_on_chain_part(const FeatureCurves& f, int c, size_t first, size_t last, const Vec3& p,
+                           double* distance) {
   const auto& ch = f.chains[size_t(c)];
   double best = std::numeric_limits<double>::infinity();
-  Vec3 point = f.V.row(ch.front()).transpose();
-  for (size_t i = 0; i + 1 < ch.size(); ++i) {
+  Vec3 point = f.V.row(ch[first]).transpose();
+  for (size_t i = first; i < last; ++i) {
     const Vec3 a = f.V.row(ch[i]).transpose(), b = f.V.row(ch[i + 1]).transpose();
     const Vec3 ab = b - a;
     const double len2 = ab.squaredNorm();

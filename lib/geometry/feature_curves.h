@@ -36,4 +36,9 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& surface, const FeatureOpt
 // Closest point to p on chain c (a polyline); `distance` (optional) receives |p - point|.
 Vec3 closest_on_chain(const FeatureCurves& features, int c, const Vec3& p, double* distance = nullptr);
 
+// The same on the part of chain c from its vertex `first` to its vertex `last`
+// (indices into chains[c], first < last).
+Vec3 closest_on_chain_part(const FeatureCurves& features, int c, size_t first, size_t last, const Vec3& p,
+                           double* distance = nullptr);
+
 }  // namespace hexsweep

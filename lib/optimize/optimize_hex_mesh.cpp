@@ -58,15 +58,20 @@ struct Context {
 
   bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
 
+  // The corners of hex h with its vertex v moved to p.
+  void moved_corners(int h, int v, const Vec3& p, Vec3 (&c)[8]) const {
+    for (int k = 0; k < 8; ++k) {
+      const int w = mesh.H(h, k);
+      c[k] = w == v ? p : Vec3(mesh.V.row(w).transpose());
+    }
+  }
+
   // (minimum quality of v's hexes, sum of their capped frame qualities) with v at p.
   std::pair<double, double> local_objective(int v, const Vec3& p, double cap) const {
     double q = 1.0, soft = 0.0;
     for (int h : s.vertex_hexes[size_t(v)]) {
       Vec3 c[8];
-      for (int k = 0; k < 8; ++k) {
-        const int w = mesh.H(h, k);
-        c[k] = w == v ? p : Vec3(mesh.V.row(w).transpose());
-      }
+      moved_corners(h, v, p, c);
       q = std::min(q, hex_quality(c));
       soft += hex_soft_quality(c, cap);
     }
@@ -78,10 +83,7 @@ struct Context {
     double q = 1.0;
     for (int h : s.vertex_hexes[size_t(v)]) {
       Vec3 c[8];
-      for (int k = 0; k < 8; ++k) {
-        const int w = mesh.H(h, k);
-        c[k] = w == v ? p : Vec3(mesh.V.row(w).transpose());
-      }
+      moved_corners(h, v, p, c);
       q = std::min(q, hex_quality(c));
     }
     return q;

@@ -16,20 +16,6 @@ constexpr double kMinSnapQuality = 0.05;
 // Shortest chain snapped, in mean boundary edge lengths of the hex mesh.
 constexpr double kMinChainEdges = 5.0;
 
-// Closest point on the polyline chain[first..last] (vertex positions V).
-double distance_to_range(const FeatureCurves& f, const std::vector<int>& chain, size_t first, size_t last,
-                         const Vec3& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = first; i < last; ++i) {
-    const Vec3 a = f.V.row(chain[i]).transpose(), b = f.V.row(chain[i + 1]).transpose();
-    const Vec3 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - a - t * ab).squaredNorm());
-  }
-  return std::sqrt(best);
-}
-
 }  // namespace
 
 FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const FeatureCurves& f) {
@@ -114,8 +100,12 @@ FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const Feature
   // 2. Chains: cheapest boundary path between the end vertices.
   std::vector<double> dist(static_cast<size_t>(nv));
   std::vector<int> from(static_cast<size_t>(nv));
+  auto distance_to_part = [&](int chain, size_t first, size_t last, const Vec3& p) {
+    double d = 0;
+    closest_on_chain_part(f, chain, first, last, p, &d);
+    return d;
+  };
   auto path_between = [&](int chain, int a, int b, size_t first, size_t last) {
-    const auto& ch = f.chains[size_t(chain)];
     std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -131,7 +121,7 @@ FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const Feature
         // Other chains' vertices and corners are not crossed (b is the goal).
         if (w != b && (out.fixed[size_t(w)] || out.vertex_chain[size_t(w)] >= 0)) continue;
         const Vec3 mid = 0.5 * (P(v) + P(w));
-        const double cost = (P(w) - P(v)).norm() * (1 + 20 * distance_to_range(f, ch, first, last, mid) / h);
+        const double cost = (P(w) - P(v)).norm() * (1 + 20 * distance_to_part(chain, first, last, mid) / h);
         if (d + cost < dist[size_t(w)]) {
           dist[size_t(w)] = d + cost;
           from[size_t(w)] = v;
@@ -144,7 +134,7 @@ FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const Feature
     for (int v = b; v != -1; v = from[size_t(v)]) path.push_back(v);
     std::reverse(path.begin(), path.end());
     for (int v : path)
-      if (distance_to_range(f, ch, first, last, P(v)) > corner_reach * h) return std::vector<int>();
+      if (distance_to_part(chain, first, last, P(v)) > corner_reach * h) return std::vector<int>();
     return path;
   };
   // Moves the inner vertices of `path` onto the chain, unless that leaves one
