@@ -135,11 +135,21 @@ SurfaceMesh tube(const std::function<Vec3(double)>& curve,
     const double edge = 2 * kPi * size / around;
     along = std::max(2, int(std::round(length / edge)));
   }
+  std::vector<double> ts(size_t(along) + 1);
+  for (int i = 0; i <= along; ++i) ts[size_t(i)] = double(i) / along;
+  return tube_through(curve, section, ts, around);
+}
+
+SurfaceMesh tube_through(const std::function<Vec3(double)>& curve,
+                         const std::function<TubeSection(double)>& section, const std::vector<double>& ts,
+                         int around) {
+  around = std::max(3, around);
+  const int along = int(ts.size()) - 1;
   // Rotation-minimising frames by the double-reflection method (Wang et al. 2008).
   std::vector<Vec3> P(along + 1), T(along + 1), N(along + 1);
   const double h = 1e-5;
   for (int i = 0; i <= along; ++i) {
-    const double t = double(i) / along;
+    const double t = ts[size_t(i)];
     P[i] = curve(t);
     T[i] = (curve(std::min(1.0, t + h)) - curve(std::max(0.0, t - h))).normalized();
   }
@@ -157,12 +167,11 @@ SurfaceMesh tube(const std::function<Vec3(double)>& curve,
   Builder b;
   std::vector<std::vector<int>> rings(along + 1, std::vector<int>(around));
   for (int i = 0; i <= along; ++i) {
-    const double t = double(i) / along;
-    const TubeSection s = section(t);
+    const TubeSection s = section(ts[size_t(i)]);
     const Vec3 B = T[i].cross(N[i]);
     for (int k = 0; k < around; ++k) {
       const double phi = 2 * kPi * k / around + s.twist;
-      rings[i][k] = b.add(P[i] + s.a * std::cos(phi) * N[i] + s.b * std::sin(phi) * B);
+      rings[i][k] = b.add(P[i] + s.offset_n * N[i] + s.a * std::cos(phi) * N[i] + s.b * std::sin(phi) * B);
     }
   }
   for (int i = 0; i < along; ++i)

@@ -6,6 +6,7 @@
 // segments around a cross-section (along-curve counts follow from it so that
 // triangles stay close to equilateral).
 #include <functional>
+#include <vector>
 
 #include "mesh/meshes.h"
 
@@ -19,6 +20,7 @@ struct TubeSection {
   double a = 1.0;      // semi-axis along the frame's normal
   double b = 1.0;      // semi-axis along the frame's binormal
   double twist = 0.0;  // extra rotation of the section (radians) at t
+  double offset_n = 0; // centre offset along the frame's normal (a one-sided bulge)
 };
 
 // Generalised tube: a (possibly elliptic, twisting) section swept along
@@ -27,6 +29,13 @@ struct TubeSection {
 // arc length so triangles are near-equilateral).
 SurfaceMesh tube(const std::function<Vec3(double)>& curve,
                  const std::function<TubeSection(double)>& section, int around = 32, int along = 0);
+
+// The same through explicit curve parameters ts (increasing, ts.front() = 0,
+// ts.back() = 1): section i is section(ts[i]) at curve(ts[i]). A section whose
+// semi-axes are (near) zero at an end still gets a small disk cap there.
+SurfaceMesh tube_through(const std::function<Vec3(double)>& curve,
+                         const std::function<TubeSection(double)>& section, const std::vector<double>& ts,
+                         int around = 32);
 
 // Straight circular cylinder of the given radius along +z from z=0 to z=height.
 SurfaceMesh cylinder(double radius = 1.0, double height = 4.0, int around = 32);

@@ -1,0 +1,46 @@
+#include "shapes/robust_shapes.h"
+
+#include <stdexcept>
+
+#include "shapes/swept_solid.h"
+
+namespace hexsweep::shapes {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Config selecting z <= z0 as the minimum and z >= z1 as the maximum.
+std::string z_ends(double z0, double z1, const std::string& what) {
+  return "{\"description\": \"" + what +
+         "\", \"min\": [{\"halfspace\": {\"normal\": [0, 0, 1], \"offset\": " + std::to_string(z0) +
+         "}}], \"max\": [{\"halfspace\": {\"normal\": [0, 0, -1], \"offset\": " + std::to_string(-z1) +
+         "}}]}";
+}
+
+}  // namespace
+
+std::vector<RobustShape> robust_shapes() {
+  std::vector<RobustShape> out;
+  out.push_back({"twisted_bar", twisted_bar(1.0, 0.5, 6.0, 0.5 * kPi, 0.1),
+                 z_ends(1e-3, 6 - 1e-3, "flat end face (z = 0) to flat end face (z = 6)")});
+  out.push_back({"finned_tube", finned_tube(0.5, 5.0, 3.0, 0.2, 1.5),
+                 z_ends(1e-3, 5 - 1e-3, "tube end (z = 0) to the fin's end (z = 5)")});
+  out.push_back({"bulged_tube", bulged_tube(0.6, 6.0, 0.5, 0.6),
+                 z_ends(1e-3, 6 - 1e-3, "flat end face (z = 0) to flat end face (z = 6)")});
+  out.push_back({"round_u_tube", round_ended_u_tube(2.0, 0.8, 3.0, 0.5 * kPi, 0.6, 0.8),
+                 "{\"description\": \"tip of the left dome to tip of the right dome (y = 0)\", "
+                 "\"min\": [{\"all\": [{\"halfspace\": {\"normal\": [0, 1, 0], \"offset\": 0.1}}, "
+                 "{\"halfspace\": {\"normal\": [1, 0, 0], \"offset\": 0}}]}], "
+                 "\"max\": [{\"all\": [{\"halfspace\": {\"normal\": [0, 1, 0], \"offset\": 0.1}}, "
+                 "{\"halfspace\": {\"normal\": [-1, 0, 0], \"offset\": 0}}]}]}"});
+  out.push_back({"capsule", capsule(0.6, 2.4), z_ends(-0.52, 2.92, "tip (z = -0.6) to tip (z = 3.0)")});
+  return out;
+}
+
+RobustShape robust_shape(const std::string& name) {
+  for (RobustShape& s : robust_shapes())
+    if (s.name == name) return s;
+  throw std::out_of_range("no robust shape named " + name);
+}
+
+}  // namespace hexsweep::shapes

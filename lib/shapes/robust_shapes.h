@@ -1,0 +1,32 @@
+#pragma once
+// The procedural shapes the robust sweep core is measured on (issue 12), each
+// with the sweep config a user would write for it: flat end face to flat end
+// face, or tip to tip on round ends. Shared by the tests and
+// bench/bench_robust_shapes.
+//
+//   std::vector<RobustShape> robust_shapes()
+//     twisted_bar:   elliptic bar 2:1, twisted 90 degrees, flat ends with a
+//                    fillet of 1/20 of its width;
+//     finned_tube:   tube ending in a flat fin three times its diameter wide;
+//     bulged_tube:   tube with two one-sided bulges the level sets must enter;
+//     round_u_tube:  twisted elliptic U-tube with ellipsoidal domes at both ends;
+//     capsule:       cylinder with hemispherical ends, swept tip to tip.
+#include <string>
+#include <vector>
+
+#include "mesh/meshes.h"
+
+namespace hexsweep::shapes {
+
+struct RobustShape {
+  std::string name;
+  SurfaceMesh surface;
+  std::string config_json;  // docs/config.md
+};
+
+std::vector<RobustShape> robust_shapes();
+
+// One of them by name; throws std::out_of_range for an unknown name.
+RobustShape robust_shape(const std::string& name);
+
+}  // namespace hexsweep::shapes
