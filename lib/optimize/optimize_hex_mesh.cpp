@@ -12,6 +12,8 @@
 #include "optimize/hex_objective.h"
 #include "optimize/hex_structure.h"
 #include "optimize/snap_features.h"
+#include "optimize/untangle_hex_mesh.h"
+#include "optimize/vertex_motion.h"
 
 namespace hexsweep {
 namespace {
@@ -48,15 +50,11 @@ std::vector<std::vector<int>> colour_vertices(const HexMesh& mesh, const HexStru
 struct Context {
   HexMesh& mesh;
   const HexStructure& s;
-  const SurfaceProjector* projector;
-  std::vector<std::vector<int>> boundary_quads_of;  // per vertex
+  const VertexMotion& motion;
   bool free_singular_curves = true;
-  const FeatureCurves* features = nullptr;
-  const FeatureSnap* snap = nullptr;
 
-  int feature_chain(int v) const { return snap ? snap->vertex_chain[size_t(v)] : -1; }
-
-  bool on_boundary(int v) const { return !s.boundary_neighbours[size_t(v)].empty(); }
+  bool on_boundary(int v) const { return motion.on_boundary(v); }
+  Vec3 constrain(int v, const Vec3& p) const { return motion.constrain(v, p); }
 
   // The corners of hex h with its vertex v moved to p.
   void moved_corners(int h, int v, const Vec3& p, Vec3 (&c)[8]) const {
@@ -87,45 +85,6 @@ struct Context {
       q = std::min(q, hex_quality(c));
     }
     return q;
-  }
-
-  Vec3 curve_tangent(int v) const {
-    const auto& nb = s.curve_neighbours[size_t(v)];
-    const Vec3 t = (mesh.V.row(nb[1]) - mesh.V.row(nb[0])).transpose();
-    const double n = t.norm();
-    return n > 0 ? Vec3(t / n) : Vec3::Zero();
-  }
-
-  Vec3 boundary_normal(int v) const {
-    Vec3 n = Vec3::Zero();
-    for (int q : boundary_quads_of[size_t(v)]) {
-      const Vec3 p0 = mesh.V.row(s.boundary_quads(q, 0)), p1 = mesh.V.row(s.boundary_quads(q, 1));
-      const Vec3 p2 = mesh.V.row(s.boundary_quads(q, 2)), p3 = mesh.V.row(s.boundary_quads(q, 3));
-      n += (p2 - p0).cross(p3 - p1);
-    }
-    const double len = n.norm();
-    return len > 0 ? Vec3(n / len) : Vec3::UnitZ();
-  }
-
-  // Where v may go when asked to go to p.
-  Vec3 constrain(int v, const Vec3& p) const {
-    const Vec3 cur = mesh.V.row(v).transpose();
-    switch (s.mobility[size_t(v)]) {
-      case VertexMobility::fixed:
-        return cur;
-      case VertexMobility::free:
-        return p;
-      case VertexMobility::surface:
-        return projector ? projector->closest(p).point : cur;
-      case VertexMobility::curve: {
-        if (feature_chain(v) >= 0) return closest_on_chain(*features, feature_chain(v), p);
-        const Vec3 t = curve_tangent(v);
-        const Vec3 q = cur + (p - cur).dot(t) * t;
-        if (!on_boundary(v)) return q;
-        return projector ? projector->closest(q).point : cur;
-      }
-    }
-    return cur;
   }
 
   Vec3 laplacian_target(int v) const {
@@ -171,7 +130,7 @@ struct Context {
         }
         break;
       case VertexMobility::surface: {
-        const Vec3 n = boundary_normal(v);
+        const Vec3 n = motion.boundary_normal(v);
         const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
         for (const Vec3& d : {t1, t2, Vec3((t1 + t2).normalized()), Vec3((t1 - t2).normalized())}) {
           dirs.push_back(d);
@@ -180,7 +139,7 @@ struct Context {
         break;
       }
       case VertexMobility::curve: {
-        const Vec3 t = curve_tangent(v);
+        const Vec3 t = motion.curve_tangent(v);
         dirs = {t, -t};
         break;
       }
@@ -259,6 +218,29 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     r.feature_chains_short = snap.short_chains;
     r.feature_curve_vertices = snap.curve_vertices;
   }
+  // Boundary creases of the hex mesh where the input is smooth (a fillet or a
+  // rounded edge below the mesh's resolution: no input feature chain within
+  // two edges) are no constraint: their vertices slide on the surface, so the
+  // rim of a cap can settle on the middle of a fillet instead of staying where
+  // the end region ends. Only when feature detection ran (features given).
+  if (features && projector && config.release_smooth_creases)
+    for (int v = 0; v < nv; ++v) {
+      if (s.mobility[size_t(v)] != VertexMobility::curve || s.boundary_neighbours[size_t(v)].empty()) continue;
+      if (!snap.vertex_chain.empty() && snap.vertex_chain[size_t(v)] >= 0) continue;
+      double edge = 0;
+      for (int w : s.neighbours[size_t(v)]) edge += (mesh.V.row(w) - mesh.V.row(v)).norm();
+      edge /= std::max<size_t>(1, s.neighbours[size_t(v)].size());
+      bool near_crease = false;
+      for (int c = 0; c < int(features->chains.size()) && !near_crease; ++c) {
+        double d = 0;
+        closest_on_chain(*features, c, mesh.V.row(v).transpose(), &d);
+        near_crease = d <= 2 * edge;
+      }
+      if (!near_crease) {
+        s.mobility[size_t(v)] = VertexMobility::surface;
+        ++r.released_crease_vertices;
+      }
+    }
   r.singular_edges = s.singular_edge_count;
   r.feature_edges = s.feature_edge_count;
   for (int v = 0; v < nv; ++v) {
@@ -269,10 +251,8 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       case VertexMobility::free: ++r.free_vertices; break;
     }
   }
-  Context ctx{mesh, s, projector, std::vector<std::vector<int>>(size_t(nv)), config.free_singular_curves, features,
-              snap.vertex_chain.empty() ? nullptr : &snap};
-  for (int q = 0; q < s.boundary_quads.rows(); ++q)
-    for (int c = 0; c < 4; ++c) ctx.boundary_quads_of[size_t(s.boundary_quads(q, c))].push_back(q);
+  const VertexMotion motion(mesh, s, projector, features, snap.vertex_chain.empty() ? nullptr : &snap);
+  Context ctx{mesh, s, motion, config.free_singular_curves};
 
   std::vector<int> movable;
   for (int v = 0; v < nv; ++v)
@@ -293,40 +273,61 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       });
   auto t1 = Clock::now();
 
-  int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
-  for (int pass = 0; pass < config.optimization_passes; ++pass) {
-    const Eigen::VectorXd q = all_quality(mesh);
-    std::vector<char> active(size_t(nv), 0);
-    int count = 0;
-    for (int h = 0; h < nh; ++h)
-      if (q[h] < config.target)
-        for (int c = 0; c < 8; ++c) active[size_t(mesh.H(h, c))] = 1;
-    // One ring more: a bad hex next to the surface or a cap often needs its
-    // neighbours to make room before its own vertices can move.
-    {
-      std::vector<char> ring = active;
-      for (int h = 0; h < nh; ++h) {
-        bool touch = false;
-        for (int c = 0; c < 8 && !touch; ++c) touch = active[size_t(mesh.H(h, c))];
-        if (touch && q[h] < 1.5 * config.target)
-          for (int c = 0; c < 8; ++c) ring[size_t(mesh.H(h, c))] = 1;
+  auto optimisation_passes = [&]() {
+    int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
+    for (int pass = 0; pass < config.optimization_passes; ++pass) {
+      const Eigen::VectorXd q = all_quality(mesh);
+      std::vector<char> active(size_t(nv), 0);
+      int count = 0;
+      for (int h = 0; h < nh; ++h)
+        if (q[h] < config.target)
+          for (int c = 0; c < 8; ++c) active[size_t(mesh.H(h, c))] = 1;
+      // One ring more: a bad hex next to the surface or a cap often needs its
+      // neighbours to make room before its own vertices can move.
+      {
+        std::vector<char> ring = active;
+        for (int h = 0; h < nh; ++h) {
+          bool touch = false;
+          for (int c = 0; c < 8 && !touch; ++c) touch = active[size_t(mesh.H(h, c))];
+          if (touch && q[h] < 1.5 * config.target)
+            for (int c = 0; c < 8; ++c) ring[size_t(mesh.H(h, c))] = 1;
+        }
+        active.swap(ring);
       }
-      active.swap(ring);
+      for (int v = 0; v < nv; ++v) count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
+      if (count == 0) break;
+      const double before = q.minCoeff();
+      const int bad_before = int((q.array() < config.target).count());
+      for (const auto& cls : colours)
+        tbb::parallel_for(0, int(cls.size()), [&](int i) {
+          const int v = cls[size_t(i)];
+          if (active[size_t(v)]) ctx.optimize_vertex(v, config.target);
+        });
+      const Eigen::VectorXd q1 = all_quality(mesh);
+      const double after = q1.minCoeff();
+      const int bad_after = int((q1.array() < config.target).count());
+      stalled = (after <= before + 1e-6 && bad_after >= bad_before) ? stalled + 1 : 0;
+      if (stalled >= 2) break;
     }
-    for (int v = 0; v < nv; ++v) count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
-    if (count == 0) break;
-    const double before = q.minCoeff();
-    const int bad_before = int((q.array() < config.target).count());
-    for (const auto& cls : colours)
-      tbb::parallel_for(0, int(cls.size()), [&](int i) {
-        const int v = cls[size_t(i)];
-        if (active[size_t(v)]) ctx.optimize_vertex(v, config.target);
-      });
-    const Eigen::VectorXd q1 = all_quality(mesh);
-    const double after = q1.minCoeff();
-    const int bad_after = int((q1.array() < config.target).count());
-    stalled = (after <= before + 1e-6 && bad_after >= bad_before) ? stalled + 1 : 0;
-    if (stalled >= 2) break;
+  };
+  optimisation_passes();
+  // Inversions the local search could not remove: the global barrier
+  // untangler (untangle_hex_mesh.h) over all vertices near them, then the
+  // local search again to raise the minimum it leaves.
+  if (config.untangle) {
+    const auto tu = Clock::now();
+    int before = 0;
+    for (int h = 0; h < nh; ++h) before += hex_quality(mesh, h) <= 0;
+    if (before > 0) {
+      const UntangleResult u = untangle_hex_mesh(mesh, s.vertex_hexes, motion, config.untangle_config);
+      r.untangle_ran = true;
+      r.untangle_inverted_before = u.initial_inverted;
+      r.untangle_inverted_after = u.inverted;
+      r.untangle_steps = u.steps;
+      r.untangle_vertices = u.movable_vertices;
+      optimisation_passes();
+    }
+    r.seconds_untangle = std::chrono::duration<double>(Clock::now() - tu).count();
   }
   auto t2 = Clock::now();
 
@@ -346,7 +347,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
         },
         [](double a, double b) { return std::max(a, b); });
   r.seconds_smoothing = std::chrono::duration<double>(t1 - t0).count();
-  r.seconds_optimization = std::chrono::duration<double>(t2 - t1).count();
+  r.seconds_optimization = std::chrono::duration<double>(t2 - t1).count() - r.seconds_untangle;
   return r;
 }
 

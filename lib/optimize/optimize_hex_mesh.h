@@ -16,13 +16,16 @@
 //    so they are untangled first by the same rule.
 // Before 1, with input feature curves given, boundary vertices are snapped
 // onto them (snap_features.h) and from then on slide along them.
-// 3. The result names every hex that is still inverted (scaled Jacobian <= 0);
+// 3. Inverted hexes that remain: the global untangler (untangle_hex_mesh.h),
+//    then step 2 again.
+// 4. The result names every hex that is still inverted (scaled Jacobian <= 0);
 //    nothing is hidden.
 #include <vector>
 
 #include "geometry/feature_curves.h"
 #include "geometry/surface_projector.h"
 #include "mesh/meshes.h"
+#include "optimize/untangle_hex_mesh.h"
 
 namespace hexsweep {
 
@@ -39,6 +42,14 @@ struct OptimizeConfig {
   // Let the optimisation (not the smoothing) move vertices of interior singular
   // curves in any direction; the curves keep their topology, only their shape changes.
   bool free_singular_curves = true;
+  // After the local search: the global barrier untangler (untangle_hex_mesh.h)
+  // when inverted hexes remain, then the local search again.
+  bool untangle = true;
+  // With input features given: hex-boundary creases (dihedral above
+  // feature_angle) away from every input feature chain slide on the surface
+  // instead of along themselves (the input is smooth there).
+  bool release_smooth_creases = true;
+  UntangleConfig untangle_config;
 };
 
 struct OptimizeResult {
@@ -49,13 +60,18 @@ struct OptimizeResult {
   int initial_inverted = 0;
   int fixed_vertices = 0, curve_vertices = 0, surface_vertices = 0, free_vertices = 0;
   int singular_edges = 0, feature_edges = 0;
+  int released_crease_vertices = 0;  // see release_smooth_creases
   // Input feature curves (snap_features.h): what was matched and what was not.
   int feature_corners_snapped = 0, feature_corners_missed = 0;
   int feature_chains_snapped = 0, feature_chains_missed = 0;
   int feature_chains_short = 0;  // shorter than 5 boundary edges: below the mesh's resolution, ignored
   int feature_curve_vertices = 0;
   double max_boundary_distance = 0;  // max distance of a boundary vertex to the surface, after
-  double seconds_smoothing = 0, seconds_optimization = 0;
+  // The global untangler, when inverted hexes were left after the local search.
+  bool untangle_ran = false;
+  int untangle_inverted_before = 0, untangle_inverted_after = 0;
+  int untangle_steps = 0, untangle_vertices = 0;
+  double seconds_smoothing = 0, seconds_optimization = 0, seconds_untangle = 0;
 };
 
 // Moves mesh.V in place. `locked` (optional, per vertex) keeps vertices fixed.
