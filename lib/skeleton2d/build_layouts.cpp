@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <array>
 #include <mutex>
 
 #include "mesh/error.h"
@@ -92,6 +93,47 @@ LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& sli
   return res;
 }
 
+std::array<double, 4> side_lengths_3d(const BoundaryCurve& curve, const std::array<BoundaryPoint, 4>& p) {
+  std::array<double, 4> out{};
+  const int n = curve.size();
+  for (int c = 0; c < 4; ++c) {
+    const BoundaryPoint& a = p[size_t(c)];
+    const BoundaryPoint& b = p[size_t((c + 1) % 4)];
+    const double len = arc_between(curve, a.s, b.s);
+    Vec3 last = a.xyz;
+    double sum = 0;
+    // Loop vertices strictly after a (CCW) and before b.
+    for (int k = 1; k <= n; ++k) {
+      const int i = (a.edge + k) % n;
+      double d = curve.arc(i) - a.s;
+      if (d < 0) d += curve.length();
+      if (d >= len) break;
+      const Vec3 x = curve.xyz.row(i).transpose();
+      sum += (x - last).norm();
+      last = x;
+    }
+    out[size_t(c)] = sum + (b.xyz - last).norm();
+  }
+  return out;
+}
+
+LayoutResolution resolution_from_corners(const std::vector<BoundaryCurve>& curves,
+                                         const std::vector<std::array<BoundaryPoint, 4>>& corners, double h) {
+  std::vector<double> su, sv;
+  for (size_t i = 0; i < curves.size() && i < corners.size(); ++i) {
+    const std::array<double, 4> l = side_lengths_3d(curves[i], corners[i]);
+    su.push_back(0.5 * (l[0] + l[2]));
+    sv.push_back(0.5 * (l[1] + l[3]));
+  }
+  if (su.empty() || !(h > 0)) throw TopologyError("layout resolution: no slices or no cell size");
+  const double a = median(su), b = median(sv), d = std::min(a, b) / 6;
+  LayoutResolution res;
+  res.n_u = std::max(1, int(std::lround((a - d) / h)));
+  res.n_v = std::max(1, int(std::lround((b - d) / h)));
+  res.n_ring = std::max(1, int(std::lround(d / h)));
+  return res;
+}
+
 std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg,
                                        LayoutStats* stats) {
   if (sweep.empty()) throw TopologyError("build_layouts: no slices");
@@ -118,6 +160,28 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
   ChainConfig chcfg = cfg.chains;
   chcfg.long_side_first = res.n_u >= res.n_v;
   st.chains = match_corner_chains(curves, st.corners, chcfg);
+  if (cfg.resolution.n_u <= 0 || cfg.resolution.n_v <= 0 || cfg.resolution.n_ring <= 0) {
+    double h = cfg.target_edge;
+    if (!(h > 0)) {
+      std::vector<double> areas;
+      for (const auto& s : sweep) {
+        double A = 0;
+        for (int f = 0; f < s.F.rows(); ++f) {
+          const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
+          A += 0.5 * (b - a).cross(c - a).norm();
+        }
+        areas.push_back(A);
+      }
+      h = std::sqrt(median(areas)) / 8;
+    }
+    res = resolution_from_corners(curves, st.chains.smoothed, h);
+    if (cfg.override_u > 0) res.n_u = cfg.override_u;
+    if (cfg.override_v > 0) {
+      res.n_ring = std::max(1, int(std::lround(double(res.n_ring) * cfg.override_v / std::max(1, res.n_v))));
+      res.n_v = cfg.override_v;
+    }
+    st.resolution = res;
+  }
   st.seconds_matching = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -135,6 +199,56 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
     layouts[i].lambda = st.corners[i].lambda;
     layouts[i].corner_rule = st.chains.rule[i];
   });
+  // Carrying layouts between neighbours (transport_layout.h).
+  auto carry = [&](size_t to, size_t from) {
+    try {
+      SliceLayoutInfo info;
+      SliceLayout L = transport_layout(layouts[from], sweep[to], curves[to], st.chains.smoothed[to], cfg.patches, &info);
+      L.corner_rule = st.chains.rule[to];
+      layouts[to] = std::move(L);
+      info.inner = InnerStructure{};
+      st.slices[to] = std::move(info);
+      ++st.transported;
+      return true;
+    } catch (const TopologyError&) {
+      return false;
+    }
+  };
+  if (cfg.mode == LayoutConfig::Mode::transported) {
+    // From the successful slice nearest the middle outwards; a failed carry
+    // keeps the slice's own layout (if it has one) and restarts from it.
+    size_t start = N;
+    for (size_t d = 0; d < N && start == N; ++d)
+      for (size_t i : {N / 2 - std::min(N / 2, d), std::min(N - 1, N / 2 + d)})
+        if (failure[i].empty()) {
+          start = i;
+          break;
+        }
+    if (start < N) {
+      for (size_t i = start + 1; i < N; ++i)
+        if ((failure[i - 1].empty()) && carry(i, i - 1)) failure[i].clear();
+      for (size_t i = start; i-- > 0;)
+        if ((failure[i + 1].empty()) && carry(i, i + 1)) failure[i].clear();
+    }
+  } else {
+    // Repair: a failed slice next to a good one gets that one carried onto it,
+    // growing from both sides until nothing changes.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < N; ++i) {
+        if (failure[i].empty()) continue;
+        for (size_t j : {i - 1, i + 1}) {
+          if (j >= N || !failure[j].empty()) continue;
+          if (carry(i, j)) {
+            failure[i].clear();
+            st.repaired.push_back(sweep[i].level);
+            changed = true;
+            break;
+          }
+        }
+      }
+    }
+  }
   std::vector<char> lowered(N, 0);
   for (size_t i = 0; i < N; ++i) lowered[i] = failure[i].empty() && layouts[i].contour_lowered;
   {

@@ -6,7 +6,8 @@
 //     from extract_level_sets + flatten, components picked by the caller).
 //     1. per slice, in parallel (TBB): boundary curve, medial axis, Algorithm 1;
 //     2. resolution: config.resolution if set (n_u > 0), else
-//        choose_layout_resolution(sweep, config.target_edge);
+//        choose_layout_resolution(sweep, config.target_edge) for the matching
+//        and, after it, resolution_from_corners on the matched corners;
 //     3. sequential matching along the sweep + SVDSA (corner_chains.h);
 //     4. per slice, in parallel: inner structure + five-patch layout.
 //     Every returned layout has the same resolution (identical connectivity);
@@ -28,6 +29,7 @@
 #include "skeleton2d/corners.h"
 #include "skeleton2d/five_patch_layout.h"
 #include "skeleton2d/slice_layout.h"
+#include "skeleton2d/transport_layout.h"
 #include "slice/slice.h"
 
 namespace hexsweep {
@@ -38,6 +40,10 @@ struct LayoutConfig {
   FivePatchConfig patches;  // contour ratio, patch maps
   LayoutResolution resolution{0, 0, 0};  // n_u = 0: choose from target_edge
   double target_edge = 0;   // 3D cell size for the automatic resolution (<= 0: automatic)
+  // With an automatic resolution: cells along side 0/2 (n_u) or 1/3 (n_v) of
+  // the layout given by the user (0: automatic); a given n_v scales the ring
+  // depth n_ring with it.
+  int override_u = 0, override_v = 0;
   bool keep_diagnostics = true;  // fill LayoutStats::slices / chains
   // A slice whose five-patch layout cannot be built (a patch boundary that
   // intersects itself on a very non-convex slice) is dropped from the result
@@ -45,6 +51,15 @@ struct LayoutConfig {
   // slices and no more than 3 consecutive ones fail: the dense slices are
   // resampled into hex layers anyway. false: any failure throws.
   bool drop_failed_slices = true;
+  // How the layouts of consecutive slices are related (transport_layout.h):
+  //  independent: each slice gets its own five-patch layout; a slice whose
+  //    layout fails gets its neighbour's carried onto it instead (and is left
+  //    out only when that fails too);
+  //  transported: the five-patch layout of the slice nearest the middle of the
+  //    sweep is carried slice by slice to both ends, so consecutive layouts
+  //    agree by construction (a slice the carry fails on gets its own layout,
+  //    and the carry restarts from it).
+  enum class Mode { independent, transported } mode = Mode::independent;
 };
 
 struct DroppedSlice {
@@ -64,9 +79,25 @@ struct LayoutStats {
   double min_quad_area_uv = 0;
   double seconds_corners = 0, seconds_matching = 0, seconds_layouts = 0;
   std::vector<DroppedSlice> dropped;   // slices left out of the result (drop_failed_slices)
+  std::vector<int> repaired;           // levels whose own layout failed and were carried from a neighbour
+  int transported = 0;                 // layouts carried from their neighbour (either mode)
 };
 
 LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double target_edge);
+
+//   LayoutResolution resolution_from_corners(curves, corners, target_edge)
+//     Square cells of edge target_edge from the layout's own sides: per slice
+//     the 3D arc lengths of the four boundary sides between the matched
+//     corners; s_u = median of (side 0 + side 2) / 2, s_v likewise for sides
+//     1 and 3, ring depth d = min(s_u, s_v) / 6, n_u ~ (s_u - d) / h,
+//     n_v ~ (s_v - d) / h, n_ring ~ d / h. Unlike the rectangle model of
+//     choose_layout_resolution (which reads a 2:1 ellipse as a square) this
+//     sees the sides the cells are laid along. n_v may exceed n_u.
+LayoutResolution resolution_from_corners(const std::vector<BoundaryCurve>& curves,
+                                         const std::vector<std::array<BoundaryPoint, 4>>& corners, double target_edge);
+
+// 3D arc lengths of the four boundary sides p_c -> p_c+1 (CCW).
+std::array<double, 4> side_lengths_3d(const BoundaryCurve& curve, const std::array<BoundaryPoint, 4>& corners);
 
 // The drop_failed_slices rule: slices whose layout failed (nonzero entries, in
 // sweep order) may be left out when they are at most a tenth of all slices, no

@@ -35,7 +35,9 @@ double min_sine(const LayoutTopology& T, const Eigen::MatrixX2d& uv) {
   return m;
 }
 
-void smooth_uv(const LayoutTopology& T, Eigen::MatrixX2d& uv, const std::vector<char>& fixed, int rounds) {
+}  // namespace
+
+void smooth_layout_uv(const LayoutTopology& T, Eigen::MatrixX2d& uv, const std::vector<char>& fixed, int rounds) {
   const int n = T.vertex_count;
   std::vector<std::vector<int>> vq(static_cast<size_t>(n)), nb(static_cast<size_t>(n));
   for (int q = 0; q < T.quads.rows(); ++q)
@@ -70,7 +72,22 @@ void smooth_uv(const LayoutTopology& T, Eigen::MatrixX2d& uv, const std::vector<
     }
 }
 
-}  // namespace
+
+void place_boundary_ring(const BoundaryCurve& curve, const std::array<BoundaryPoint, 4>& p, const LayoutTopology& T,
+                         SliceLayout& L, std::vector<char>& on_boundary) {
+  const LayoutResolution& res = T.resolution;
+  const int n_side[4] = {res.n_u, res.n_v, res.n_u, res.n_v};
+  for (int c = 0; c < 4; ++c) {
+    const double s0 = p[size_t(c)].s, len = arc_between(curve, s0, p[size_t((c + 1) % 4)].s);
+    for (int a = 0; a < n_side[c]; ++a) {
+      const BoundaryPoint b = point_at_arc(curve, s0 + double(a) / n_side[c] * len);
+      const int vb = T.ring_id(res.n_ring, T.corner_offset[size_t(c)] + a);
+      L.uv.row(vb) = b.uv.transpose();
+      L.V.row(vb) = b.xyz.transpose();
+      on_boundary[size_t(vb)] = 1;
+    }
+  }
+}
 
 void check_layout_quads(const SliceLayout& L, SliceLayoutInfo& info) {
   const LayoutTopology T = layout_topology(L.resolution);
@@ -116,10 +133,11 @@ SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& 
   std::vector<char> on_boundary(size_t(T.vertex_count), 0);
   const double Lc = in.contour_arc(in.contour_arc.size() - 1);
 
+  place_boundary_ring(curve, p, T, L, on_boundary);
   std::array<Eigen::MatrixX2d, 4> boundary_piece, contour_piece;
   for (int c = 0; c < 4; ++c) {
     const int c1 = (c + 1) % 4;
-    const double s0 = p[size_t(c)].s, len = arc_between(curve, s0, p[size_t(c1)].s);
+    const double s0 = p[size_t(c)].s;
     double q0 = in.q_s[size_t(c)], qlen = std::fmod(in.q_s[size_t(c1)] - q0, Lc);
     if (qlen < 0) qlen += Lc;
     boundary_piece[size_t(c)] = boundary_piece_uv(curve, s0, p[size_t(c1)].s);
@@ -127,11 +145,6 @@ SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& 
     const int kc = T.corner_offset[size_t(c)];
     for (int a = 0; a < n_side[c]; ++a) {
       const double f = double(a) / n_side[c];
-      const BoundaryPoint b = point_at_arc(curve, s0 + f * len);
-      const int vb = T.ring_id(nr, kc + a);
-      L.uv.row(vb) = b.uv.transpose();
-      L.V.row(vb) = b.xyz.transpose();
-      on_boundary[size_t(vb)] = 1;
       L.uv.row(T.ring_id(0, kc + a)) = loop_point(in.contour, in.contour_arc, q0 + f * qlen).transpose();
     }
     // Connector c: r = n_ring at p_c down to r = 0 at q_c.
@@ -173,7 +186,7 @@ SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& 
       for (int a = 1; a < n; ++a) L.uv.row(T.ring_id(nr - y, kc + a)) = G.row((y - 1) * (n - 1) + (a - 1));
   }
   info.min_corner_sine_before = min_sine(T, L.uv);
-  if (cfg.smoothing_rounds > 0) smooth_uv(T, L.uv, on_boundary, cfg.smoothing_rounds);
+  if (cfg.smoothing_rounds > 0) smooth_layout_uv(T, L.uv, on_boundary, cfg.smoothing_rounds);
   info.min_corner_sine_uv = min_sine(T, L.uv);
   // uv -> 3D for everything not on the boundary.
   const UvLocator loc(slice);

@@ -19,6 +19,7 @@
 //   SliceLayout five_patch_layout(slice, curve, corners, resolution, config, info)
 //   Throws TopologyError when a patch cannot be built (e.g. self-intersecting sides).
 #include <array>
+#include <vector>
 
 #include "skeleton2d/boundary_curve.h"
 #include "skeleton2d/inner_structure.h"
@@ -55,6 +56,17 @@ struct SliceLayoutInfo {
 SliceLayout five_patch_layout(const SliceComponent& slice, const BoundaryCurve& curve,
                               const std::array<BoundaryPoint, 4>& corners, const LayoutResolution& resolution,
                               const FivePatchConfig& config, SliceLayoutInfo* info = nullptr);
+
+// Quality-monotone smoothing of a layout in uv: each vertex not `fixed` moves
+// to its quad neighbours' average (or half / a quarter of the way) only if the
+// smallest corner sine of its quads does not decrease; `rounds` Gauss-Seidel sweeps.
+void smooth_layout_uv(const LayoutTopology& T, Eigen::MatrixX2d& uv, const std::vector<char>& fixed, int rounds);
+
+// The boundary ring (r = n_ring) of layout L: side c from corner p_c to p_c+1
+// at equal arc length (n_u cells for c = 0, 2, n_v for c = 1, 3), uv and 3D
+// exactly on the slice boundary; marks those vertices in on_boundary.
+void place_boundary_ring(const BoundaryCurve& curve, const std::array<BoundaryPoint, 4>& p, const LayoutTopology& T,
+                         SliceLayout& L, std::vector<char>& on_boundary);
 
 // Quad checks on a finished layout (uv signed areas and 3D areas).
 void check_layout_quads(const SliceLayout& layout, SliceLayoutInfo& info);
