@@ -56,10 +56,14 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   hx.hex_to_input = h.fidelity.hex_to_input;
   for (int end = 0; end < 2; ++end)
     hx.ends.push_back({end == 0 ? "min" : "max", h.sweep.padded[size_t(end)] ? "padded" : "cap",
-                       h.sweep.rim_angle[size_t(end)]});
+                       h.sweep.rim_angle[size_t(end)], h.sweep.end_reason[size_t(end)]});
   hx.features = HexReport::Features{h.feature_chains, h.optimization.feature_chains_snapped,
                                     h.optimization.feature_chains_short, h.feature_corners,
                                     h.optimization.feature_corners_snapped};
+  hx.shape = HexReport::Shape{h.aspect.mean, h.aspect.max, h.shear.mean_deg, h.shear.max_deg};
+  if (h.optimization.untangle_ran)
+    hx.untangle = HexReport::Untangle{h.optimization.untangle_inverted_before, h.optimization.untangle_inverted_after,
+                                      h.optimization.untangle_steps, h.optimization.untangle_vertices};
   rep.hex = hx;
 
   BaseComplexReport bc;

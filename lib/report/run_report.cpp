@@ -165,13 +165,22 @@ nlohmann::json to_json(const RunReport& r) {
     if (!r.hex->ends.empty()) {
       json ends = json::array();
       for (const HexReport::End& e : r.hex->ends)
-        ends.push_back({{"end", e.end}, {"style", e.style}, {"rim_angle_deg", number(e.rim_angle_deg)}});
+        ends.push_back({{"end", e.end}, {"style", e.style}, {"rim_angle_deg", number(e.rim_angle_deg)},
+                        {"reason", e.reason}});
       j["hex"]["ends"] = ends;
     }
     if (const auto& f = r.hex->features)
       j["hex"]["features"] = {{"chains", f->chains},   {"chains_snapped", f->chains_snapped},
                               {"chains_short", f->chains_short}, {"corners", f->corners},
                               {"corners_snapped", f->corners_snapped}};
+    if (const auto& sh = r.hex->shape)
+      j["hex"]["shape"] = {{"aspect_ratio_mean", number(sh->aspect_ratio_mean)},
+                           {"aspect_ratio_max", number(sh->aspect_ratio_max)},
+                           {"sweep_shear_mean_deg", number(sh->sweep_shear_mean_deg)},
+                           {"sweep_shear_max_deg", number(sh->sweep_shear_max_deg)}};
+    if (const auto& u = r.hex->untangle)
+      j["hex"]["untangle"] = {{"inverted_before", u->inverted_before}, {"inverted_after", u->inverted_after},
+                              {"steps", u->steps}, {"vertices", u->vertices}};
   } else {
     j["hex"] = nullptr;
   }
@@ -313,6 +322,22 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x_f.corners_snapped = int(rd.integer(*f, "hex.features", "corners_snapped"));
       x.features = x_f;
     }
+    if (const json* sh = rd.maybe(*h, "shape")) {
+      HexReport::Shape x_s;
+      x_s.aspect_ratio_mean = rd.real(*sh, "hex.shape", "aspect_ratio_mean");
+      x_s.aspect_ratio_max = rd.real(*sh, "hex.shape", "aspect_ratio_max");
+      x_s.sweep_shear_mean_deg = rd.real(*sh, "hex.shape", "sweep_shear_mean_deg");
+      x_s.sweep_shear_max_deg = rd.real(*sh, "hex.shape", "sweep_shear_max_deg");
+      x.shape = x_s;
+    }
+    if (const json* u = rd.maybe(*h, "untangle")) {
+      HexReport::Untangle x_u;
+      x_u.inverted_before = int(rd.integer(*u, "hex.untangle", "inverted_before"));
+      x_u.inverted_after = int(rd.integer(*u, "hex.untangle", "inverted_after"));
+      x_u.steps = int(rd.integer(*u, "hex.untangle", "steps"));
+      x_u.vertices = int(rd.integer(*u, "hex.untangle", "vertices"));
+      x.untangle = x_u;
+    }
     if (const json* ends = rd.maybe(*h, "ends")) {
       if (!ends->is_array()) rd.fail("hex.ends", "must be an array");
       for (const json& e : *ends) {
@@ -323,6 +348,10 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
         x_end.end = end.get<std::string>();
         x_end.style = style.get<std::string>();
         x_end.rim_angle_deg = rd.real(e, "hex.ends[]", "rim_angle_deg");
+        if (const json* why = rd.maybe(e, "reason")) {
+          if (!why->is_string()) rd.fail("hex.ends[].reason", "must be a string");
+          x_end.reason = why->get<std::string>();
+        }
         x.ends.push_back(x_end);
       }
     }

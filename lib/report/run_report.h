@@ -66,6 +66,7 @@ struct HexReport {
     std::string end;    // "min" or "max"
     std::string style;  // "cap" or "padded" (sweep/padded_end.h)
     double rim_angle_deg = 0;
+    std::string reason;  // why this style (empty in reports that predate it)
   };
   std::vector<End> ends;  // how the sweep ends were closed (empty: not a sweep)
   struct Features {
@@ -73,6 +74,21 @@ struct HexReport {
     int corners = 0, corners_snapped = 0;
   };
   std::optional<Features> features;
+  // Element shape beyond the scaled Jacobian: Verdict's hex aspect ratio
+  // (quality/hex_aspect.h) and the lean of the sweep edges from the slice
+  // normal (sweep/sweep_shear.h).
+  struct Shape {
+    double aspect_ratio_mean = 0, aspect_ratio_max = 0;
+    double sweep_shear_mean_deg = 0, sweep_shear_max_deg = 0;
+  };
+  std::optional<Shape> shape;
+  // The global untangler (optimize/untangle_hex_mesh.h), when the local
+  // optimiser left inverted hexes: inverted before and after it.
+  struct Untangle {
+    int inverted_before = 0, inverted_after = 0;
+    int steps = 0, vertices = 0;
+  };
+  std::optional<Untangle> untangle;
 };
 
 struct BaseComplexReport {

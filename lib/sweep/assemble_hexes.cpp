@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "mesh/error.h"
@@ -200,21 +201,41 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
   std::array<bool, 2> padded = {false, false};
   std::array<double, 2> rim = {0, 0};
   const int m = layers.front().resolution.n_ring;
-  rim[0] = end_rim_angle(layers[0], layers[1]);
-  rim[1] = end_rim_angle(layers[layers.size() - 1], layers[layers.size() - 2]);
+  // The rim angle at two cells (see end_rim_angle): a fillet below the mesh's
+  // resolution is a crease there.
+  const double scale = 2 * mean_layout_edge(layers[layers.size() / 2]);
+  std::array<std::string, 2> reason;
   for (int end = 0; end < 2; ++end) {
+    rim[size_t(end)] = end_rim_angle(layers, end, scale);
     const bool capped = projector && (end == 0 ? config.cap_min : config.cap_max);
-    if (config.ends == SweepEnd::padded) padded[size_t(end)] = true;
-    if (config.ends == SweepEnd::automatic) padded[size_t(end)] = capped && rim[size_t(end)] > config.padding_angle;
+    std::ostringstream why;
+    why.precision(3);
+    why << "rim angle " << rim[size_t(end)] << " deg at " << scale << " (two cells)";
+    if (config.ends == SweepEnd::padded) {
+      padded[size_t(end)] = true;
+      why << "; padded as requested";
+    } else if (config.ends == SweepEnd::cap) {
+      why << "; capped as requested";
+    } else if (!capped) {
+      why << "; the end is not carried onto the surface, capped";
+    } else if (rim[size_t(end)] > config.padding_angle) {
+      padded[size_t(end)] = true;
+      why << " > " << config.padding_angle << ": the end surface continues the wall, padded";
+    } else {
+      why << " <= " << config.padding_angle << ": a crease, capped";
+    }
+    reason[size_t(end)] = why.str();
   }
   if (config.ends == SweepEnd::automatic)
     while ((padded[0] || padded[1]) && n_w - m * (int(padded[0]) + int(padded[1])) < m + 1) {
       // Too few layers to pad both ends: pad the worse one, or none.
-      if (padded[0] && padded[1]) padded[rim[0] < rim[1] ? 0 : 1] = false;
-      else padded = {false, false};
+      const int drop = padded[0] && padded[1] ? (rim[0] < rim[1] ? 0 : 1) : (padded[0] ? 0 : 1);
+      padded[size_t(drop)] = false;
+      reason[size_t(drop)] += "; too few layers to pad, capped";
     }
   SweepHexes out = join_layouts(layers, padded);
   out.rim_angle = rim;
+  out.end_reason = reason;
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];
   out.cap_travel[1] = travel[1];

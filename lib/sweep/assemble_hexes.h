@@ -5,6 +5,7 @@
 // layer l + 1), which the SliceLayout contract makes positively oriented. Ends
 // where the surface runs on smoothly past the rim are padded (padded_end.h).
 #include <array>
+#include <string>
 #include <vector>
 
 #include "geometry/surface_projector.h"
@@ -42,6 +43,7 @@ struct SweepHexes {
   int body_layers = 0;            // layers of the ring patches: n_w minus n_ring per padded end
   std::array<bool, 2> padded = {false, false};  // (min, max) end padded
   std::array<double, 2> rim_angle = {0, 0};     // end_rim_angle of the (min, max) end, degrees
+  std::array<std::string, 2> end_reason;        // why each end is capped or padded
   // The base complex's corners on the end rims (boundary corners p_c of the
   // first and last body layer): the optimiser keeps them.
   std::vector<int> corner_vertices;

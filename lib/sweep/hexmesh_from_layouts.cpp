@@ -71,13 +71,16 @@ HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& 
     }
     r.feature_chains = int(features.chains.size());
     r.feature_corners = int(features.corners.size());
-    r.optimization = optimize_hex_mesh(r.mesh, &projector, config.optimize, &locked, &features);
+    r.optimization = optimize_hex_mesh(r.mesh, &projector, config.optimize, &locked,
+                                       config.feature_angle > 0 ? &features : nullptr);
   }
   auto t2 = Clock::now();
   r.scaled_jacobian = scaled_jacobians(r.mesh);
   r.quality = summarize_quality(r.scaled_jacobian);
   r.base_complex = compute_base_complex(r.mesh);
   r.fidelity = measure_fidelity(r.mesh, surface, projector);
+  r.aspect = summarize_aspect(r.mesh);
+  r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);
   auto t3 = Clock::now();
   r.seconds_assemble = std::chrono::duration<double>(t1 - t0).count();
   r.seconds_optimize = std::chrono::duration<double>(t2 - t1).count();

@@ -9,9 +9,11 @@
 #include "geometry/surface_projector.h"
 #include "optimize/optimize_hex_mesh.h"
 #include "quality/base_complex.h"
+#include "quality/hex_aspect.h"
 #include "quality/scaled_jacobian.h"
 #include "sweep/assemble_hexes.h"
 #include "sweep/hex_fidelity.h"
+#include "sweep/sweep_shear.h"
 
 namespace hexsweep {
 
@@ -35,6 +37,8 @@ struct HexStageResult {
   QualitySummary quality;
   BaseComplex base_complex;
   HexFidelity fidelity;
+  AspectSummary aspect;      // Verdict hex aspect ratio (quality/hex_aspect.h)
+  SweepShear shear;          // lean of the sweep edges, quality per layer (sweep_shear.h)
   double seconds_assemble = 0, seconds_optimize = 0, seconds_quality = 0;
 };
 

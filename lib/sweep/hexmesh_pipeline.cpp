@@ -70,20 +70,16 @@ bool fills_shape(const HexFidelity& f, double limit) {
 LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, const HexmeshPipelineConfig& config) {
   LayoutConfig lc = config.layout;
   if (lc.resolution.n_u <= 0 && !slices.empty()) {
-    double h = lc.target_edge;
-    if (h <= 0) {
+    // build_layouts chooses the cells from the matched corners (square cells
+    // of edge h along the layout's own sides); the user's directions override.
+    if (!(lc.target_edge > 0)) {
       std::vector<double> areas;
       for (const auto& s : slices) areas.push_back(component_area(s));
       std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
-      h = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
+      lc.target_edge = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
     }
-    lc.resolution = choose_layout_resolution(slices, h);
-    if (config.resolution_u > 0) lc.resolution.n_u = config.resolution_u;
-    if (config.resolution_v > 0) {
-      lc.resolution.n_ring = std::max(1, int(std::lround(double(lc.resolution.n_ring) * config.resolution_v /
-                                                         std::max(1, lc.resolution.n_v))));
-      lc.resolution.n_v = config.resolution_v;
-    }
+    lc.override_u = config.resolution_u;
+    lc.override_v = config.resolution_v;
   }
   return lc;
 }

@@ -7,22 +7,32 @@
 
 namespace hexsweep {
 
-double end_rim_angle(const SliceLayout& end, const SliceLayout& neighbour) {
-  const LayoutTopology topo = layout_topology(end.resolution);
-  if (end.V.rows() != topo.vertex_count || neighbour.V.rows() != topo.vertex_count)
-    throw InternalError("end_rim_angle: layouts do not match their resolution");
-  const int nr = end.resolution.n_ring;
+double end_rim_angle(const std::vector<SliceLayout>& layers, int end, double scale) {
+  if (layers.size() < 2) throw InternalError("end_rim_angle: need two layers");
+  const LayoutTopology topo = layout_topology(layers.front().resolution);
+  for (const SliceLayout& l : layers)
+    if (l.V.rows() != topo.vertex_count) throw InternalError("end_rim_angle: layouts do not match their resolution");
+  const int nr = topo.resolution.n_ring, nl = int(layers.size());
+  const int e = end == 0 ? 0 : nl - 1, step = end == 0 ? 1 : -1;
+  const SliceLayout& E = layers[size_t(e)];
   const double pi = std::acos(-1.0);
-  double worst = 0;
+  std::vector<double> angles;
   for (int k = 0; k < topo.loop_length(); ++k) {
-    const Vec3 rim = end.V.row(topo.ring_id(nr, k)).transpose();
-    const Vec3 cap = end.V.row(topo.ring_id(nr - 1, k)).transpose() - rim;
-    const Vec3 wall = neighbour.V.row(topo.ring_id(nr, k)).transpose() - rim;
+    const Vec3 rim = E.V.row(topo.ring_id(nr, k)).transpose();
+    Vec3 cap = Vec3::Zero(), wall = Vec3::Zero();
+    for (int r = nr - 1; r >= 0; --r) {
+      cap = E.V.row(topo.ring_id(r, k)).transpose() - rim;
+      if (cap.norm() >= scale) break;
+    }
+    for (int l = e + step; l >= 0 && l < nl; l += step) {
+      wall = layers[size_t(l)].V.row(topo.ring_id(nr, k)).transpose() - rim;
+      if (wall.norm() >= scale) break;
+    }
     const double len = cap.norm() * wall.norm();
-    if (!(len > 0)) return 180.0;
-    worst = std::max(worst, std::acos(std::clamp(cap.dot(wall) / len, -1.0, 1.0)) * 180.0 / pi);
+    angles.push_back(len > 0 ? std::acos(std::clamp(cap.dot(wall) / len, -1.0, 1.0)) * 180.0 / pi : 180.0);
   }
-  return worst;
+  std::nth_element(angles.begin(), angles.begin() + long(angles.size() / 2), angles.end());
+  return angles[angles.size() / 2];
 }
 
 Vec3 layout_point(const SliceLayout& layout, const LayoutTopology& topo, double x, double y) {

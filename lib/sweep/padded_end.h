@@ -23,17 +23,25 @@
 // the four singular curves of Q's corners now end at interior nodes where the
 // end block meets the ring, and four short singular curves (the corner spokes
 // of the slanted face) reach the surface at the end block's corners.
+#include <vector>
+
 #include "skeleton2d/slice_layout.h"
 
 namespace hexsweep {
 
-// Largest angle (degrees) at the rim of `end` between the end surface (from
-// the rim towards ring n_ring - 1 of `end`) and the wall (from the rim towards
-// the rim of `neighbour`, the next layer inwards along the sweep): about 90 at a
-// sharp crease, near 180 where the end surface continues the wall smoothly.
-// Returns 180 when a rim vertex does not move between the two layouts.
-// Precondition: one numbering.
-double end_rim_angle(const SliceLayout& end, const SliceLayout& neighbour);
+// The angle (degrees) at the rim of a sweep end between the end surface and
+// the wall, seen at the scale of `scale` (model units): per rim vertex, the
+// direction from the rim into the end layout (along its ring line, to the
+// first ring at least `scale` away) against the direction along the wall (the
+// same rim vertex on the layers inwards, to the first at least `scale` away);
+// about 90 at a crease, near 180 where the end surface continues the wall
+// smoothly. Measured at two cells rather than one so that a fillet smaller than
+// the hexes reads as the crease it is at the mesh's resolution.
+//   layers: the joined layouts in sweep order; end 0: layers.front(), 1: back().
+// Returns the median over the rim vertices (180 when a rim vertex does not move
+// between layers: the end continues the wall in place).
+// Precondition: one numbering, at least two layers.
+double end_rim_angle(const std::vector<SliceLayout>& layers, int end, double scale);
 
 // The point of `layout` at reference coordinates (x, y) of its topology: Q
 // vertex (i, j) sits at (i, j), ring-r vertex k on the boundary of the square
