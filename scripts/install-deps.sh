@@ -8,6 +8,8 @@ libopenmesh-dev libhdf5-dev hdf5-tools libgtest-dev libtbb-dev libcli11-dev nloh
 libsuitesparse-dev libgmp-dev libmpfr-dev libboost-dev libpugixml-dev"
 # Independent consumers used by the test-suite to check what we write.
 TEST_PKGS="python3-vtk9 octave octave-nurbs libcgal-demo chromium"
+# Batch workflow (workflow/, docs/batch.md) and the one-node Slurm cluster its test brings up.
+TEST_PKGS="$TEST_PKGS snakemake slurmctld slurmd slurm-client munge"
 
 want="$BUILD_PKGS"
 if [ "${1:-}" = "--with-test-tools" ]; then want="$want $TEST_PKGS"; fi

@@ -25,6 +25,8 @@ set(HEXSWEEP_TEST_EXTRA_geometry hexsweep_shapes)
 set(HEXSWEEP_TEST_EXTRA_mesh)
 set(HEXSWEEP_TEST_EXTRA_shapes)
 set(HEXSWEEP_TEST_EXTRA_tools hexsweep_pipeline)
+# The batch workflow (workflow/, docs/batch.md): runs snakemake and the hexsweep binary.
+set(HEXSWEEP_TEST_EXTRA_workflow hexsweep_shapes hexsweep_io nlohmann_json::nlohmann_json)
 
 file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(_dir ${_test_dirs})
@@ -52,7 +54,7 @@ foreach(_dir ${_test_dirs})
       HEXSWEEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       HEXSWEEP_BINARY="$<TARGET_FILE:hexsweep>")
     target_link_libraries(${_target} PRIVATE ${_lib} ${HEXSWEEP_TEST_EXTRA_${_module}} GTest::gtest GTest::gtest_main)
-    if(_module STREQUAL "tools")
+    if(_module STREQUAL "tools" OR _module STREQUAL "workflow")
       add_dependencies(${_target} hexsweep)
     endif()
     gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
