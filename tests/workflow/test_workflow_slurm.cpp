@@ -62,7 +62,8 @@ TEST(WorkflowSlurm, OneNodeClusterRunsEveryModelAsASlurmJobAndTheSummary) {
 
   WorkflowSandbox box("slurm");
   box.three_models();
-  Cluster cluster{box.path("cluster")};
+  Cluster cluster;
+  cluster.dir = box.path("cluster");
   ASSERT_TRUE(cluster.start(box.path("cluster.log"))) << test::slurp(box.path("cluster.log"));
   ASSERT_EQ(cluster.daemons.size(), 3u);
   const fs::path conf = cluster.dir / "slurm.conf";
@@ -72,7 +73,9 @@ TEST(WorkflowSlurm, OneNodeClusterRunsEveryModelAsASlurmJobAndTheSummary) {
   // for outputs (one machine, no network file system).
   const std::string profile = std::string(HEXSWEEP_SOURCE_DIR) + "/workflow/profiles/slurm";
   const std::string extra = "--profile '" + profile + "' --max-status-checks-per-second 10 --latency-wait 5";
-  const std::string run = "cd '" + box.dir.string() + "' && SLURM_CONF='" + conf.string() + "' " +
+  // Snakemake 7.21's Slurm executor reads $USER (unset in some CI shells).
+  const std::string run = "cd '" + box.dir.string() + "' && export USER=\"${USER:-$(id -un)}\" && SLURM_CONF='" +
+                          conf.string() + "' " +
                           box.snakemake_command(extra) + " > slurm-run.log 2>&1";
   ASSERT_EQ(std::system(run.c_str()), 0) << test::slurp(box.path("slurm-run.log"));
 
