@@ -147,13 +147,17 @@ def render_csv(rows):
     return buf.getvalue()
 
 
+def plural(n, word):
+    return f"{n} {word}" + ("" if n == 1 else "s")
+
+
 def md_cell(text):
     return text.replace("|", "\\|").replace("\n", " ")
 
 
 def render_md(rows, manifest):
     cols = [c for c in COLUMNS if c[0] not in ("message", "report")]
-    out = [f"# Batch summary: {len(rows)} models from `{manifest}`", ""]
+    out = [f"# Batch summary: {plural(len(rows), 'model')} from `{manifest}`", ""]
     counts = exit_counts(rows)
     out.append("Exit codes: " + ", ".join(f"{c} ({EXIT_NAMES.get(c, 'killed' if c > 128 else 'other')}) × {n}"
                                          for c, n in sorted(counts.items())) + ".")
@@ -185,7 +189,7 @@ def exit_counts(rows):
 
 def svg_bars(labels, counts, title, xlabel):
     """A small inline SVG bar chart; labels and counts in the same order."""
-    w, h, left, bottom, top = 420, 200, 34, 44, 24
+    w, h, left, bottom, top = 420, 210, 34, 44, 36
     n = max(len(counts), 1)
     peak = max(counts + [1])
     bw = (w - left - 8) / n
@@ -286,10 +290,10 @@ def render_html(rows, manifest):
 <style>{PAGE_STYLE}</style></head>
 <body>
 <h1>hexsweep batch summary</h1>
-<p>{len(rows)} models from <code>{e(manifest)}</code>; {counts.get(0, 0)} with exit 0.
+<p>{plural(len(rows), 'model')} from <code>{e(manifest)}</code>; {counts.get(0, 0)} with exit 0.
 Exit codes: {e(legend)}; above 128: killed by a signal (128 + signal).</p>
 <div class="charts">{exit_svg}{sj_svg}</div>
-<p>{without} model(s) without a hex mesh are not in the scaled Jacobian histogram.
+<p>Models without a hex mesh ({without}) are not in the scaled Jacobian histogram.
 Click a heading to sort. Percentages: volume error of the hex mesh, distances as % of the input's
 bounding-box diagonal (docs/report-schema.md).</p>
 <table id="summary"><thead><tr>{head}</tr></thead>
