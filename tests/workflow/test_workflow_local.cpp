@@ -1,8 +1,9 @@
 // The batch workflow (workflow/Snakefile) on local cores, as a user runs it:
 // three procedural models on 2 cores with a summary that agrees with every
 // report.json; a killed run resumed finishes only the missing jobs; bad rows
-// get their own exit codes while the others run; a broken manifest stops
-// before any job with one line naming the file and line.
+// get their own exit codes while the others run; a killed job is retried and
+// a kill on the last attempt is its result; a broken manifest stops before
+// any job with one line naming the file and line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,13 +118,15 @@ TEST(WorkflowLocal, KilledRunResumedFinishesOnlyTheMissingJobs) {
   ASSERT_EQ(box.snakemake("--cores 1", "resumed.log"), 0) << test::slurp(box.path("resumed.log"));
   const std::string log = test::slurp(box.path("resumed.log"));
   int rerun = 0;
-  for (size_t p = log.find("rule run_model:"); p != std::string::npos; p = log.find("rule run_model:", p + 1)) ++rerun;
+  for (size_t p = log.find("rule run_model:"); p != std::string::npos; p = log.find("rule run_model:", p + 1))
+    ++rerun;
   EXPECT_EQ(rerun, 3 - finished) << log;
   for (const auto& [name, text] : kept)
     EXPECT_EQ(test::slurp(box.path("out/" + name + "/job.json")), text) << name << " was redone";
   const auto rows = test::read_csv(box.path("out/summary.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  for (const auto& row : rows) EXPECT_EQ(row.at("exit_code"), "0") << row.at("name") << ": " << row.at("message");
+  for (const auto& row : rows)
+    EXPECT_EQ(row.at("exit_code"), "0") << row.at("name") << ": " << row.at("message");
 }
 
 TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
@@ -134,15 +137,16 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
   box.write("notes.txt", "not a surface\n");
   box.write("models.csv", std::string("# a comment line\n") + "name,input,config,options\n" +
                               "good,cylinder.off,,\"" + test::kCoarse + "\"\n" +  // quoted: also fine
-                              "missing,nope.off,,\n" +                          // model file missing
-                              "badconfig,cylinder.off,bad.json,\n" +            // only min given
-                              "noconfig,cylinder.off,absent.json,\n" +          // config file missing
-                              "notsurface,notes.txt,,\n" +                      // unknown extension
-                              "badoption,cylinder.off,,--slices 1\n" +          // outside [2, 100000]
-                              "badquote,cylinder.off,,\"--slices \"\"40\"\n");  // unbalanced quote
+                              "missing,nope.off,,\n" +                            // model file missing
+                              "badconfig,cylinder.off,bad.json,\n" +              // only min given
+                              "noconfig,cylinder.off,absent.json,\n" +            // config file missing
+                              "notsurface,notes.txt,,\n" +                        // unknown extension
+                              "badoption,cylinder.off,,--slices 1\n" +            // outside [2, 100000]
+                              "badquote,cylinder.off,,\"--slices \"\"40\"\n");    // unbalanced quote
   ASSERT_EQ(box.snakemake("--cores 2"), 0) << test::slurp(box.path("snakemake.log"));
-  const std::map<std::string, int> expected = {{"good", 0},       {"missing", 2},    {"badconfig", 3}, {"noconfig", 3},
-                                               {"notsurface", 2}, {"badoption", 1}, {"badquote", 1}};
+  const std::map<std::string, int> expected = {{"good", 0},     {"missing", 2},    {"badconfig", 3},
+                                               {"noconfig", 3}, {"notsurface", 2}, {"badoption", 1},
+                                               {"badquote", 1}};
   const auto rows = test::read_csv(box.path("out/summary.csv"));
   ASSERT_EQ(rows.size(), expected.size());
   for (const auto& row : rows) {
@@ -185,6 +189,44 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
   }
 }
 
+TEST(WorkflowLocal, KilledJobIsRetriedWithMoreMemoryAndAKillOnTheLastAttemptIsItsResult) {
+  if (skip_without_snakemake()) GTEST_SKIP() << kNoSnakemake;
+  WorkflowSandbox box("retry");
+  // A hexsweep that is killed (SIGKILL, like the kernel's out-of-memory
+  // killer) on its first call per model, or always for the model "doomed".
+  box.write("flaky.sh",
+            std::string("#!/bin/sh\n") +
+                "out=''; prev=''; for a in \"$@\"; do [ \"$prev\" = -o ] && out=$a; prev=$a; done\n" +
+                "case \"$out\" in *doomed) kill -9 $$ ;; esac\n" +
+                "if [ ! -e \"$out.tried\" ]; then mkdir -p \"$(dirname \"$out\")\"; : > \"$out.tried\"; kill "
+                "-9 $$; fi\n" +
+                "exec '" + HEXSWEEP_BINARY + "' \"$@\"\n");
+  fs::permissions(box.path("flaky.sh"), fs::perms::owner_all);
+  box.write("models.csv", "name,input,config,options\nflaky,nope.off,,\ndoomed,nope.off,,\n");
+  const std::string cmd =
+      "cd '" + box.dir.string() + "' && snakemake -s '" + HEXSWEEP_SOURCE_DIR +
+      "/workflow/Snakefile' --cores 2 --config manifest=models.csv outdir=out retries=1 hexsweep=" +
+      box.path("flaky.sh").string() + " > snakemake.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << test::slurp(box.path("snakemake.log"));
+  const std::string log = test::slurp(box.path("snakemake.log"));
+  // Attempt 2 asks for twice the memory (512 MiB for an absent file).
+  EXPECT_NE(log.find("mem_mb=1024"), std::string::npos) << log;
+  const nlohmann::json flaky = box.json("out/flaky/job.json");
+  EXPECT_EQ(flaky["attempt"], 2);
+  EXPECT_EQ(flaky["exit_code"], 2);  // the real run's result: nope.off is missing
+  EXPECT_NE(flaky["message"].get<std::string>().find("nope.off: file not found"), std::string::npos);
+  const nlohmann::json doomed = box.json("out/doomed/job.json");
+  EXPECT_EQ(doomed["attempt"], 2);
+  EXPECT_EQ(doomed["exit_code"], 128 + 9);
+  EXPECT_EQ(doomed["signal"], 9);
+  EXPECT_NE(doomed["message"].get<std::string>().find("killed by SIGKILL"), std::string::npos)
+      << doomed.dump();
+  const auto rows = test::read_csv(box.path("out/summary.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].at("exit_code"), "137");
+  EXPECT_EQ(rows[1].at("attempts"), "2");
+}
+
 TEST(WorkflowLocal, BrokenManifestStopsBeforeAnyJobNamingFileAndLine) {
   if (skip_without_snakemake()) GTEST_SKIP() << kNoSnakemake;
   WorkflowSandbox box("manifest");
@@ -198,7 +240,8 @@ TEST(WorkflowLocal, BrokenManifestStopsBeforeAnyJobNamingFileAndLine) {
   EXPECT_NE(box.snakemake("--cores 1", "none.log", ""), 0);
   EXPECT_NE(test::slurp(box.path("none.log")).find("missing --config manifest="), std::string::npos);
   EXPECT_NE(box.snakemake("--cores 1", "nofile.log", "absent.csv"), 0);
-  EXPECT_NE(test::slurp(box.path("nofile.log")).find("absent.csv: cannot read the manifest"), std::string::npos);
+  EXPECT_NE(test::slurp(box.path("nofile.log")).find("absent.csv: cannot read the manifest"),
+            std::string::npos);
 
   // The same reader checks a manifest on its own (workflow/scripts/manifest.py,
   // docs/batch.md), one line per problem.
@@ -227,8 +270,8 @@ TEST(WorkflowLocal, BrokenManifestStopsBeforeAnyJobNamingFileAndLine) {
   box.write("models.csv", "# catalogue\nname,input,config,options\nm1,sub/a.off,c.json,--slices 40\nm2,,,\n");
   ASSERT_EQ(std::system(check.c_str()), 0);
   const std::string out = test::slurp(box.path("check.log"));
-  EXPECT_NE(out.find("m1\tinput=" + box.path("sub/a.off").string() + "\tconfig=" + box.path("c.json").string() +
-                     "\toptions=--slices 40"),
+  EXPECT_NE(out.find("m1\tinput=" + box.path("sub/a.off").string() +
+                     "\tconfig=" + box.path("c.json").string() + "\toptions=--slices 40"),
             std::string::npos)
       << out;
   EXPECT_NE(out.find("m2\tinput=(built-in U-tube)"), std::string::npos) << out;

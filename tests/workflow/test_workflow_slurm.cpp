@@ -27,10 +27,12 @@ struct Cluster {
   bool running = false;
   std::vector<pid_t> daemons;
   bool start(const fs::path& log) {
-    running = std::system(("bash '" + kClusterScript + "' start '" + dir.string() + "' > '" + log.string() + "' 2>&1")
-                              .c_str()) == 0;
+    running = std::system(
+                  ("bash '" + kClusterScript + "' start '" + dir.string() + "' > '" + log.string() + "' 2>&1")
+                      .c_str()) == 0;
     for (const char* name : {"munged", "slurmctld", "slurmd"})
-      if (fs::exists(dir / (std::string(name) + ".pid"))) daemons.push_back(std::stoi(test::slurp(dir / (std::string(name) + ".pid"))));
+      if (fs::exists(dir / (std::string(name) + ".pid")))
+        daemons.push_back(std::stoi(test::slurp(dir / (std::string(name) + ".pid"))));
     return running;
   }
   int stop() {
@@ -74,8 +76,8 @@ TEST(WorkflowSlurm, OneNodeClusterRunsEveryModelAsASlurmJobAndTheSummary) {
   const std::string profile = std::string(HEXSWEEP_SOURCE_DIR) + "/workflow/profiles/slurm";
   const std::string extra = "--profile '" + profile + "' --max-status-checks-per-second 10 --latency-wait 5";
   // Snakemake 7.21's Slurm executor reads $USER (unset in some CI shells).
-  const std::string run = "cd '" + box.dir.string() + "' && export USER=\"${USER:-$(id -un)}\" && SLURM_CONF='" +
-                          conf.string() + "' " +
+  const std::string run = "cd '" + box.dir.string() +
+                          "' && export USER=\"${USER:-$(id -un)}\" && SLURM_CONF='" + conf.string() + "' " +
                           box.snakemake_command(extra) + " > slurm-run.log 2>&1";
   ASSERT_EQ(std::system(run.c_str()), 0) << test::slurp(box.path("slurm-run.log"));
 
@@ -88,7 +90,8 @@ TEST(WorkflowSlurm, OneNodeClusterRunsEveryModelAsASlurmJobAndTheSummary) {
     const nlohmann::json job = box.json("out/" + name + "/job.json");
     EXPECT_EQ(job["exit_code"], 0) << job.dump();
     test::expect_row_matches_report(row, box.json("out/" + name + "/report.json"));
-    for (const char* file : {"hex.vtu", "patches.xml", "patches.mfem", "patches.h5", "report.html", "hexsweep.log"})
+    for (const char* file :
+         {"hex.vtu", "patches.xml", "patches.mfem", "patches.h5", "report.html", "hexsweep.log"})
       EXPECT_TRUE(fs::exists(box.path("out/" + name + "/" + file))) << file;
     // It ran inside a Slurm job, with the workflow's requests: 1 CPU, the
     // memory from the model's size (512 MiB + 256 per MiB of input), 60 min.

@@ -70,7 +70,8 @@ inline std::vector<std::map<std::string, std::string>> read_csv(const fs::path& 
   std::vector<std::map<std::string, std::string>> rows;
   for (size_t r = 1; r < records.size(); ++r) {
     std::map<std::string, std::string> row;
-    for (size_t k = 0; k < records[0].size() && k < records[r].size(); ++k) row[records[0][k]] = records[r][k];
+    for (size_t k = 0; k < records[0].size() && k < records[r].size(); ++k)
+      row[records[0][k]] = records[r][k];
     rows.push_back(row);
   }
   return rows;
@@ -124,8 +125,8 @@ struct WorkflowSandbox {
   // Runs snakemake to the end; returns its exit code, its output in `log`.
   int snakemake(const std::string& extra, const std::string& log = "snakemake.log",
                 const std::string& manifest = "models.csv", const std::string& outdir = "out") const {
-    const std::string cmd = "cd '" + dir.string() + "' && " + snakemake_command(extra, manifest, outdir) + " > '" +
-                            path(log).string() + "' 2>&1";
+    const std::string cmd = "cd '" + dir.string() + "' && " + snakemake_command(extra, manifest, outdir) +
+                            " > '" + path(log).string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
@@ -136,7 +137,8 @@ struct WorkflowSandbox {
 // Checks one summary.csv row against the report.json it was built from:
 // every figure is the report's number (written with full precision), and a
 // section the run did not compute is an empty cell.
-inline void expect_row_matches_report(const std::map<std::string, std::string>& row, const nlohmann::json& rep) {
+inline void expect_row_matches_report(const std::map<std::string, std::string>& row,
+                                      const nlohmann::json& rep) {
   auto number = [&](const std::string& column, const nlohmann::json& value) {
     SCOPED_TRACE(column);
     ASSERT_TRUE(row.count(column));
