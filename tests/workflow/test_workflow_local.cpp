@@ -143,6 +143,9 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
                               "notsurface,notes.txt,,\n" +                        // unknown extension
                               "badoption,cylinder.off,,--slices 1\n" +            // outside [2, 100000]
                               "badquote,cylinder.off,,\"--slices \"\"40\"\n");    // unbalanced quote
+  // An earlier run's report in a folder whose new run fails: kept (hexsweep
+  // never replaces files on failure) but not used for the summary.
+  box.write("out/missing/report.json", "{\"earlier\": true}");
   ASSERT_EQ(box.snakemake("--cores 2"), 0) << test::slurp(box.path("snakemake.log"));
   const std::map<std::string, int> expected = {{"good", 0},     {"missing", 2},    {"badconfig", 3},
                                                {"noconfig", 3}, {"notsurface", 2}, {"badoption", 1},
@@ -162,7 +165,14 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
     }
     // Failed before writing a report: the code and its one-line message, no figures.
     EXPECT_TRUE(job["report"].is_null());
-    EXPECT_FALSE(fs::exists(box.path("out/" + name + "/report.json")));
+    EXPECT_EQ(job["stale_report"], name == "missing");
+    if (name == "missing") {
+      EXPECT_EQ(test::slurp(box.path("out/missing/report.json")), "{\"earlier\": true}");
+      EXPECT_NE(test::slurp(box.path("out/summary.md")).find("- missing: an older report.json"),
+                std::string::npos);
+    } else {
+      EXPECT_FALSE(fs::exists(box.path("out/" + name + "/report.json")));
+    }
     const std::string message = job["message"].get<std::string>();
     EXPECT_EQ(row.at("message"), message);
     EXPECT_EQ(message.find('\n'), std::string::npos);
