@@ -338,6 +338,11 @@ std::vector<SplineVolume> read_global_form(iga::TextScanner& in, const std::vect
   if (in.next_int("VDim", 1, 3) != 3) in.fail("VDim must be 3");
   in.expect("Ordering:");
   const long long ordering = in.next_int("Ordering", 0, 1);
+  // Newer MFEM writes "NURBSext: 0|1" here (whether a NURBS extension follows); it does not change the nodes.
+  if (in.remaining() > 0 && in.peek() == "NURBSext:") {
+    in.next("NURBSext");
+    in.next_int("NURBSext", 0, 1);
+  }
   if ((long long)in.remaining() < 3 * ndofs) in.fail("fewer node coordinates than 3 x " + std::to_string(ndofs));
   std::vector<double> x(static_cast<size_t>(3 * ndofs));
   for (double& c : x) c = in.next_double("node coordinate");

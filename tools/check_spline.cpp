@@ -1,11 +1,14 @@
-// `hexsweep check FILE.(xml|mfem|txt|h5) [--json OUT]`: reads a multipatch spline
+// `hexsweep check FILE.(xml|mfem|txt|h5) [--json OUT] [--html PAGE] [-s SURFACE]`: reads a multipatch spline
 // volume made by any tool (G+Smo, MFEM, GeoPDEs, hexsweep), reports per patch
 // degrees, knot spans and control-point counts, certifies det J > 0 with the
 // Bernstein bound (lib/spline certify_jacobian), samples det J and the scaled
 // Jacobian, and measures every interface (both sides evaluated with the
 // written orientation). Files without topology get it derived from corner
-// coincidence, reported as such. Exit 5 (quality_failure) when a patch is not
-// certified (negative or undecided); the report is printed first.
+// coincidence, reported as such. With -s the outer faces are measured against a
+// surface (two-sided deviation). --html writes the report page shared with
+// `run` (lib/report: per-patch table with the worst point, interfaces, 3D view).
+// Exit 5 (quality_failure) when a patch is not certified (negative or
+// undecided); the report is printed and written first.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +17,11 @@
 #include <sstream>
 
 #include "commands.h"
+#include "io/read_surface.h"
+#include "report/report_html.h"
+#include "report/report_spline.h"
+#include "report/run_report.h"
+#include "spline/surface_deviation.h"
 #include "iga_export/multipatch_io.h"
 #include "iga_export/patch_topology.h"
 #include "mesh/atomic_file.h"
@@ -68,8 +76,29 @@ SplineVolume reverse_u(const SplineVolume& v) {
 
 }  // namespace
 
-void check_spline_file(const std::string& path, const std::string& json_out) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string format_name(const std::string& path) {
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".xml") return "G+Smo XML";
+  if (ext == ".mfem") return "MFEM NURBS mesh";
+  if (ext == ".txt") return "GeoPDEs multipatch";
+  if (ext == ".h5") return "hexsweep HDF5";
+  return "spline file";
+}
+}  // namespace
+
+void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
+  const std::string& json_out = outputs.json;
+  const auto t_start = std::chrono::steady_clock::now();
+  const auto t0 = t_start;
+  // Read the surface first: a bad -s fails before the certification work.
+  SurfaceMesh surface;
+  if (!outputs.surface.empty()) surface = read_surface(outputs.surface);
   Multipatch mp = read_multipatch(path);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   bool derived = false, no_topology = false;
@@ -99,6 +128,9 @@ void check_spline_file(const std::string& path, const std::string& json_out) {
   double min_bound = 1e300;
   const auto t1 = std::chrono::steady_clock::now();
   j["patch"] = nlohmann::json::array();
+  PatchesReport pr;
+  pr.count = int(mp.patches.size());
+  double sj_all_min = 1e300, sj_weighted = 0, sj_weight = 0;
   for (size_t p = 0; p < mp.patches.size(); ++p) {
     const SplineVolume& v = mp.patches[p];
     const JacobianCertificate cert = certify_jacobian(v);
@@ -109,6 +141,26 @@ void check_spline_file(const std::string& path, const std::string& json_out) {
     scaled_jacobian_gauss(v, sj_min, sj_mean);
     double det_lo, det_hi;
     sample_det(v, 8, det_lo, det_hi);
+    PatchEntry e;
+    e.id = int(p);
+    e.status = cert.status;
+    e.min_det_bound = cert.min_det_bound;
+    e.scaled_min = sj_min;
+    e.scaled_mean = sj_mean;
+    e.remedy = left_handed ? "reverse one parameter direction (left-handed patch; G+Smo: fixOrientation)" : "none";
+    for (int d = 0; d < 3; ++d) e.degree[size_t(d)] = v.basis[size_t(d)].degree;
+    pr.degree = std::max({pr.degree, e.degree[0], e.degree[1], e.degree[2]});
+    if (cert.status == "negative") {
+      Eigen::Matrix3d J;
+      evaluate_jacobian(v, cert.negative_point, J);
+      e.worst_point = worst_point_at(v, cert.negative_point, J.determinant(), "det J <= 0 (witness)");
+    } else {
+      e.worst_point = min_det_point(v, 8);
+    }
+    pr.per_patch.push_back(e);
+    sj_all_min = std::min(sj_all_min, sj_min);
+    sj_weighted += sj_mean * std::max(1, cert.elements);
+    sj_weight += std::max(1, cert.elements);
     certified += cert.status == "certified";
     negative += cert.status == "negative";
     undecided += cert.status != "certified" && cert.status != "negative";
@@ -139,12 +191,45 @@ void check_spline_file(const std::string& path, const std::string& json_out) {
   }
   const double certify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   double worst_gap = 0;
+  const auto t2 = std::chrono::steady_clock::now();
   j["interfaces"] = nlohmann::json::array();
   for (const PatchInterface& f : mp.interfaces) {
     const double gap = iga::interface_mismatch(mp, f, 9);
     worst_gap = std::max(worst_gap, gap);
+    pr.interfaces.push_back({f.patch_a, f.side_a, f.patch_b, f.side_b, gap});
     j["interfaces"].push_back({{"patch_a", f.patch_a}, {"side_a", f.side_a}, {"patch_b", f.patch_b},
                                {"side_b", f.side_b}, {"gap", gap}});
+  }
+  const double interface_seconds = since(t2);
+  double deviation_seconds = 0;
+  if (!outputs.surface.empty() && !mp.patches.empty()) {
+    const auto t3 = std::chrono::steady_clock::now();
+    // Without topology every side counts as outer (the page says so in its warnings).
+    Multipatch all_sides;
+    const Multipatch* measured = &mp;
+    if (mp.boundary.empty()) {
+      all_sides = mp;
+      for (int p = 0; p < int(mp.patches.size()); ++p)
+        for (int s = 0; s < 6; ++s) all_sides.boundary.push_back({p, s});
+      measured = &all_sides;
+    }
+    const DeviationResult dev = surface_deviation(*measured, surface);
+    deviation_seconds = since(t3);
+    const double diag = dev.diagonal > 0 ? dev.diagonal : 1.0;
+    pr.surface_deviation = SurfaceDeviationReport{dev.max_abs / diag, dev.rms_abs / diag};
+    for (size_t p = 0; p < pr.per_patch.size() && p < dev.patch_max.size(); ++p)
+      if (dev.patch_max[p] >= 0) {
+        pr.per_patch[p].deviation_max_rel = dev.patch_max[p] / diag;
+        pr.per_patch[p].deviation_rms_rel = dev.patch_rms[p] / diag;
+      }
+    j["surface_deviation"] = {{"surface", outputs.surface},
+                              {"max_rel", dev.max_abs / diag},
+                              {"rms_rel", dev.rms_abs / diag},
+                              {"patch_to_surface_max", dev.patch_to_surface_max},
+                              {"surface_to_patch_max", dev.surface_to_patch_max},
+                              {"diagonal", dev.diagonal}};
+    out << "surface deviation against " << outputs.surface << ": max " << num(100 * dev.max_abs / diag) << "% rms "
+        << num(100 * dev.rms_abs / diag) << "% of the surface's bounding-box diagonal\n";
   }
   j["boundary"] = nlohmann::json::array();
   for (const PatchBoundary& b : mp.boundary) j["boundary"].push_back({{"patch", b.patch}, {"side", b.side}});
@@ -159,6 +244,34 @@ void check_spline_file(const std::string& path, const std::string& json_out) {
   out << "time: read " << num(read_seconds) << " s, certify " << num(certify_seconds) << " s\n";
   std::cout << out.str() << std::flush;
   if (!json_out.empty()) write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  if (!outputs.html.empty()) {
+    const auto t4 = std::chrono::steady_clock::now();
+    pr.jacobian.certified_positive = !mp.patches.empty() && certified == int(mp.patches.size());
+    pr.jacobian.min_det_bound = mp.patches.empty() ? 0 : min_bound;
+    pr.jacobian.scaled_min = mp.patches.empty() ? 0 : sj_all_min;
+    pr.jacobian.scaled_mean = sj_weight > 0 ? sj_weighted / sj_weight : 0;
+    pr.interface_gap_max = mp.interfaces.empty() ? std::optional<double>() : std::optional<double>(worst_gap);
+    RunReport rep;
+    rep.command = "check";
+    rep.checked_file = path;
+    rep.checked_format = format_name(path);
+    rep.tool_version = HEXSWEEP_VERSION;
+    rep.command_line = outputs.command_line;
+    rep.patches = pr;
+    if (derived) rep.warnings.push_back("the file has no topology: interfaces and boundary derived from coinciding corners");
+    if (no_topology)
+      rep.warnings.push_back("the file has no topology and its corners do not form a conforming multipatch: "
+                             "every patch side is drawn and measured as outer");
+    if (left > 0)
+      rep.warnings.push_back(std::to_string(left) + " patch(es) left-handed: det J < 0 everywhere (reversed orientation, not tangled)");
+    rep.timings_s = {{"read", read_seconds}, {"certify", certify_seconds}, {"interfaces", interface_seconds}};
+    if (!outputs.surface.empty()) rep.timings_s.push_back({"deviation", deviation_seconds});
+    const ReportPictures pictures = report_pictures_from_multipatch(mp);
+    rep.timings_s.push_back({"report", since(t4)});
+    rep.total_s = since(t_start);
+    rep.peak_memory_mb = peak_memory_mb();
+    write_report_html(outputs.html, rep, pictures);
+  }
   if (negative + undecided > 0)
     throw QualityError(path + ": " + std::to_string(negative + undecided) + " patch(es) without a det J > 0 certificate");
 }

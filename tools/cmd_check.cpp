@@ -1,4 +1,4 @@
-// `hexsweep check FILE [--json OUT]`: quality and structure of a hex mesh made by
+// `hexsweep check FILE [--json OUT] [--html PAGE] [-s SURFACE]`: quality and structure of a hex mesh made by
 // any tool (.mesh, .vtk, .vtu): Verdict scaled Jacobian (min, mean, histogram,
 // inverted elements) and the base complex (blocks, singular edges, curves and
 // nodes). Spline files (.xml .mfem .txt .h5) go to check_spline_file().
@@ -6,7 +6,10 @@
 // otherwise the code of a base-complex failure (2: non-conforming mesh,
 // 4: a block that is not a structured cuboid); 0 when all is well. The report
 // is printed (and written) in every one of these cases before exiting.
+// --html writes the report page shared with `run` (lib/report/report_html.h).
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <iostream>
@@ -22,6 +25,10 @@
 #include "mesh/error.h"
 #include "quality/compute_base_complex.h"
 #include "quality/scaled_jacobian.h"
+#include "report/report_blocks.h"
+#include "report/report_html.h"
+#include "report/report_pictures.h"
+#include "report/run_report.h"
 
 namespace hexsweep::cli {
 
@@ -42,10 +49,46 @@ std::string fmt(double v, int digits = 4) {
   return buf;
 }
 
-void check_hex_file(const std::string& path, const std::string& json_out) {
+std::string hex_format_name(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".mesh") return "MEDIT hex mesh";
+  if (ext == ".vtu") return "VTK XML unstructured grid";
+  if (ext == ".vtk") return "legacy VTK hex mesh";
+  return "hex mesh";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
+  const std::string& json_out = outputs.json;
+  const auto t_start = std::chrono::steady_clock::now();
   const HexMesh mesh = read_hex_mesh(path);
+  const double read_seconds = seconds_since(t_start);
+  const auto t_quality = std::chrono::steady_clock::now();
   const Eigen::VectorXd sj = scaled_jacobians(mesh);
   const QualitySummary q = summarize_quality(sj);
+  const double quality_seconds = seconds_since(t_quality);
+  RunReport rep;
+  rep.command = "check";
+  rep.checked_file = path;
+  rep.checked_format = hex_format_name(path);
+  rep.tool_version = HEXSWEEP_VERSION;
+  rep.command_line = outputs.command_line;
+  HexReport hx;
+  hx.elements = mesh.H.rows();
+  hx.scaled_jacobian.min = q.min;
+  hx.scaled_jacobian.mean = q.mean;
+  hx.scaled_jacobian.histogram.edges = q.bin_edges;
+  hx.scaled_jacobian.histogram.counts.assign(q.histogram.begin(), q.histogram.end());
+  hx.inverted = q.inverted;
+  for (int h : q.worst)
+    if (sj[h] <= 0) hx.inverted_ids.push_back(h);
+  rep.hex = hx;
+  Eigen::VectorXi hex_block;
+  std::vector<std::array<int, 2>> singular;
+  const auto t_bc = std::chrono::steady_clock::now();
 
   nlohmann::json j;
   j["file"] = path;
@@ -112,6 +155,15 @@ void check_hex_file(const std::string& path, const std::string& json_out) {
     jb["singular_nodes"] = bc.singular_nodes.size();
     jb["seam_sheets"] = bc.seam_sheets;
     jb["definition"] = "docs/base-complex.md";
+    BaseComplexReport br;
+    br.components = int(bc.blocks.size());
+    br.singular_edges = int(bc.singular_edges.size());
+    br.singular_curves = bc.singular_curves;
+    br.singular_nodes = int(bc.singular_nodes.size());
+    br.blocks = block_entries(bc, sj);
+    rep.base_complex = br;
+    hex_block = bc.hex_block;
+    singular = bc.singular_edges;
 
     out << "base complex: " << bc.blocks.size() << " blocks";
     if (bc.seam_sheets > 0) out << " (" << bc.seam_sheets << " seam sheets cut closed rings)";
@@ -130,7 +182,9 @@ void check_hex_file(const std::string& path, const std::string& json_out) {
     failure = std::make_unique<Error>(e.code(), e.what());
     j["base_complex"] = {{"error", e.what()}};
     out << "base complex: not computed: " << e.what() << "\n";
+    rep.warnings.push_back(std::string("base complex not computed: ") + e.what());
   }
+  const double base_complex_seconds = seconds_since(t_bc);
 
   ExitCode code = ExitCode::success;
   if (q.inverted > 0)
@@ -145,6 +199,15 @@ void check_hex_file(const std::string& path, const std::string& json_out) {
   std::cout << out.str() << std::flush;
   if (!json_out.empty())
     write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  if (!outputs.html.empty()) {
+    const auto t_report = std::chrono::steady_clock::now();
+    const ReportPictures pictures = report_pictures_from_hex(mesh, hex_block, singular, sj);
+    rep.timings_s = {{"read", read_seconds}, {"quality", quality_seconds}, {"base complex", base_complex_seconds},
+                     {"report", seconds_since(t_report)}};
+    rep.total_s = seconds_since(t_start);
+    rep.peak_memory_mb = peak_memory_mb();
+    write_report_html(outputs.html, rep, pictures);
+  }
   if (code == ExitCode::quality_failure)
     throw QualityError(path + ": " + std::to_string(q.inverted) + " hexes with scaled Jacobian <= 0");
   if (failure) throw Error(failure->code(), failure->what());
@@ -152,20 +215,28 @@ void check_hex_file(const std::string& path, const std::string& json_out) {
 
 }  // namespace
 
-void add_check_command(CLI::App& app, Runner& run, const GlobalOptions&) {
+void add_check_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand(
       "check", "Quality (Verdict scaled Jacobian) and base complex of a hex mesh (.mesh .vtk .vtu), or a spline file");
   auto input = std::make_shared<std::string>();
-  auto json = std::make_shared<std::string>();
+  auto outputs = std::make_shared<CheckOutputs>();
   cmd->add_option("FILE", *input, "Hex mesh (.mesh .vtk .vtu) or spline file (.xml .mfem .txt .h5)")->required();
-  cmd->add_option("--json", *json, "Also write the report as JSON");
-  cmd->callback([&run, input, json] {
-    run = [input, json] {
+  cmd->add_option("--json", outputs->json, "Also write the report as JSON");
+  cmd->add_option("--html", outputs->html,
+                  "Also write the report page (self-contained HTML with a 3D view; docs/report-html.md)");
+  cmd->add_option("-s,--surface", outputs->surface,
+                  "Spline files: surface (.off .obj .ply .stl) to measure the outer faces' deviation against");
+  cmd->callback([&run, &global, input, outputs] {
+    run = [&global, input, outputs] {
+      outputs->command_line = global.argv;
       const std::string ext = lower_extension(*input);
       if (ext == ".xml" || ext == ".mfem" || ext == ".txt" || ext == ".h5")
-        check_spline_file(*input, *json);
-      else
-        check_hex_file(*input, *json);
+        check_spline_file(*input, *outputs);
+      else {
+        if (!outputs->surface.empty())
+          throw ConfigError("-s/--surface applies to spline files only (" + *input + " is a hex mesh)");
+        check_hex_file(*input, *outputs);
+      }
     };
   });
 }

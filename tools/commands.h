@@ -26,7 +26,14 @@ void add_field_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_slices_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_hexmesh_command(CLI::App& app, Runner& run, const GlobalOptions& global);
 void add_run_command(CLI::App& app, Runner& run, const GlobalOptions& global);
-// `check` on a spline file (.xml .mfem .txt .h5); owned by the spline export stage.
-void check_spline_file(const std::string& path, const std::string& json_out);
+// What `check` writes besides its printed report.
+struct CheckOutputs {
+  std::string json;     // --json: the check's own JSON (docs/report-schema.md, "hexsweep check --json")
+  std::string html;     // --html: the report page shared with `run` (docs/report-html.md)
+  std::string surface;  // -s: surface to measure a spline file's deviation against
+  std::vector<std::string> command_line;
+};
+// `check` on a spline file (.xml .mfem .txt .h5).
+void check_spline_file(const std::string& path, const CheckOutputs& outputs);
 
 }  // namespace hexsweep::cli

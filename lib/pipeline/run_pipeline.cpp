@@ -14,7 +14,9 @@
 #include "pipeline/builtin_example.h"
 #include "pipeline/staged_directory.h"
 #include "report/report_html.h"
+#include "report/report_blocks.h"
 #include "report/report_pictures.h"
+#include "report/report_spline.h"
 #include "spline/fit_multipatch.h"
 
 namespace hexsweep {
@@ -247,7 +249,10 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
 
   rep.total_s = seconds_since(t_start);
   rep.peak_memory_mb = peak_memory_mb();
-  const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges);
+  add_worst_points(mp, *rep.patches);
+  rep.base_complex->blocks = block_entries(h.base_complex, h.scaled_jacobian);
+  const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges,
+                                                           h.scaled_jacobian);
   write_report_files(out.path(""), rep, pictures);
 
   progress("commit");

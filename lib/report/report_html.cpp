@@ -9,8 +9,10 @@
 #include "mesh/error.h"
 #include "report/html_text.h"
 #include "report/report_page_assets.h"
+#include "report/report_viewer_assets.h"
 #include "report/svg_charts.h"
 #include "report/svg_mesh_view.h"
+#include "report/view_data.h"
 
 namespace hexsweep {
 namespace {
@@ -61,13 +63,18 @@ std::string status_badge(const std::string& status) {
 }
 
 // Relative deviation as a percentage cell; patches without an outer face have none.
-std::string deviation_cell(const std::optional<double>& v) {
+std::string deviation_cell(const std::optional<double>& v, bool measured) {
+  if (!measured) return "<td data-sort=\"\" class=\"muted\">not computed</td>";
   if (!v) return "<td data-sort=\"\" class=\"muted\">no outer face</td>";
   return "<td data-sort=\"" + html::exact_number(*v) + "\">" + percent(*v) + "</td>";
 }
 
 void headline(std::ostringstream& out, const RunReport& r) {
   out << "<section class=\"cards\" aria-label=\"headline numbers\">";
+  // `check` shows what the file holds: a spline file has no hexes, a hex mesh no patches.
+  const bool no_hex_cards = r.command == "check" && !r.hex && !r.base_complex;
+  const bool no_patch_cards = r.command == "check" && !r.patches;
+  if (!no_hex_cards) {
   out << card("blocks", r.base_complex ? checked("hl-blocks", "base_complex.components", r.base_complex->components,
                                                  count_text(r.base_complex->components))
                                        : not_computed("hl-blocks"),
@@ -100,7 +107,9 @@ void headline(std::ostringstream& out, const RunReport& r) {
     out << card("hexes", not_computed("hl-hexes")) << card("min scaled Jacobian", not_computed("hl-sj-min"))
         << card("mean scaled Jacobian", not_computed("hl-sj-mean")) << card("inverted hexes", not_computed("hl-inverted"));
   }
-  if (r.patches) {
+  }
+  if (no_patch_cards) {
+  } else if (r.patches) {
     const PatchesReport& p = *r.patches;
     const int k = certified_patch_count(p);
     const bool all = p.jacobian.certified_positive && k == p.count && p.count > 0;
@@ -113,6 +122,11 @@ void headline(std::ostringstream& out, const RunReport& r) {
                 checked("hl-patches-certified", "patches.certified", k, std::to_string(k)) + " / " +
                     checked("hl-patches-count", "patches.count", p.count, std::to_string(p.count)),
                 note, all ? "good" : "bad");
+    if (r.command == "check" && p.interface_gap_max)
+      out << card("max interface gap",
+                  checked("hl-interface-gap", "patches.interface_gap_max", *p.interface_gap_max,
+                          format_number(*p.interface_gap_max)),
+                  std::to_string(p.interfaces.size()) + " interfaces, model units");
     if (p.surface_deviation)
       out << card("surface deviation",
                   checked("hl-deviation-max", "patches.surface_deviation.max_rel", p.surface_deviation->max_rel,
@@ -150,14 +164,15 @@ void pictures_section(std::ostringstream& out, const ReportPictures& pictures,
     const char* name;
   };
   const View views[] = {{35, 25, "front"}, {215, -20, "back, from below"}};
+  const std::string what = pictures.block_label == "patch" ? "outer patch faces" : "hex mesh boundary";
   out << "<div class=\"figure-row\">";
   for (const View& v : views) {
     SvgViewOptions o;
     o.azimuth_deg = v.az;
     o.elevation_deg = v.el;
     o.style = SvgViewOptions::Style::blocks;
-    o.title = std::string("hex mesh boundary coloured by block, ") + v.name;
-    out << "<figure>" << render_mesh_svg(mesh, o) << "<figcaption>hex mesh boundary by block (" << v.name
+    o.title = what + " coloured by " + pictures.block_label + ", " + v.name;
+    out << "<figure>" << render_mesh_svg(mesh, o) << "<figcaption>" << what << " by " << escape(pictures.block_label) << " (" << v.name
         << ")</figcaption></figure>";
   }
   for (const View& v : views) {
@@ -170,8 +185,10 @@ void pictures_section(std::ostringstream& out, const ReportPictures& pictures,
         << "edges</span>, <span class=\"key-singular\">singular edges</span>, hidden ones faint (" << v.name
         << ")</figcaption></figure>";
   }
-  out << "</div><p class=\"muted\">" << pictures.quads.rows() << " boundary quads of " << blocks.size()
-      << " block(s) reaching the boundary, " << pictures.block_edges.size() << " block-edge polylines, " << pictures.singular_edges.size()
+  out << "</div><p class=\"muted\">" << pictures.quads.rows()
+      << (pictures.block_label == "patch" ? " quads sampled on the outer faces of " : " boundary quads of ")
+      << blocks.size() << " " << escape(pictures.block_label) << (pictures.block_label == "patch" ? "(es)" : "(s)")
+      << " reaching the boundary, " << pictures.block_edges.size() << " block-edge polylines, " << pictures.singular_edges.size()
       << " singular polylines";
   if (mesh.source_faces > (long long)mesh.polygons.size() && pictures.quads.rows() > options.max_display_faces)
     out << "; drawn with " << mesh.polygons.size() << " polygons (reduced by vertex clustering for display)";
@@ -181,7 +198,9 @@ void pictures_section(std::ostringstream& out, const ReportPictures& pictures,
 
 void quality_section(std::ostringstream& out, const RunReport& r) {
   out << "<section><h2>Element quality</h2><div class=\"figure-row\">";
-  if (r.hex)
+  if (!r.hex && r.command == "check") {
+    // A spline file has no hex mesh: nothing to say about hexes.
+  } else if (r.hex)
     out << "<figure>"
         << histogram_svg(r.hex->scaled_jacobian.histogram, "hex scaled Jacobian (" + count_text(r.hex->elements) + " hexes)",
                          "scaled Jacobian")
@@ -214,6 +233,102 @@ void quality_section(std::ostringstream& out, const RunReport& r) {
   out << "</section>";
 }
 
+std::string worst_point_text(const std::optional<WorstPoint>& w) {
+  if (!w) return "";
+  auto triple = [](const std::array<double, 3>& a) {
+    return "(" + format_number(a[0], 4) + ", " + format_number(a[1], 4) + ", " + format_number(a[2], 4) + ")";
+  };
+  return escape(w->what) + " " + format_number(w->value, 4) + " at " + triple(w->parameter) + " &rarr; " +
+         triple(w->position);
+}
+
+const char* kSideNames[] = {"u=0", "u=1", "v=0", "v=1", "w=0", "w=1"};
+std::string side_name(int side) { return side >= 0 && side < 6 ? kSideNames[side] : std::to_string(side); }
+
+// Per-interface gaps, largest first; long lists are cut (the JSON keeps all).
+void interface_table(std::ostringstream& out, const PatchesReport& p) {
+  if (p.interfaces.empty()) return;
+  constexpr size_t kMaxRows = 2000;
+  std::vector<size_t> order(p.interfaces.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return p.interfaces[a].gap > p.interfaces[b].gap; });
+  out << "<h3>Interfaces</h3><p class=\"muted\">" << p.interfaces.size()
+      << " interfaces; the gap is the largest distance between the two sides, sampled on both (model units)"
+      << (order.size() > kMaxRows ? "; the " + std::to_string(kMaxRows) + " largest are listed" : std::string()) << ".</p>"
+      << "<table id=\"interface-table\" class=\"data sortable\"><thead><tr><th data-type=\"num\">patch a</th>"
+         "<th class=\"l\">side a</th><th data-type=\"num\">patch b</th><th class=\"l\">side b</th>"
+         "<th data-type=\"num\">gap</th></tr></thead><tbody>";
+  for (size_t k = 0; k < order.size() && k < kMaxRows; ++k) {
+    const InterfaceEntry& f = p.interfaces[order[k]];
+    out << "<tr><td>" << f.patch_a << "</td><td class=\"l\">" << side_name(f.side_a) << "</td><td>" << f.patch_b
+        << "</td><td class=\"l\">" << side_name(f.side_b) << "</td><td data-sort=\"" << html::exact_number(f.gap)
+        << "\">" << format_number(f.gap, 3) << "</td></tr>";
+  }
+  out << "</tbody></table>";
+}
+
+// Blocks of the base complex (hex meshes): size and hex quality per block; rows link to the 3D view.
+void block_table(std::ostringstream& out, const RunReport& r, bool link) {
+  if (!r.base_complex || r.base_complex->blocks.empty()) return;
+  out << "<section><h2>Blocks</h2><p class=\"muted\">Structured blocks of the base complex"
+      << (link ? "; click a row to show the block in the 3D view" : "") << ".</p>"
+      << "<table id=\"block-table\" class=\"data sortable\"><thead><tr><th data-type=\"num\">block</th>"
+         "<th class=\"l\">size</th><th data-type=\"num\">hexes</th><th data-type=\"num\">min SJ</th>"
+         "<th data-type=\"num\">mean SJ</th><th data-type=\"num\">inverted</th></tr></thead><tbody>";
+  for (const BlockEntry& b : r.base_complex->blocks)
+    out << "<tr data-pick=\"" << b.id << "\"><td data-sort=\"" << b.id << "\">" << b.id << "</td><td class=\"l\">"
+        << b.size[0] << " &times; " << b.size[1] << " &times; " << b.size[2] << "</td><td>" << b.hexes
+        << "</td><td data-sort=\"" << html::exact_number(b.scaled_min) << "\"" << (b.scaled_min > 0 ? "" : " class=\"bad\"")
+        << ">" << format_number(b.scaled_min) << "</td><td data-sort=\"" << html::exact_number(b.scaled_mean) << "\">"
+        << format_number(b.scaled_mean) << "</td><td>" << b.inverted << "</td></tr>";
+  out << "</tbody></table></section>";
+}
+
+// The interactive view: canvas, controls, legend, and the geometry as JSON for viewer.js.
+void view3d_section(std::ostringstream& out, const RunReport& r, const ReportPictures& pictures,
+                    const ReportHtmlOptions& options, const std::string& table_id) {
+  if (pictures.empty()) return;
+  out << "<section id=\"view3d-section\"><h2>3D view</h2>";
+  if (report_viewer_script().empty()) {
+    out << "<p class=\"muted\">This hexsweep was built without the interactive 3D view (-DHEXSWEEP_3D_VIEW=OFF); "
+           "the pictures below show the result.</p></section>";
+    return;
+  }
+  const DisplayMesh mesh = reduce_for_display(pictures, options.max_view_faces);
+  const bool has_value = !mesh.value.empty();
+  const bool has_patches = r.patches && !r.patches->per_patch.empty();
+  out << "<div class=\"view3d\"><div class=\"view3d-canvas\"><canvas id=\"view3d\" tabindex=\"0\" "
+         "aria-label=\"3D view of the boundary faces; drag to orbit, wheel to zoom, right-drag to pan, click to pick\">"
+         "</canvas><div id=\"view3d-status\" class=\"muted\">3D view loading (needs JavaScript and WebGL)</div></div>"
+      << "<div class=\"view3d-side\"><fieldset><legend>colour by</legend>"
+      << "<label><input type=\"radio\" name=\"view3d-colour\" value=\"block\" checked> "
+      << escape(pictures.block_label) << "</label>";
+  if (has_value)
+    out << "<label><input type=\"radio\" name=\"view3d-colour\" value=\"value\"> " << escape(pictures.value_name)
+        << "</label>";
+  if (has_patches)
+    out << "<label><input type=\"radio\" name=\"view3d-colour\" value=\"bound\"> det J lower bound / "
+           "certificate</label>";
+  out << "</fieldset><fieldset><legend>show</legend>"
+         "<label><input type=\"checkbox\" id=\"view3d-block-edges\" checked> "
+      << (pictures.block_label == "patch" ? "patch edges" : "block edges")
+      << "</label><label><input type=\"checkbox\" id=\"view3d-singular\" checked> singular curves</label>";
+  if (has_patches)
+    out << "<label><input type=\"checkbox\" id=\"view3d-markers\" checked> worst points of uncertified "
+           "patches</label>";
+  out << "</fieldset><div id=\"view3d-legend\"></div><p id=\"view3d-picked\" class=\"muted\">Click a face to select its "
+      << escape(pictures.block_label) << (table_id.empty() ? "" : " and its table row") << ".</p></div></div>";
+  out << "<p class=\"muted\">Drag to orbit, wheel to zoom, right-drag to pan. " << mesh.polygons.size()
+      << " faces shown";
+  if (mesh.source_faces > (long long)mesh.polygons.size())
+    out << " of " << mesh.source_faces << " (reduced by vertex clustering to at most " << options.max_view_faces
+        << "; faces of inverted elements kept)";
+  out << ". three.js " << escape(report_viewer_three_version()) << ", inlined (licence at the end of the page).</p>";
+  std::string data = view_data_json(mesh, pictures, table_id).dump();
+  out << "<script type=\"application/json\" id=\"view-data\">" << data << "</script></section>";
+}
+
 void patch_table(std::ostringstream& out, const RunReport& r) {
   out << "<section><h2>Patches</h2>";
   if (!r.patches) {
@@ -240,22 +355,27 @@ void patch_table(std::ostringstream& out, const RunReport& r) {
     out << "<p>per-patch results: " << kNotComputed << "</p></section>";
     return;
   }
-  out << "<p class=\"muted\">Click a column heading to sort.</p><table id=\"patch-table\" class=\"data sortable\"><thead><tr>"
+  out << "<p class=\"muted\">Click a column heading to sort, a row to show the patch in the 3D view.</p><table id=\"patch-table\" class=\"data sortable\"><thead><tr>"
          "<th data-type=\"num\">patch</th><th class=\"l\">status</th><th data-type=\"num\">min det J bound</th>"
          "<th data-type=\"num\">min SJ</th><th data-type=\"num\">mean SJ</th><th data-type=\"num\">max deviation</th>"
-         "<th data-type=\"num\">rms deviation</th><th class=\"l\">degree</th><th class=\"l\">remedy</th></tr></thead><tbody>";
+         "<th data-type=\"num\">rms deviation</th><th class=\"l\">degree</th><th class=\"l\">remedy</th>"
+         "<th class=\"l\">worst point (u, v, w) &rarr; (x, y, z)</th></tr></thead><tbody>";
   for (const PatchEntry& e : p.per_patch) {
-    out << "<tr data-status=\"" << escape(e.status) << "\"><td data-sort=\"" << e.id << "\">" << e.id
+    out << "<tr data-status=\"" << escape(e.status) << "\" data-pick=\"" << e.id << "\"><td data-sort=\"" << e.id << "\">" << e.id
         << "</td><td class=\"l\">" << status_badge(e.status) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.min_det_bound) << "\">" << format_number(e.min_det_bound) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.scaled_min) << "\"" << (e.scaled_min > 0 ? "" : " class=\"bad\"")
         << ">" << format_number(e.scaled_min) << "</td>";
     out << "<td data-sort=\"" << html::exact_number(e.scaled_mean) << "\">" << format_number(e.scaled_mean) << "</td>";
-    out << deviation_cell(e.deviation_max_rel) << deviation_cell(e.deviation_rms_rel);
+    const bool measured = p.surface_deviation.has_value();
+    out << deviation_cell(e.deviation_max_rel, measured) << deviation_cell(e.deviation_rms_rel, measured);
     out << "<td class=\"l\">" << e.degree[0] << "," << e.degree[1] << "," << e.degree[2] << "</td>";
-    out << "<td class=\"l\">" << escape(e.remedy) << "</td></tr>";
+    out << "<td class=\"l\">" << escape(e.remedy) << "</td><td class=\"l\">" << worst_point_text(e.worst_point)
+        << "</td></tr>";
   }
-  out << "</tbody></table></section>";
+  out << "</tbody></table>";
+  interface_table(out, p);
+  out << "</section>";
 }
 
 void details_section(std::ostringstream& out, const RunReport& r) {
@@ -344,18 +464,27 @@ std::string dump_json(const nlohmann::json& j, int indent) {
 
 std::string render_report_html(const RunReport& r, const ReportPictures& pictures, const ReportHtmlOptions& options) {
   std::ostringstream out;
-  const std::string name = r.input ? (r.input->file.empty() ? "built-in example" : r.input->file) : "hexsweep run";
+  const bool check = r.command == "check";
+  const std::string name = check ? r.checked_file
+                                 : r.input ? (r.input->file.empty() ? "built-in example" : r.input->file) : "hexsweep run";
+  const std::string table_id = r.patches && !r.patches->per_patch.empty() ? "patch-table"
+                               : r.base_complex && !r.base_complex->blocks.empty() ? "block-table"
+                                                                                    : "";
   out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>hexsweep report: "
       << escape(name) << "</title><style>" << report_page_css() << "</style></head><body>";
-  out << "<header><h1>hexsweep report</h1><p class=\"subtitle\">" << escape(name) << " &middot; hexsweep "
+  out << "<header><h1>" << (check ? "hexsweep check" : "hexsweep report") << "</h1><p class=\"subtitle\">"
+      << escape(name) << (check && !r.checked_format.empty() ? " (" + escape(r.checked_format) + ")" : "")
+      << " &middot; hexsweep "
       << escape(r.tool_version.empty() ? "unknown version" : r.tool_version) << "</p></header><main>";
   headline(out, r);
   if (!r.warnings.empty()) list_section(out, "Warnings", r.warnings, false, "warnings");
+  view3d_section(out, r, pictures, options, table_id);
   pictures_section(out, pictures, options);
   quality_section(out, r);
   patch_table(out, r);
+  block_table(out, r, table_id == "block-table");
   timings_section(out, r);
   details_section(out, r);
   if (!r.output_files.empty()) list_section(out, "Output files", r.output_files, true, "files");
@@ -367,8 +496,21 @@ std::string render_report_html(const RunReport& r, const ReportPictures& picture
   safe.reserve(data.size());
   for (char c : data) safe += c == '<' ? std::string("\\u003c") : std::string(1, c);
   out << "<script type=\"application/json\" id=\"report-data\">" << safe << "</script>";
-  out << "<script>" << report_page_script() << "</script></body></html>\n";
+  out << "<script>" << report_page_script() << "</script>";
+  if (!report_viewer_script().empty() && !pictures.empty()) {
+    // "</script" cannot occur inside the element: the embedding step checks the bundle for it.
+    out << "<script>" << report_viewer_script() << "</script>";
+    out << "<footer><details id=\"licences\"><summary>Third-party licence: three.js " << escape(report_viewer_three_version())
+        << " (MIT), inlined for the 3D view</summary><pre>" << escape(report_viewer_licence()) << "</pre></details></footer>";
+  }
+  out << "</body></html>\n";
   return out.str();
+}
+
+void write_report_html(const std::string& path, const RunReport& report, const ReportPictures& pictures,
+                       const ReportHtmlOptions& options) {
+  const std::string page = render_report_html(report, pictures, options);
+  write_file_atomically(path, [&](std::ostream& os) { os << page; });
 }
 
 void write_report_files(const std::string& dir, const RunReport& report, const ReportPictures& pictures,

@@ -1,7 +1,10 @@
 #pragma once
-// report.html: one self-contained page (inline CSS, SVG and a few lines of JS;
-// no network, opens from disk) showing a RunReport: headline numbers,
-// histograms, the per-patch table, timings and pictures of the result.
+// report.html: one self-contained page (inline CSS, SVG and JS, three.js
+// inlined for the 3D view; no network, opens from disk) showing a RunReport of
+// `hexsweep run` or `hexsweep check`: headline numbers, an interactive 3D view
+// linked to the tables (lib/report/viewer), histograms, the per-patch and
+// per-block tables, interfaces, timings and static pictures of the result
+// (docs/report-html.md).
 //
 // Every number on the page comes from the RunReport (the page also embeds
 // to_json(report) and its script checks that the shown values match it);
@@ -21,11 +24,16 @@
 namespace hexsweep {
 
 struct ReportHtmlOptions {
-  int max_display_faces = 8000;  // picture reduction target (vertex clustering)
+  int max_display_faces = 4000;  // SVG picture reduction target (vertex clustering)
+  int max_view_faces = 30000;    // 3D view reduction target (docs/report-html.md: page size)
 };
 
 std::string render_report_html(const RunReport& report, const ReportPictures& pictures,
                                const ReportHtmlOptions& options = {});
+
+// Writes the page alone to `path`, atomically (`hexsweep check --html`).
+void write_report_html(const std::string& path, const RunReport& report, const ReportPictures& pictures,
+                       const ReportHtmlOptions& options = {});
 
 // Writes dir/report.json (2-space indented) and dir/report.html, each atomically
 // (lib/mesh/atomic_file.h). `dir` must exist; throws OutputError otherwise.

@@ -61,7 +61,19 @@ tr.total td{font-weight:600}
 section.warnings{border-left:4px solid var(--warn)}
 code{font:12px ui-monospace,"DejaVu Sans Mono",monospace;word-break:break-all}
 footer{padding:8px 28px 24px;color:var(--muted);font-size:12px}
-@media print{body{background:#fff}section{break-inside:avoid}}
+.view3d{display:flex;flex-wrap:wrap;gap:14px;align-items:flex-start}
+.view3d-canvas{flex:1 1 560px;max-width:900px;position:relative}
+#view3d{width:100%;height:480px;display:block;border:1px solid var(--line);border-radius:6px;background:#f4f6fa;touch-action:none}
+#view3d-status{position:absolute;left:12px;top:10px}
+.view3d-side{flex:0 1 260px}
+.view3d-side fieldset{border:1px solid var(--line);border-radius:6px;margin:0 0 8px;padding:6px 10px}
+.view3d-side label{display:block;cursor:pointer}
+#view3d-legend .swatch{display:inline-block;width:14px;height:10px;border:1px solid #0003;vertical-align:middle}
+tr[data-pick]{cursor:pointer}
+tr.picked td{background:#fff3c4}
+footer details pre{white-space:pre-wrap;font-size:11px}
+h3{font-size:15px;margin:14px 0 6px}
+@media print{.view3d{display:none}body{background:#fff}section{break-inside:avoid}}
 )CSS";
 }
 

@@ -73,8 +73,12 @@ std::vector<Eigen::MatrixX3d> chain_edges(const Eigen::MatrixX3d& V, const std::
 }
 
 ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::VectorXi& hex_block,
-                                        const std::vector<Edge>& singular_edges) {
+                                        const std::vector<Edge>& singular_edges, const Eigen::VectorXd& hex_value,
+                                        const std::string& value_name) {
   const Eigen::Index nh = mesh.H.rows();
+  if (hex_value.size() != 0 && hex_value.size() != nh)
+    throw InternalError("report_pictures_from_hex: hex_value has " + std::to_string(hex_value.size()) +
+                        " entries for " + std::to_string(nh) + " hexes");
   if (hex_block.size() != 0 && hex_block.size() != nh)
     throw InternalError("report_pictures_from_hex: hex_block has " + std::to_string(hex_block.size()) +
                         " entries for " + std::to_string(nh) + " hexes");
@@ -109,10 +113,15 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
   pic.V = mesh.V;
   pic.quads.resize(Eigen::Index(boundary.size()), 4);
   pic.quad_block.resize(Eigen::Index(boundary.size()));
+  if (hex_value.size()) {
+    pic.quad_value.resize(Eigen::Index(boundary.size()));
+    pic.value_name = value_name;
+  }
   for (size_t q = 0; q < boundary.size(); ++q) {
     for (int k = 0; k < 4; ++k)
       pic.quads(Eigen::Index(q), k) = mesh.H(boundary[q]->hex, hex_topology::faces[boundary[q]->face][k]);
     pic.quad_block(Eigen::Index(q)) = block_of(boundary[q]->hex);
+    if (hex_value.size()) pic.quad_value(Eigen::Index(q)) = hex_value(boundary[q]->hex);
   }
 
   // A mesh edge lies on a block's boundary curve iff some block has an odd

@@ -123,6 +123,8 @@ nlohmann::json to_json(const RunReport& r) {
   j["schema"] = "hexsweep-report";
   j["schema_version"] = report_schema_version;
   j["tool"] = {{"name", "hexsweep"}, {"version", r.tool_version}};
+  j["command"] = r.command;
+  if (r.command == "check") j["checked"] = {{"file", r.checked_file}, {"format", r.checked_format}};
   j["command_line"] = r.command_line;
   j["resolution"] = r.resolution ? json(*r.resolution) : json(nullptr);
   j["degree"] = r.degree ? json(*r.degree) : json(nullptr);
@@ -181,7 +183,14 @@ nlohmann::json to_json(const RunReport& r) {
                          {"singular_edges", r.base_complex->singular_edges},
                          {"singular_curves", r.base_complex->singular_curves},
                          {"singular_nodes", r.base_complex->singular_nodes}};
-  else
+  if (r.base_complex && !r.base_complex->blocks.empty()) {
+    json blocks = json::array();
+    for (const BlockEntry& b : r.base_complex->blocks)
+      blocks.push_back({{"id", b.id}, {"size", b.size}, {"hexes", b.hexes}, {"scaled_min", number(b.scaled_min)},
+                        {"scaled_mean", number(b.scaled_mean)}, {"inverted", b.inverted}});
+    j["base_complex"]["blocks"] = blocks;
+  }
+  if (!r.base_complex)
     j["base_complex"] = nullptr;
 
   if (r.patches) {
@@ -196,7 +205,16 @@ nlohmann::json to_json(const RunReport& r) {
                      {"deviation_max_rel", optional_number(e.deviation_max_rel)},
                      {"deviation_rms_rel", optional_number(e.deviation_rms_rel)},
                      {"remedy", e.remedy},
-                     {"degree", {e.degree[0], e.degree[1], e.degree[2]}}});
+                     {"degree", {e.degree[0], e.degree[1], e.degree[2]}},
+                     {"worst_point", e.worst_point ? json{{"what", e.worst_point->what},
+                                                          {"parameter", {number(e.worst_point->parameter[0]),
+                                                                         number(e.worst_point->parameter[1]),
+                                                                         number(e.worst_point->parameter[2])}},
+                                                          {"position", {number(e.worst_point->position[0]),
+                                                                        number(e.worst_point->position[1]),
+                                                                        number(e.worst_point->position[2])}},
+                                                          {"value", number(e.worst_point->value)}}
+                                                   : json(nullptr)}});
     j["patches"] = {
         {"count", p.count},
         {"degree", p.degree},
@@ -214,6 +232,13 @@ nlohmann::json to_json(const RunReport& r) {
         {"scaled_jacobian_histogram",
          p.scaled_jacobian_histogram ? histogram_json(*p.scaled_jacobian_histogram) : json(nullptr)},
         {"per_patch", per}};
+    if (!p.interfaces.empty()) {
+      json faces = json::array();
+      for (const InterfaceEntry& f : p.interfaces)
+        faces.push_back({{"patch_a", f.patch_a}, {"side_a", f.side_a}, {"patch_b", f.patch_b}, {"side_b", f.side_b},
+                         {"gap", number(f.gap)}});
+      j["patches"]["interfaces"] = faces;
+    }
   } else {
     j["patches"] = nullptr;
   }
@@ -245,6 +270,11 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
 
   RunReport r;
   if (const json* t = rd.maybe(j, "tool")) r.tool_version = rd.text(*t, "tool", "version");
+  if (rd.maybe(j, "command")) r.command = rd.text(j, "", "command");
+  if (const json* c = rd.maybe(j, "checked")) {
+    r.checked_file = rd.text(*c, "checked", "file");
+    r.checked_format = rd.text(*c, "checked", "format");
+  }
   r.command_line = rd.strings(j, "", "command_line");
   if (const json* res = rd.maybe(j, "resolution")) {
     if (!res->is_array() || res->size() != 3) rd.fail("resolution", "must be [U, V, W] or null");
@@ -334,6 +364,25 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
     x.singular_edges = int(rd.integer(*b, "base_complex", "singular_edges"));
     x.singular_curves = int(rd.integer(*b, "base_complex", "singular_curves"));
     x.singular_nodes = int(rd.integer(*b, "base_complex", "singular_nodes"));
+    if (const json* bl = rd.maybe(*b, "blocks")) {
+      if (!bl->is_array()) rd.fail("base_complex.blocks", "must be an array");
+      for (const json& e : *bl) {
+        const std::string path = "base_complex.blocks[]";
+        BlockEntry q;
+        q.id = int(rd.integer(e, path, "id"));
+        const json& sz = rd.need(e, path, "size");
+        if (!sz.is_array() || sz.size() != 3) rd.fail(path + ".size", "must be [a, b, c]");
+        for (int k = 0; k < 3; ++k) {
+          if (!sz[size_t(k)].is_number_integer()) rd.fail(path + ".size", "must hold integers");
+          q.size[size_t(k)] = sz[size_t(k)].get<int>();
+        }
+        q.hexes = rd.integer(e, path, "hexes");
+        q.scaled_min = rd.real(e, path, "scaled_min");
+        q.scaled_mean = rd.real(e, path, "scaled_mean");
+        q.inverted = rd.integer(e, path, "inverted");
+        x.blocks.push_back(q);
+      }
+    }
     r.base_complex = x;
   }
   if (const json* p = rd.maybe(j, "patches")) {
@@ -370,7 +419,32 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
           q.degree[size_t(k)] = v.get<int>();
         }
       }
+      if (const json* w = rd.maybe(e, "worst_point")) {
+        WorstPoint wp;
+        wp.what = rd.text(*w, path + ".worst_point", "what");
+        for (const char* key : {"parameter", "position"}) {
+          const json& a = rd.need(*w, path + ".worst_point", key);
+          if (!a.is_array() || a.size() != 3) rd.fail(path + ".worst_point." + key, "must be [x, y, z]");
+          auto& dst = std::string(key) == "parameter" ? wp.parameter : wp.position;
+          for (int k = 0; k < 3; ++k) dst[size_t(k)] = rd.real(a[size_t(k)], path + ".worst_point." + key);
+        }
+        wp.value = rd.real(*w, path + ".worst_point", "value");
+        q.worst_point = wp;
+      }
       x.per_patch.push_back(q);
+    }
+    if (const json* fs = rd.maybe(*p, "interfaces")) {
+      if (!fs->is_array()) rd.fail("patches.interfaces", "must be an array");
+      for (const json& e : *fs) {
+        const std::string path = "patches.interfaces[]";
+        InterfaceEntry f;
+        f.patch_a = int(rd.integer(e, path, "patch_a"));
+        f.side_a = int(rd.integer(e, path, "side_a"));
+        f.patch_b = int(rd.integer(e, path, "patch_b"));
+        f.side_b = int(rd.integer(e, path, "side_b"));
+        f.gap = rd.real(e, path, "gap");
+        x.interfaces.push_back(f);
+      }
     }
     r.patches = x;
   }

@@ -75,11 +75,21 @@ struct HexReport {
   std::optional<Features> features;
 };
 
+// One block of the base complex: its structured size and the quality of its hexes.
+struct BlockEntry {
+  int id = 0;
+  std::array<int, 3> size{{0, 0, 0}};  // hexes along the block's three directions
+  long long hexes = 0;
+  double scaled_min = 0, scaled_mean = 0;  // Verdict scaled Jacobian over its hexes
+  long long inverted = 0;
+};
+
 struct BaseComplexReport {
   int components = 0;        // blocks (the paper's #Comp)
   int singular_edges = 0;    // mesh edges
   int singular_curves = 0;   // chains of singular edges between singular nodes
   int singular_nodes = 0;
+  std::vector<BlockEntry> blocks;  // optional (empty: not listed)
 };
 
 struct PatchJacobianReport {
@@ -94,6 +104,14 @@ struct SurfaceDeviationReport {
   double rms_rel = 0;
 };
 
+// Where a patch is worst: the parameter point, the physical point and the value there.
+struct WorstPoint {
+  std::string what;                  // "det J <= 0 (witness)" or "min scaled Jacobian (Gauss points)"
+  std::array<double, 3> parameter{};  // (u, v, w) in the patch's knot domain
+  std::array<double, 3> position{};   // model units
+  double value = 0;                   // det J (witness) or scaled Jacobian there
+};
+
 struct PatchEntry {
   int id = 0;
   std::string status = "unchecked";  // "certified", "negative", "undecided", "unchecked"
@@ -106,6 +124,13 @@ struct PatchEntry {
   // Degree per direction (u, v, w) of the delivered patch: the fitter lowers it
   // where an edge class has too few cells or as a remedy.
   std::array<int, 3> degree{{0, 0, 0}};
+  std::optional<WorstPoint> worst_point;  // filled for patches that are not certified
+};
+
+// One interface of a multipatch and the measured gap between its two sides.
+struct InterfaceEntry {
+  int patch_a = 0, side_a = 0, patch_b = 0, side_b = 0;  // sides 0..5 (lib/spline/multipatch.h)
+  double gap = 0;                                         // model units
 };
 
 struct PatchesReport {
@@ -117,9 +142,14 @@ struct PatchesReport {
   // Optional histogram of the scaled Jacobian at all Gauss points of all patches.
   std::optional<ReportHistogram> scaled_jacobian_histogram;
   std::vector<PatchEntry> per_patch;
+  std::vector<InterfaceEntry> interfaces;  // optional per-interface gaps (empty: not listed)
 };
 
 struct RunReport {
+  // "run" (the pipeline) or "check" (hexsweep check of a file made by any tool).
+  std::string command = "run";
+  std::string checked_file;                 // check: the file checked
+  std::string checked_format;               // check: e.g. "MFEM NURBS mesh", "hex mesh (.vtu)"
   std::string tool_version;                 // e.g. "0.1.0"
   std::vector<std::string> command_line;    // argv as given
   std::optional<std::array<int, 3>> resolution;  // U, V, W

@@ -100,6 +100,15 @@ VertexClass classify_vertices(const ReportPictures& p) {
     }
   for (size_t v = 0; v < feature_degree.size(); ++v)
     if (feature_degree[v] > 0) c.kind[v] = feature_degree[v] == 2 ? 1 : 2;
+  // Faces of inverted elements are what the reader looks for: keep them exact
+  // (the first kMaxExactFaces of them, so the reduction still bounds the size).
+  constexpr int kMaxExactFaces = 2000;
+  int exact = 0;
+  for (Eigen::Index q = 0; q < p.quad_value.size() && q < p.quads.rows() && exact < kMaxExactFaces; ++q)
+    if (!(p.quad_value(q) > 0)) {
+      ++exact;
+      for (int k = 0; k < 4; ++k) c.kind[size_t(p.quads(q, k))] = 2;
+    }
   return c;
 }
 
@@ -108,6 +117,7 @@ struct Clustered {
   Eigen::MatrixX3d V;
   std::vector<std::array<int, 4>> polygons;
   std::vector<int> block;
+  std::vector<double> value;
 };
 
 Clustered cluster(const ReportPictures& p, const VertexClass& vc, double h, const Eigen::Vector3d& lo) {
@@ -131,7 +141,8 @@ Clustered cluster(const ReportPictures& p, const VertexClass& vc, double h, cons
     return vmap[size_t(v)] = it->second;
   };
   Clustered out;
-  std::map<std::array<int, 4>, int> seen;
+  std::map<std::array<int, 4>, int> seen;  // sorted polygon -> its index in out
+  const bool has_value = p.quad_value.size() == p.quads.rows() && p.quads.rows() > 0;
   for (Eigen::Index q = 0; q < p.quads.rows(); ++q) {
     std::array<int, 4> poly{{-1, -1, -1, -1}};
     int n = 0;
@@ -146,9 +157,14 @@ Clustered cluster(const ReportPictures& p, const VertexClass& vc, double h, cons
     if (n == 3) poly[3] = -1;
     std::array<int, 4> key = poly;
     std::sort(key.begin(), key.end());
-    if (!seen.emplace(key, 1).second) continue;
+    const auto [it, inserted] = seen.emplace(key, int(out.polygons.size()));
+    if (!inserted) {
+      if (has_value) out.value[size_t(it->second)] = std::min(out.value[size_t(it->second)], p.quad_value(q));
+      continue;
+    }
     out.polygons.push_back(poly);
     out.block.push_back(q < p.quad_block.size() ? p.quad_block(q) : -1);
+    if (has_value) out.value.push_back(p.quad_value(q));
   }
   out.V.resize(Eigen::Index(sum.size()), 3);
   for (size_t i = 0; i < sum.size(); ++i) out.V.row(Eigen::Index(i)) = sum[i].transpose() / count[i];
@@ -270,6 +286,7 @@ DisplayMesh reduce_for_display(const ReportPictures& p, int max_faces) {
       d.polygons.push_back({vmap[size_t(p.quads(q, 0))], vmap[size_t(p.quads(q, 1))], vmap[size_t(p.quads(q, 2))],
                             vmap[size_t(p.quads(q, 3))]});
       d.block.push_back(q < p.quad_block.size() ? p.quad_block(q) : -1);
+      if (p.quad_value.size() == p.quads.rows()) d.value.push_back(p.quad_value(q));
     }
     return d;
   }
@@ -297,6 +314,7 @@ DisplayMesh reduce_for_display(const ReportPictures& p, int max_faces) {
   d.V = std::move(best.V);
   d.polygons = std::move(best.polygons);
   d.block = std::move(best.block);
+  d.value = std::move(best.value);
   return d;
 }
 

@@ -27,10 +27,14 @@ struct SvgViewOptions {
 // clustering on a uniform grid (the quads themselves when there are fewer).
 // Block boundary curves are kept: their vertices cluster only with each other
 // and their corners not at all, so colours stay apart and curves stay smooth.
+// Quads with quad_value <= 0 (inverted hexes; the first 2000) keep their
+// vertices exact, so they are not reduced away; merged duplicates keep the
+// smallest value.
 struct DisplayMesh {
   Eigen::MatrixX3d V;
   std::vector<std::array<int, 4>> polygons;  // 3 or 4 vertices; a triangle repeats no vertex and has [3] = -1
   std::vector<int> block;
+  std::vector<double> value;  // per polygon, from ReportPictures::quad_value (empty when that is)
   std::vector<Eigen::MatrixX3d> block_edges;
   std::vector<Eigen::MatrixX3d> singular_edges;
   long long source_faces = 0;  // quads before reduction

@@ -214,7 +214,7 @@ inline RunReport sample_report(const HexMesh& mesh, int blocks, int singular_edg
                                         e - e * 4 / 100 - e * 9 / 100 - e * 17 / 100 - e * 28 / 100};
   h.inverted = 0;
   r.hex = h;
-  r.base_complex = BaseComplexReport{blocks, singular_edges, 6, 8};
+  r.base_complex = BaseComplexReport{blocks, singular_edges, 6, 8, {}};
   PatchesReport p;
   p.count = blocks;
   p.degree = 3;

@@ -61,7 +61,7 @@ TEST(ReportHtml, HeadlineShowsTheReportNumbers) {
   for (size_t at = page.find("<tr data-status="); at != std::string::npos; at = page.find("<tr data-status=", at + 1))
     ++rows;
   EXPECT_EQ(rows, 15u);
-  EXPECT_NE(page.find("<tr data-status=\"undecided\"><td data-sort=\"7\">7</td><td class=\"l\">"), std::string::npos);
+  EXPECT_NE(page.find("<tr data-status=\"undecided\" data-pick=\"7\"><td data-sort=\"7\">7</td><td class=\"l\">"), std::string::npos);
   EXPECT_NE(page.find("knot insertion x2"), std::string::npos);
   EXPECT_NE(page.find("no outer face"), std::string::npos);
   // Every stage is listed, in order.
