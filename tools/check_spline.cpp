@@ -17,17 +17,17 @@
 #include <sstream>
 
 #include "commands.h"
+#include "iga_export/multipatch_io.h"
+#include "iga_export/patch_topology.h"
 #include "io/read_surface.h"
+#include "mesh/atomic_file.h"
+#include "mesh/error.h"
 #include "report/report_html.h"
 #include "report/report_spline.h"
 #include "report/run_report.h"
-#include "spline/surface_deviation.h"
-#include "iga_export/multipatch_io.h"
-#include "iga_export/patch_topology.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
 #include "spline/certify_jacobian.h"
 #include "spline/spline_eval.h"
+#include "spline/surface_deviation.h"
 
 namespace hexsweep::cli {
 namespace {
@@ -63,7 +63,8 @@ SplineVolume reverse_u(const SplineVolume& v) {
   SplineVolume r = v;
   KnotVector& kv = r.basis[0];
   const double a = kv.knots.front(), b = kv.knots.back();
-  for (size_t i = 0; i < kv.knots.size(); ++i) kv.knots[i] = a + b - v.basis[0].knots[kv.knots.size() - 1 - i];
+  for (size_t i = 0; i < kv.knots.size(); ++i)
+    kv.knots[i] = a + b - v.basis[0].knots[kv.knots.size() - 1 - i];
   const int nu = v.count(0);
   for (int k = 0; k < v.count(2); ++k)
     for (int j = 0; j < v.count(1); ++j)
@@ -82,7 +83,8 @@ double since(std::chrono::steady_clock::time_point t) {
 }
 
 std::string format_name(const std::string& path) {
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::string ext =
+      path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if (ext == ".xml") return "G+Smo XML";
   if (ext == ".mfem") return "MFEM NURBS mesh";
@@ -121,9 +123,9 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
   std::ostringstream out;
   out << "file: " << path << "\n";
   out << "patches: " << mp.patches.size() << ", interfaces: " << mp.interfaces.size()
-      << ", boundary faces: " << mp.boundary.size() << (derived ? " (topology derived from coinciding corners)" : "")
-      << (no_topology ? " (none in the file; the corners do not form a conforming multipatch)" : "")
-      << "\n";
+      << ", boundary faces: " << mp.boundary.size()
+      << (derived ? " (topology derived from coinciding corners)" : "")
+      << (no_topology ? " (none in the file; the corners do not form a conforming multipatch)" : "") << "\n";
   int certified = 0, negative = 0, undecided = 0, left = 0;
   double min_bound = 1e300;
   const auto t1 = std::chrono::steady_clock::now();
@@ -135,7 +137,8 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     const SplineVolume& v = mp.patches[p];
     const JacobianCertificate cert = certify_jacobian(v);
     // A patch with det J < 0 everywhere is left-handed (G+Smo: fixOrientation), not tangled.
-    const bool left_handed = cert.status == "negative" && certify_jacobian(reverse_u(v)).status == "certified";
+    const bool left_handed =
+        cert.status == "negative" && certify_jacobian(reverse_u(v)).status == "certified";
     left += left_handed;
     double sj_min = 0, sj_mean = 0;
     scaled_jacobian_gauss(v, sj_min, sj_mean);
@@ -147,7 +150,8 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     e.min_det_bound = cert.min_det_bound;
     e.scaled_min = sj_min;
     e.scaled_mean = sj_mean;
-    e.remedy = left_handed ? "reverse one parameter direction (left-handed patch; G+Smo: fixOrientation)" : "none";
+    e.remedy =
+        left_handed ? "reverse one parameter direction (left-handed patch; G+Smo: fixOrientation)" : "none";
     for (int d = 0; d < 3; ++d) e.degree[size_t(d)] = v.basis[size_t(d)].degree;
     pr.degree = std::max({pr.degree, e.degree[0], e.degree[1], e.degree[2]});
     if (cert.status == "negative") {
@@ -180,14 +184,16 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     jp["det_sampled_max"] = det_hi;
     jp["scaled_jacobian_gauss_min"] = sj_min;
     jp["scaled_jacobian_gauss_mean"] = sj_mean;
-    if (cert.status == "negative") jp["negative_point"] = {cert.negative_point[0], cert.negative_point[1], cert.negative_point[2]};
+    if (cert.status == "negative")
+      jp["negative_point"] = {cert.negative_point[0], cert.negative_point[1], cert.negative_point[2]};
     j["patch"].push_back(jp);
-    out << "patch " << p << ": degrees " << v.basis[0].degree << " " << v.basis[1].degree << " " << v.basis[2].degree
-        << ", control points " << v.count(0) << "x" << v.count(1) << "x" << v.count(2) << ", knot spans "
-        << spans(v.basis[0]) << "x" << spans(v.basis[1]) << "x" << spans(v.basis[2]) << (v.rational() ? ", NURBS" : "")
-        << "; det J " << cert.status << (left_handed ? " (left-handed: det J < 0 proved everywhere)" : "") << " (lower bound " << num(cert.min_det_bound) << "; sampled "
-        << num(det_lo) << " .. " << num(det_hi) << "); scaled Jacobian at Gauss points min " << num(sj_min)
-        << " mean " << num(sj_mean) << "\n";
+    out << "patch " << p << ": degrees " << v.basis[0].degree << " " << v.basis[1].degree << " "
+        << v.basis[2].degree << ", control points " << v.count(0) << "x" << v.count(1) << "x" << v.count(2)
+        << ", knot spans " << spans(v.basis[0]) << "x" << spans(v.basis[1]) << "x" << spans(v.basis[2])
+        << (v.rational() ? ", NURBS" : "") << "; det J " << cert.status
+        << (left_handed ? " (left-handed: det J < 0 proved everywhere)" : "") << " (lower bound "
+        << num(cert.min_det_bound) << "; sampled " << num(det_lo) << " .. " << num(det_hi)
+        << "); scaled Jacobian at Gauss points min " << num(sj_min) << " mean " << num(sj_mean) << "\n";
   }
   const double certify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   double worst_gap = 0;
@@ -197,8 +203,11 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     const double gap = iga::interface_mismatch(mp, f, 9);
     worst_gap = std::max(worst_gap, gap);
     pr.interfaces.push_back({f.patch_a, f.side_a, f.patch_b, f.side_b, gap});
-    j["interfaces"].push_back({{"patch_a", f.patch_a}, {"side_a", f.side_a}, {"patch_b", f.patch_b},
-                               {"side_b", f.side_b}, {"gap", gap}});
+    j["interfaces"].push_back({{"patch_a", f.patch_a},
+                               {"side_a", f.side_a},
+                               {"patch_b", f.patch_b},
+                               {"side_b", f.side_b},
+                               {"gap", gap}});
   }
   const double interface_seconds = since(t2);
   double deviation_seconds = 0;
@@ -228,17 +237,19 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
                               {"patch_to_surface_max", dev.patch_to_surface_max},
                               {"surface_to_patch_max", dev.surface_to_patch_max},
                               {"diagonal", dev.diagonal}};
-    out << "surface deviation against " << outputs.surface << ": max " << num(100 * dev.max_abs / diag) << "% rms "
-        << num(100 * dev.rms_abs / diag) << "% of the surface's bounding-box diagonal\n";
+    out << "surface deviation against " << outputs.surface << ": max " << num(100 * dev.max_abs / diag)
+        << "% rms " << num(100 * dev.rms_abs / diag) << "% of the surface's bounding-box diagonal\n";
   }
   j["boundary"] = nlohmann::json::array();
   for (const PatchBoundary& b : mp.boundary) j["boundary"].push_back({{"patch", b.patch}, {"side", b.side}});
-  j["summary"] = {{"certified", certified}, {"negative", negative}, {"undecided", undecided}, {"left_handed", left},
-                  {"min_det_bound", min_bound}, {"interface_gap_max", worst_gap},
+  j["summary"] = {{"certified", certified},       {"negative", negative},
+                  {"undecided", undecided},       {"left_handed", left},
+                  {"min_det_bound", min_bound},   {"interface_gap_max", worst_gap},
                   {"seconds_read", read_seconds}, {"seconds_certify", certify_seconds}};
   out << "det J > 0 proved (Bernstein bound) for " << certified << " of " << mp.patches.size() << " patches";
   if (negative) out << ", " << negative << " with det J <= 0";
-  if (left) out << " (" << left << " of them left-handed: det J < 0 everywhere, reversed orientation, not tangled)";
+  if (left)
+    out << " (" << left << " of them left-handed: det J < 0 everywhere, reversed orientation, not tangled)";
   if (undecided) out << ", " << undecided << " undecided";
   out << "; interface gap max " << num(worst_gap) << " over " << mp.interfaces.size() << " interfaces\n";
   out << "time: read " << num(read_seconds) << " s, certify " << num(certify_seconds) << " s\n";
@@ -258,12 +269,17 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     rep.tool_version = HEXSWEEP_VERSION;
     rep.command_line = outputs.command_line;
     rep.patches = pr;
-    if (derived) rep.warnings.push_back("the file has no topology: interfaces and boundary derived from coinciding corners");
+    if (derived)
+      rep.warnings.push_back(
+          "the file has no topology: interfaces and boundary derived from coinciding corners");
     if (no_topology)
-      rep.warnings.push_back("the file has no topology and its corners do not form a conforming multipatch: "
-                             "every patch side is drawn and measured as outer");
+      rep.warnings.push_back(
+          "the file has no topology and its corners do not form a conforming multipatch: "
+          "every patch side is drawn and measured as outer");
     if (left > 0)
-      rep.warnings.push_back(std::to_string(left) + " patch(es) left-handed: det J < 0 everywhere (reversed orientation, not tangled)");
+      rep.warnings.push_back(
+          std::to_string(left) +
+          " patch(es) left-handed: det J < 0 everywhere (reversed orientation, not tangled)");
     rep.timings_s = {{"read", read_seconds}, {"certify", certify_seconds}, {"interfaces", interface_seconds}};
     if (!outputs.surface.empty()) rep.timings_s.push_back({"deviation", deviation_seconds});
     const ReportPictures pictures = report_pictures_from_multipatch(mp);
@@ -273,7 +289,8 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     write_report_html(outputs.html, rep, pictures);
   }
   if (negative + undecided > 0)
-    throw QualityError(path + ": " + std::to_string(negative + undecided) + " patch(es) without a det J > 0 certificate");
+    throw QualityError(path + ": " + std::to_string(negative + undecided) +
+                       " patch(es) without a det J > 0 certificate");
 }
 
 }  // namespace hexsweep::cli

@@ -9,8 +9,8 @@
 // --html writes the report page shared with `run` (lib/report/report_html.h).
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -95,7 +95,8 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   j["hexes"] = mesh.H.rows();
   j["vertices"] = mesh.V.rows();
   nlohmann::json& js = j["scaled_jacobian"];
-  js["definition"] = "Verdict hex scaled Jacobian (vtkMeshQuality HexScaledJacobian); <= 0 inverted or degenerate";
+  js["definition"] =
+      "Verdict hex scaled Jacobian (vtkMeshQuality HexScaledJacobian); <= 0 inverted or degenerate";
   js["min"] = q.min;
   js["mean"] = q.mean;
   js["inverted"] = q.inverted;
@@ -108,8 +109,8 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   out << "elements: " << mesh.H.rows() << " hexes, " << mesh.V.rows() << " vertices\n";
   out << "scaled Jacobian (Verdict): min " << fmt(q.min) << ", mean " << fmt(q.mean) << "\n";
   for (size_t b = 0; b < q.histogram.size(); ++b)
-    out << "  " << (b == 0 ? "[" : "(") << fmt(q.bin_edges[b], 1) << ", " << fmt(q.bin_edges[b + 1], 1) << "]  "
-        << q.histogram[b] << "\n";
+    out << "  " << (b == 0 ? "[" : "(") << fmt(q.bin_edges[b], 1) << ", " << fmt(q.bin_edges[b + 1], 1)
+        << "]  " << q.histogram[b] << "\n";
   out << "inverted or degenerate (scaled Jacobian <= 0): " << q.inverted;
   if (q.inverted > 0) {
     out << "; worst:";
@@ -135,8 +136,9 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
     };
     auto by_valence = [](const std::map<int, int>& m) {
       std::string s;
-      for (const auto& kv : m) s += (s.empty() ? "" : ", ") + std::string("valence ") + std::to_string(kv.first) +
-                                    ": " + std::to_string(kv.second);
+      for (const auto& kv : m)
+        s += (s.empty() ? "" : ", ") + std::string("valence ") + std::to_string(kv.first) + ": " +
+             std::to_string(kv.second);
       return s.empty() ? std::string() : " (" + s + ")";
     };
     nlohmann::json& jb = j["base_complex"];
@@ -147,10 +149,10 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
     nlohmann::json vi = nlohmann::json::object(), vb = nlohmann::json::object();
     for (const auto& kv : interior) vi[std::to_string(kv.first)] = kv.second;
     for (const auto& kv : boundary) vb[std::to_string(kv.first)] = kv.second;
-    jb["interior_singular_edges"] = {{"count", total(interior)}, {"by_valence", vi},
-                                     {"curves", interior_curves.size()}};
-    jb["boundary_singular_edges"] = {{"count", total(boundary)}, {"by_valence", vb},
-                                     {"curves", boundary_curves.size()}};
+    jb["interior_singular_edges"] = {
+        {"count", total(interior)}, {"by_valence", vi}, {"curves", interior_curves.size()}};
+    jb["boundary_singular_edges"] = {
+        {"count", total(boundary)}, {"by_valence", vb}, {"curves", boundary_curves.size()}};
     jb["singular_curves"] = bc.singular_curves;
     jb["singular_nodes"] = bc.singular_nodes.size();
     jb["seam_sheets"] = bc.seam_sheets;
@@ -172,7 +174,8 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
         << interior_curves.size() << " curves\n";
     out << "  boundary singular edges (valence != 2): " << total(boundary) << by_valence(boundary) << " in "
         << boundary_curves.size() << " curves\n";
-    out << "  singular curves: " << bc.singular_curves << ", singular nodes: " << bc.singular_nodes.size() << "\n";
+    out << "  singular curves: " << bc.singular_curves << ", singular nodes: " << bc.singular_nodes.size()
+        << "\n";
     const size_t shown = std::min<size_t>(bc.blocks.size(), 20);
     for (size_t b = 0; b < shown; ++b)
       out << "  block " << b << ": " << bc.blocks[b].a << " x " << bc.blocks[b].b << " x " << bc.blocks[b].c
@@ -194,15 +197,17 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   j["exit_code"] = int(code);
   out << "exit code: " << int(code)
       << (code == ExitCode::quality_failure ? " (inverted or degenerate hexes)"
-                                            : code == ExitCode::success ? " (valid)" : " (base complex failed)")
+          : code == ExitCode::success       ? " (valid)"
+                                            : " (base complex failed)")
       << "\n";
   std::cout << out.str() << std::flush;
-  if (!json_out.empty())
-    write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  if (!json_out.empty()) write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   if (!outputs.html.empty()) {
     const auto t_report = std::chrono::steady_clock::now();
     const ReportPictures pictures = report_pictures_from_hex(mesh, hex_block, singular, sj);
-    rep.timings_s = {{"read", read_seconds}, {"quality", quality_seconds}, {"base complex", base_complex_seconds},
+    rep.timings_s = {{"read", read_seconds},
+                     {"quality", quality_seconds},
+                     {"base complex", base_complex_seconds},
                      {"report", seconds_since(t_report)}};
     rep.total_s = seconds_since(t_start);
     rep.peak_memory_mb = peak_memory_mb();
@@ -217,15 +222,18 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
 
 void add_check_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand(
-      "check", "Quality (Verdict scaled Jacobian) and base complex of a hex mesh (.mesh .vtk .vtu), or a spline file");
+      "check",
+      "Quality (Verdict scaled Jacobian) and base complex of a hex mesh (.mesh .vtk .vtu), or a spline file");
   auto input = std::make_shared<std::string>();
   auto outputs = std::make_shared<CheckOutputs>();
-  cmd->add_option("FILE", *input, "Hex mesh (.mesh .vtk .vtu) or spline file (.xml .mfem .txt .h5)")->required();
+  cmd->add_option("FILE", *input, "Hex mesh (.mesh .vtk .vtu) or spline file (.xml .mfem .txt .h5)")
+      ->required();
   cmd->add_option("--json", outputs->json, "Also write the report as JSON");
   cmd->add_option("--html", outputs->html,
                   "Also write the report page (self-contained HTML with a 3D view; docs/report-html.md)");
-  cmd->add_option("-s,--surface", outputs->surface,
-                  "Spline files: surface (.off .obj .ply .stl) to measure the outer faces' deviation against");
+  cmd->add_option(
+      "-s,--surface", outputs->surface,
+      "Spline files: surface (.off .obj .ply .stl) to measure the outer faces' deviation against");
   cmd->callback([&run, &global, input, outputs] {
     run = [&global, input, outputs] {
       outputs->command_line = global.argv;

@@ -25,7 +25,7 @@ namespace hexsweep {
 
 struct ReportHtmlOptions {
   int max_display_faces = 4000;  // SVG picture reduction target (vertex clustering)
-  int max_view_faces = 30000;    // 3D view reduction target (docs/report-html.md: page size)
+  int max_view_faces = 20000;    // 3D view reduction target (docs/report-html.md: page size)
 };
 
 std::string render_report_html(const RunReport& report, const ReportPictures& pictures,

@@ -18,7 +18,7 @@ namespace hexsweep {
 // (on the face), block_edges = the 12 edges of every patch (shared ones
 // once), singular_edges = patch edges of the multipatch's base complex with
 // valence != 4 inside or != 2 on the boundary (none when there is no topology).
-ReportPictures report_pictures_from_multipatch(const Multipatch& mp, int max_quads = 30000);
+ReportPictures report_pictures_from_multipatch(const Multipatch& mp, int max_quads = 20000);
 
 // Where det J is smallest on a patch: the minimum over an (n+1)^3 uniform
 // grid of parameters (evaluated with the spline itself).

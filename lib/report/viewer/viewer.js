@@ -168,9 +168,9 @@ function start() {
   const distance = radius / Math.sin((15 * Math.PI) / 180) * 1.05;
   camera.position.copy(sphere.center).addScaledVector(toward, distance);
   camera.lookAt(sphere.center);
-  // Faces towards the camera get 0.55 + 0.6 = 1.15 of their colour, grazing ones 0.55.
-  scene.add(new AmbientLight(0xffffff, 0.55));
-  const headlight = new DirectionalLight(0xffffff, 0.6);
+  // Faces towards the camera get 0.7 + 0.5 = 1.2 of their colour, grazing ones 0.7.
+  scene.add(new AmbientLight(0xffffff, 0.7));
+  const headlight = new DirectionalLight(0xffffff, 0.5);
   camera.add(headlight);
   headlight.position.set(0.3, 0.6, 1);
   scene.add(camera);
