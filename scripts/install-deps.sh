@@ -11,6 +11,9 @@ TEST_PKGS="python3-vtk9 octave octave-nurbs libcgal-demo chromium"
 
 want="$BUILD_PKGS"
 if [ "${1:-}" = "--with-test-tools" ]; then want="$want $TEST_PKGS"; fi
+# npm fetches three.js and esbuild for report.html's 3D view at configure time
+# (scripts/fetch-viewer.sh); any npm already on PATH will do.
+if ! command -v npm >/dev/null 2>&1; then want="$want npm"; fi
 
 missing=""
 for p in $want; do

@@ -117,6 +117,18 @@ TEST(CliCheckHtml, GismoHexMeshAndSurfaceDeviationPages) {
       page.find("<tr data-pick=\"0\"><td data-sort=\"0\">0</td><td class=\"l\">2 &times; 1 &times; 1</td>"),
       std::string::npos);
   EXPECT_EQ(page.find("id=\"hl-patches-certified\""), std::string::npos);
+  // A hex mesh Gmsh wrote (MEDIT format): three 4 x 4 x 4 blocks in an L.
+  r = box.run("check '" + kThirdParty + "gmsh-lshape_hex.mesh' --html gmsh.html");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote gmsh.html"), std::string::npos) << r.out;
+  page = slurp(box.path("gmsh.html"));
+  EXPECT_EQ(element_text(page, "hl-hexes"), "192");
+  EXPECT_EQ(element_text(page, "hl-blocks"), "3");
+  for (int b = 0; b < 3; ++b)
+    EXPECT_NE(
+        page.find("<tr data-pick=\"" + std::to_string(b) + "\"><td data-sort=\"" + std::to_string(b) + "\">" +
+                  std::to_string(b) + "</td><td class=\"l\">4 &times; 4 &times; 4</td><td>64</td>"),
+        std::string::npos);
   r = box.run("check '" + std::string(HEXSWEEP_TEST_DATA_DIR) + "/two_hexes.vtk' -s x.off");
   EXPECT_EQ(r.code, 3) << r.err;
 
