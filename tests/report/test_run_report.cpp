@@ -45,6 +45,46 @@ TEST(RunReport, RoundTripIsExact) {
   EXPECT_EQ(*back.total_s, 7.52);
 }
 
+TEST(RunReport, CheckSectionsRoundTrip) {
+  // The parts `check` and the 3D view add: command, checked file, blocks, worst points, interfaces.
+  RunReport r = sample();
+  r.command = "check";
+  r.checked_file = "beam.mfem";
+  r.checked_format = "MFEM NURBS mesh";
+  r.base_complex->blocks = {{0, {{4, 5, 6}}, 120, 0.25, 0.75, 0}, {1, {{1, 2, 3}}, 6, -0.5, 0.125, 2}};
+  r.patches->per_patch[7].worst_point =
+      WorstPoint{"det J <= 0 (witness)", {{0.5, 0.25, 1}}, {{1.5, -2, 3.25}}, -0.75};
+  r.patches->interfaces = {{0, 1, 3, 4, 1.5e-12}, {2, 5, 3, 0, 0.25}};
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["command"], "check");
+  EXPECT_EQ(j["checked"]["format"], "MFEM NURBS mesh");
+  EXPECT_EQ(j["base_complex"]["blocks"][1]["size"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(j["patches"]["per_patch"][7]["worst_point"]["position"][1], -2.0);
+  EXPECT_TRUE(j["patches"]["per_patch"][6]["worst_point"].is_null());
+  EXPECT_EQ(j["patches"]["interfaces"][1]["side_a"], 5);
+  const RunReport back = report_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(to_json(back), j);
+  EXPECT_EQ(back.checked_file, "beam.mfem");
+  ASSERT_EQ(back.base_complex->blocks.size(), 2u);
+  EXPECT_EQ(back.base_complex->blocks[1].inverted, 2);
+  ASSERT_TRUE(back.patches->per_patch[7].worst_point.has_value());
+  EXPECT_EQ(back.patches->per_patch[7].worst_point->value, -0.75);
+  EXPECT_EQ(back.patches->interfaces[0].gap, 1.5e-12);
+  // A report without the new keys (written before them) reads as a run.
+  nlohmann::json old = to_json(sample());
+  old.erase("command");
+  EXPECT_EQ(report_from_json(old).command, "run");
+  // A malformed worst point names its key.
+  nlohmann::json bad = j;
+  bad["patches"]["per_patch"][7]["worst_point"]["position"] = {1, 2};
+  try {
+    report_from_json(bad);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("worst_point.position"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunReport, SchemaKeys) {
   const nlohmann::json j = to_json(sample());
   EXPECT_EQ(j["schema"], "hexsweep-report");
@@ -65,8 +105,8 @@ TEST(RunReport, NotComputedIsNullNeverZero) {
   r.tool_version = "x";
   r.timings_s = {{"validate", 0.5}};
   const nlohmann::json j = to_json(r);
-  for (const char* key : {"input", "tet", "slices", "hex", "base_complex", "patches", "peak_memory_mb", "resolution",
-                          "degree"})
+  for (const char* key :
+       {"input", "tet", "slices", "hex", "base_complex", "patches", "peak_memory_mb", "resolution", "degree"})
     EXPECT_TRUE(j.at(key).is_null()) << key;
   EXPECT_TRUE(j["timings_s"]["total"].is_null());
   const RunReport back = report_from_json(j);
