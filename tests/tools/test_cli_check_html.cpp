@@ -5,6 +5,7 @@
 // coloured by certificate, its worst point marked), no request at load.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -69,6 +70,19 @@ TEST(CliCheckHtml, CertifiedAndFoldedMfemBeamGiveTheRightVerdictsInThePage) {
       EXPECT_EQ(p[1], p[0]);
       EXPECT_EQ(p[2], p[0]);
     }
+    // Independent of the hook: the screenshot's canvas area is not blank.
+    const std::string png = box.path(std::string(name) + ".png");
+    const ChromiumRun shot = run_chromium(box.path(name), box.dir, "screenshot:" + png);
+    EXPECT_EQ(shot.exit_code, 0) << shot.log;
+    const auto& rc = v.probe["rect"];
+    const std::string stats =
+        png_region_stats(png, int(rc[0].get<double>()) + 2, int(rc[1].get<double>()) + 2,
+                         int(rc[2].get<double>()) - 2, int(rc[3].get<double>()) - 2, {0xf4, 0xf6, 0xfa});
+    double fraction = 0;
+    int colours = 0;
+    ASSERT_EQ(std::sscanf(stats.c_str(), "ok %lf %d", &fraction, &colours), 2) << stats;
+    EXPECT_GT(fraction, 0.03) << stats;
+    EXPECT_GT(colours, 10) << stats;
     EXPECT_EQ(html_text_of(v.dom, "hl-patches-count"), "2");
     const bool folded = std::string(name) == "bad.html";
     EXPECT_EQ(html_text_of(v.dom, "hl-patches-certified"), folded ? "1" : "2");
