@@ -10,6 +10,7 @@ set(HEXSWEEP_FETCHED_DATA_DIR "${CMAKE_SOURCE_DIR}/build-data")
 
 set(HEXSWEEP_TEST_EXTRA_io hexsweep_shapes)
 set(HEXSWEEP_TEST_EXTRA_validate hexsweep_shapes hexsweep_io)
+set(HEXSWEEP_TEST_EXTRA_repair hexsweep_shapes hexsweep_io hexsweep_validate)
 set(HEXSWEEP_TEST_EXTRA_tetra hexsweep_shapes hexsweep_io hexsweep_geometry)
 set(HEXSWEEP_TEST_EXTRA_field hexsweep_shapes hexsweep_tetra hexsweep_io)
 set(HEXSWEEP_TEST_EXTRA_slice hexsweep_shapes hexsweep_tetra hexsweep_io)

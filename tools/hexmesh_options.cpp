@@ -1,5 +1,7 @@
 #include "hexmesh_options.h"
 
+#include <cctype>
+
 namespace hexsweep::cli {
 
 void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
@@ -28,6 +30,17 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
       ->check(CLI::Range(0.0, 179.0));
   cmd->add_flag("--largest-component", s.largest_component,
                 "Keep only the component enclosing the largest volume instead of failing");
+  cmd->add_flag("--repair", s.repair,
+                "Repair the input first (duplicate vertices/faces, orientation, borders, degenerate and needle "
+                "faces, small holes, self-intersections; docs/exit-codes.md); the run then uses the repaired surface");
+  cmd->add_option("--repaired-surface", s.repaired_surface,
+                  "With --repair: write the repaired surface (.off or .obj) once it is valid")
+      ->check([](const std::string& f) {
+        const auto dot = f.find_last_of('.');
+        std::string ext = dot == std::string::npos ? "" : f.substr(dot);
+        for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        return ext == ".off" || ext == ".obj" ? std::string() : "the repaired surface must be a .off or .obj file";
+      });
 }
 
 }  // namespace hexsweep::cli

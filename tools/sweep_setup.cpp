@@ -29,6 +29,7 @@ SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(co
   }
   ValidationOptions vopt;
   vopt.largest_component = o.largest_component;
+  vopt.repair = o.repair || s.config.repair;
   const ValidatedSurface valid = validate_surface(raw, s.name, vopt);
   for (const auto& w : valid.warnings) say("warning: " + w);
   s.surface = valid.mesh;
@@ -83,6 +84,7 @@ void add_sweep_setup_options(CLI::App* cmd, SweepSetupOptions& o) {
       ->check(CLI::Range(0.002, 1.0));
   cmd->add_flag("--largest-component", o.largest_component,
                 "Keep only the component enclosing the largest volume instead of failing");
+  cmd->add_flag("--repair", o.repair, "Repair the input surface first (as in hexsweep run --repair)");
 }
 
 }  // namespace hexsweep::cli

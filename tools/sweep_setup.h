@@ -19,6 +19,7 @@ struct SweepSetupOptions {
   std::string config;  // empty: automatic constraints
   double tet_size = 0;  // 0: config's tet_size, else TetrahedralizeConfig's default
   bool largest_component = false;
+  bool repair = false;  // --repair (or "repair": true in the config)
 };
 
 struct SweepSetup {
@@ -35,7 +36,7 @@ struct SweepSetup {
 // `say` prints one progress/warning line (respecting --quiet).
 SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(const std::string&)>& say);
 
-// Registers INPUT, -c/--config, --tet-size, --largest-component on `cmd`.
+// Registers INPUT, -c/--config, --tet-size, --largest-component, --repair on `cmd`.
 void add_sweep_setup_options(CLI::App* cmd, SweepSetupOptions& o);
 
 // One line per saddle / unintended extremum for logs.

@@ -96,8 +96,9 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
       // File row -> surface vertex (identity unless validation renumbered).
       std::vector<int> row_to_vertex;
       if (file_vertex.size() == nv) {
-        row_to_vertex.assign(nv == 0 ? 0 : file_vertex.maxCoeff() + 1, -1);
-        for (int v = 0; v < nv; ++v) row_to_vertex[file_vertex(v)] = v;
+        row_to_vertex.assign(nv == 0 ? 0 : std::max(0, file_vertex.maxCoeff() + 1), -1);
+        for (int v = 0; v < nv; ++v)
+          if (file_vertex(v) >= 0) row_to_vertex[file_vertex(v)] = v;  // -1: created by --repair
       }
       const int rows = file_vertex.size() == nv ? int(row_to_vertex.size()) : nv;
       for (int i : s.vertices) {

@@ -41,6 +41,8 @@ struct SweepConfig {
   bool allow_holes = false;  // keep non-disk slices instead of failing
   // Optional tet size for the tetrahedralization stage (0: its default).
   double tet_size = 0;
+  // Repair the input surface before validation (like --repair; validate/validate_surface.h).
+  bool repair = false;
   std::string source = "<config>";  // file name used in error messages
   // Automatic default only: end-region radius relative to the bounding-box
   // diagonal (field/constraints.h). Not read from the JSON file.
@@ -52,7 +54,7 @@ struct SweepConfig {
 // on unknown keys, wrong types, non-finite numbers, negative indices, a
 // non-positive radius, a zero normal, slices outside [1, 100000], or only one of
 // "min"/"max" given. Allowed top-level keys: min, max, slices, allow_holes,
-// tet_size, description, model.
+// tet_size, repair, description, model.
 SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
 
 // Reads and parses a JSON file; InputError-free: a missing or malformed file is a

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "mesh/error.h"
+#include "repair/repair_surface.h"
 #include "validate/self_intersections.h"
 
 namespace hexsweep {
@@ -64,9 +65,45 @@ int count_boundary_loops(const std::vector<std::pair<int, int>>& edges, int nv) 
   return loops;
 }
 
+ValidatedSurface validate_checked(const SurfaceMesh& input, const std::string& file, const ValidationOptions& options);
+
 }  // namespace
 
 ValidatedSurface validate_surface(const SurfaceMesh& input, const std::string& file, const ValidationOptions& options) {
+  if (!options.repair) {
+    ValidatedSurface out = validate_checked(input, file, options);
+    if (options.on_valid) options.on_valid(out);
+    return out;
+  }
+  if (input.V.rows() == 0 || input.F.rows() == 0) throw InputError(file, "empty mesh");
+  if (!input.V.allFinite()) throw InputError(file, "non-finite vertex coordinates");
+  for (Eigen::Index f = 0; f < input.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (input.F(f, k) < 0 || input.F(f, k) >= input.V.rows())
+        throw InputError(file, "face " + std::to_string(f) + " refers to vertex " + std::to_string(input.F(f, k)) +
+                                   ", but there are " + std::to_string(input.V.rows()) + " vertices");
+  const RepairResult repaired = repair_surface(input, options.repair_options);
+  ValidatedSurface out;
+  try {
+    out = validate_checked(repaired.mesh, file, options);
+  } catch (const InputError& e) {
+    // The problem the repair could not fix, said as such (vertex and face
+    // numbers then refer to the repaired surface).
+    std::string what = e.what();
+    if (what.compare(0, file.size() + 2, file + ": ") == 0) what = what.substr(file.size() + 2);
+    throw InputError(file, "after --repair (" + describe_repairs(repaired.counts) + "): " + what);
+  }
+  for (Eigen::Index i = 0; i < out.input_vertex.size(); ++i)
+    out.input_vertex[i] = repaired.input_row[out.input_vertex[i]];
+  out.repairs = repaired.counts;
+  out.warnings.insert(out.warnings.begin(), file + ": " + describe_repairs(repaired.counts));
+  if (options.on_valid) options.on_valid(out);
+  return out;
+}
+
+namespace {
+
+ValidatedSurface validate_checked(const SurfaceMesh& input, const std::string& file, const ValidationOptions& options) {
   const Eigen::MatrixX3d& V0 = input.V;
   const Eigen::MatrixX3i& F0 = input.F;
   const int nv0 = int(V0.rows());
@@ -291,5 +328,7 @@ ValidatedSurface validate_surface(const SurfaceMesh& input, const std::string& f
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace hexsweep
