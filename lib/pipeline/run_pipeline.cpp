@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/read_surface.h"
+#include "io/write_surface.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
 #include "mesh/error.h"
@@ -131,6 +132,14 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (s.slices > 0) config.sweep.slices = s.slices;
   if (s.tet_size > 0) config.sweep.tet_size = s.tet_size;
   config.validation.largest_component = s.largest_component;
+  config.validation.repair = s.repair || config.sweep.repair;
+  if (!s.repaired_surface.empty()) {
+    if (!config.validation.repair) throw ConfigError("--repaired-surface needs --repair (or \"repair\": true in the config)");
+    // Written as soon as the surface is valid, so it is there even when a later
+    // stage fails (e.g. an unsupported topology); atomically, like every output.
+    const std::string file = s.repaired_surface;
+    config.validation.on_valid = [file](const ValidatedSurface& v) { write_surface(file, v.mesh); };
+  }
   config.hex.assemble.ends = parse_sweep_end(s.ends);
   if (!(s.feature_angle >= 0 && s.feature_angle < 180))
     throw ConfigError("--feature-angle must be in [0, 180) degrees (0: no feature snapping)");
@@ -178,6 +187,19 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
     line << "[" << k << "/" << stage_count << "] " << what << " (" << (100 * (k - 1)) / stage_count << "%)";
     say(line.str());
   };
+  TetStageInfo tet_info;
+  config.tetra.on_done = [&tet_info](const TetStageInfo& i) { tet_info = i; };
+  // The repair line goes out as soon as validation is done, so a run that
+  // fails later (e.g. a bifurcating sweep) still says what was changed.
+  std::string repair_line;
+  const auto write_repaired = config.validation.on_valid;
+  config.validation.on_valid = [&](const ValidatedSurface& v) {
+    if (v.repairs && !v.warnings.empty()) {
+      repair_line = v.warnings.front();
+      say("warning: " + repair_line);
+    }
+    if (write_repaired) write_repaired(v);
+  };
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   int stage = hexmesh_pipeline_stages;
   auto progress = [&](const std::string& what) {
@@ -187,9 +209,12 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
     say(line.str());
   };
   std::vector<std::string> all_warnings = r.surface.warnings;
+  // The tet stage's work-arounds (fallback mesher, simplified copy) name the input.
+  for (const std::string& n : tet_info.notes) all_warnings.push_back(name + ": " + n);
+  if (!tet_info.mesher.empty() && tet_info.mesher != "TetGen") all_warnings.push_back(name + ": tets made by " + tet_info.mesher);
   all_warnings.insert(all_warnings.end(), r.warnings.begin(), r.warnings.end());
   for (const auto& w : all_warnings) {
-    say("warning: " + w);
+    if (w != repair_line) say("warning: " + w);
     rep.warnings.push_back(w);
   }
   for (const auto& t : r.times) rep.timings_s.push_back({t.stage, t.seconds});

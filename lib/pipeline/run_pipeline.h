@@ -31,6 +31,8 @@ struct HexmeshSettings {
   int slices = 0;           // level sets; 0: config or default
   double tet_size = 0;      // relative to the bbox diagonal; 0: config or default
   bool largest_component = false;
+  bool repair = false;           // --repair (or "repair": true in the config): repair the input first
+  std::string repaired_surface;  // --repaired-surface: write the repaired, validated surface here
   std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
 };

@@ -1,11 +1,21 @@
 #pragma once
 // Quality tetrahedral mesh of the volume enclosed by a validated surface,
-// by the TetGen library (TetGen headers stay in tetrahedralize.cpp).
+// by the TetGen library (TetGen headers stay in tetrahedralize.cpp), with
+// fallbacks when TetGen fails and a coarser copy for very fine inputs.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "mesh/meshes.h"
 
 namespace hexsweep {
+
+// How the tets were made: the mesher ("TetGen", "TetGen (-Y q2.0 retry)",
+// "CGAL Mesh_3") and what the stage worked around, one line each.
+struct TetStageInfo {
+  std::string mesher;
+  std::vector<std::string> notes;
+};
 
 struct TetrahedralizeConfig {
   // Target tet edge length relative to the bounding-box diagonal. 0.03 gives
@@ -19,6 +29,21 @@ struct TetrahedralizeConfig {
   // triangles are long and thin; every boundary face still lies in one input
   // triangle (TetMesh::boundary_face_triangle).
   bool preserve_surface = false;
+  // When TetGen fails: retry once with safer switches (-Y, radius-edge 2.0),
+  // then CGAL Mesh_3 (tetra/mesh3_tetrahedralize.h). Off: TetGen's error stands.
+  bool fallback = true;
+  // Inputs far finer than the tet size: when the mean input edge is shorter
+  // than simplify_below x the tet edge h and the input has at least
+  // simplify_min_faces triangles, tetrahedralise a copy simplified to edges of
+  // about h / 2 with a distance bound of simplify_distance x h
+  // (repair/simplify_surface.h), so the tet count follows the requested size.
+  bool simplify_large = true;
+  double simplify_below = 0.2;
+  int simplify_min_faces = 20000;
+  double simplify_distance = 0.1;
+  // Called with the TetStageInfo once the tets are made (e.g. to put the
+  // mesher into the run report); empty: nothing.
+  std::function<void(const TetStageInfo&)> on_done;
 };
 
 // Precondition: `surface` is closed, manifold, outward-oriented and free of
@@ -27,18 +52,35 @@ struct TetrahedralizeConfig {
 // boundary face lies inside the input triangle named by boundary_face_triangle;
 // every input vertex is a tet vertex (input_vertex); the tet volume equals the
 // enclosed volume.
-// Throws InputError-like hexsweep::Error when TetGen rejects the input.
+// Throws InputError-like hexsweep::Error when every mesher rejects the input
+// (the message gives TetGen's error and what the fallbacks said).
 //
-// TetGen runs in a child process (tetrahedralize_isolated.cpp): on some inputs
-// it fails an assert() or calls exit(), which would end the whole program. A
-// child that dies that way becomes an InputError naming TetGen's message.
-TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {});
+// TetGen runs in a child process (tetra/isolated.h): on some inputs it fails
+// an assert() or calls exit(), which would end the whole program. A child that
+// dies that way counts as a failure; the fallbacks run (also isolated) unless
+// config.fallback is off. `info` (and config.on_done) receive the mesher that
+// made the tets and what was worked around (fallback used, input simplified).
+//
+// When the tets come from a simplified copy or from Mesh_3, their boundary does
+// not lie in the input triangles; the links to the input are re-derived by
+// closest points (link_to_input_surface): boundary_face_triangle is the input
+// triangle closest to the face's centroid, vertex_surface_triangle the one
+// closest to the vertex, input_vertex the corner nearest to the input vertex of
+// the tet-boundary triangle closest to it. The hex stage projects onto, and
+// measures against, the input surface in every case.
+TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {},
+                       TetStageInfo* info = nullptr);
+
+// Re-derives boundary_face_triangle, vertex_surface_triangle and input_vertex
+// of `tets` against `input` by closest points (see above).
+void link_to_input_surface(TetMesh& tets, const SurfaceMesh& input);
 
 // tetrahedralize() for a surface read from file `name`: errors about the input
 // (ExitCode::bad_input) are prefixed with the name, so the message names the file.
-TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name);
+TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name,
+                             TetStageInfo* info = nullptr);
 
-// The same in this process (no protection against TetGen's assert/exit).
+// TetGen alone, in this process (no protection against its assert/exit, no fallback).
 TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {});
 
 }  // namespace hexsweep

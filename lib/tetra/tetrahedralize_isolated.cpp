@@ -1,4 +1,4 @@
-// tetrahedralize(): TetGen in a forked child process. The child computes the
+// run_isolated(): a tet mesher (TetGen, Mesh_3) in a forked child process. The child computes the
 // TetMesh and streams it back through a pipe; an hexsweep::Error it throws is
 // sent back and rethrown here; if it dies (TetGen's assert() aborts, or it
 // calls exit()), the parent reports an InputError with the last line TetGen
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "mesh/error.h"
-#include "tetra/tetrahedralize.h"
+#include "tetra/isolated.h"
 
 namespace hexsweep {
 namespace {
@@ -78,9 +78,9 @@ std::string last_line(const std::string& path) {
 
 }  // namespace
 
-TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
+TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& mesher) {
   int fds[2];
-  if (::pipe(fds) != 0) return tetrahedralize_in_process(surface, config);
+  if (::pipe(fds) != 0) return work();
   char err_path[] = "/tmp/hexsweep-tetgen-XXXXXX";
   const int err_fd = ::mkstemp(err_path);
   std::fflush(nullptr);
@@ -92,7 +92,7 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
       ::close(err_fd);
       ::unlink(err_path);
     }
-    return tetrahedralize_in_process(surface, config);
+    return work();
   }
   if (pid == 0) {
     ::close(fds[0]);
@@ -103,7 +103,7 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     const int out = fds[1];
     char status = 0;
     try {
-      const TetMesh m = tetrahedralize_in_process(surface, config);
+      const TetMesh m = work();
       bool ok = write_all(out, &status, 1) && write_matrix(out, m.V) && write_matrix(out, m.T) &&
                 write_matrix(out, m.boundary_faces) && write_matrix(out, m.boundary_face_triangle) &&
                 write_matrix(out, m.vertex_surface_triangle) && write_matrix(out, m.input_vertex);
@@ -113,6 +113,17 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
       status = 1;
       const int code = int(e.code());
       const std::string what = e.what();
+      const long long len = (long long)what.size();
+      write_all(out, &status, 1);
+      write_all(out, &code, sizeof code);
+      write_all(out, &len, sizeof len);
+      write_all(out, what.data(), what.size());
+      std::fflush(nullptr);
+      ::_exit(0);
+    } catch (const std::exception& e) {  // CGAL's failed preconditions, bad_alloc
+      status = 1;
+      const int code = int(ExitCode::internal_error);
+      const std::string what = mesher + ": " + e.what();
       const long long len = (long long)what.size();
       write_all(out, &status, 1);
       write_all(out, &code, sizeof code);
@@ -167,28 +178,19 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     rd.matrix(m.vertex_surface_triangle);
     rd.matrix(m.input_vertex);
     if (rd.ok && rd.pos == buf.size()) return m;
-    throw InternalError("tetrahedralize: the TetGen process sent a damaged result");
+    throw InternalError("tetrahedralize: the " + mesher + " process sent a damaged result");
   }
   std::ostringstream msg;
-  msg << "TetGen failed on this surface";
+  msg << mesher << " failed on this surface";
   if (WIFSIGNALED(wstatus)) msg << " (it stopped with signal " << WTERMSIG(wstatus) << ")";
   else if (WIFEXITED(wstatus)) msg << " (it exited with status " << WEXITSTATUS(wstatus) << ")";
   if (!tetgen_said.empty()) {
-    // An assert message names TetGen's source file; keep the part after it.
+    // An assert message names the mesher's source file; keep the part after it.
     const size_t at = tetgen_said.find("Assertion");
     msg << ": " << (at != std::string::npos ? tetgen_said.substr(at) : tetgen_said);
   }
   msg << "; nearly touching or very thin parts can cause this: try another --tet-size or repair the surface";
   throw Error(ExitCode::bad_input, msg.str());
-}
-
-TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name) {
-  try {
-    return tetrahedralize(surface, config);
-  } catch (const Error& e) {
-    if (e.code() != ExitCode::bad_input || name.empty()) throw;
-    throw Error(e.code(), name + ": " + e.what());
-  }
 }
 
 }  // namespace hexsweep

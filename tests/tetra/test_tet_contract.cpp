@@ -172,13 +172,16 @@ namespace {
 
 // CGAL's pipe.off passes validation, but TetGen 1.5 fails an assert() on it,
 // which used to abort the whole program (exit 134). It runs in a child process
-// now: the failure is an input error naming TetGen's message.
+// now: without the fallbacks (tests/tetra/test_tet_fallback.cpp) the failure
+// is an input error naming TetGen's message.
 TEST(TetContract, TetGenAssertionIsAnInputErrorNotACrash) {
   const std::string path = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/pipe.off";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not fetched";
   const SurfaceMesh s = read_surface(path);
+  TetrahedralizeConfig no_fallback;
+  no_fallback.fallback = false;
   try {
-    tetrahedralize_input(s, {}, path);
+    tetrahedralize_input(s, no_fallback, path);
     FAIL() << "TetGen accepted pipe.off: pick another input for this test";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::bad_input);

@@ -1,0 +1,122 @@
+// tetrahedralize(): the tet stage's policy around the meshers: a coarser copy
+// for very fine inputs, TetGen, TetGen with safer switches, CGAL Mesh_3; and
+// the closest-point links to the input when the tets do not come from TetGen
+// on the input itself.
+#include <cmath>
+#include <sstream>
+
+#include "geometry/surface_projector.h"
+#include "mesh/error.h"
+#include "repair/simplify_surface.h"
+#include "tetra/isolated.h"
+#include "tetra/mesh3_tetrahedralize.h"
+#include "tetra/tetrahedralize.h"
+
+namespace hexsweep {
+namespace {
+
+double mean_edge(const SurfaceMesh& s) {
+  double sum = 0;
+  for (Eigen::Index f = 0; f < s.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) sum += (s.V.row(s.F(f, k)) - s.V.row(s.F(f, (k + 1) % 3))).norm();
+  return s.F.rows() > 0 ? sum / double(3 * s.F.rows()) : 0;
+}
+
+}  // namespace
+
+void link_to_input_surface(TetMesh& m, const SurfaceMesh& input) {
+  const SurfaceProjector on_input(input);
+  m.boundary_face_triangle.resize(m.boundary_faces.rows());
+  m.vertex_surface_triangle = Eigen::VectorXi::Constant(m.V.rows(), -1);
+  for (Eigen::Index b = 0; b < m.boundary_faces.rows(); ++b) {
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) c += m.V.row(m.boundary_faces(b, k)).transpose() / 3.0;
+    m.boundary_face_triangle[b] = on_input.closest(c).triangle;
+    for (int k = 0; k < 3; ++k) {
+      int& t = m.vertex_surface_triangle[m.boundary_faces(b, k)];
+      if (t < 0) t = on_input.closest(m.V.row(m.boundary_faces(b, k)).transpose()).triangle;
+    }
+  }
+  const SurfaceProjector on_tets(SurfaceMesh{m.V, m.boundary_faces});
+  m.input_vertex.resize(input.V.rows());
+  for (Eigen::Index i = 0; i < input.V.rows(); ++i) {
+    const Vec3 p = input.V.row(i).transpose();
+    const SurfacePoint q = on_tets.closest(p);
+    int best = m.boundary_faces(q.triangle, 0);
+    for (int k = 1; k < 3; ++k) {
+      const int v = m.boundary_faces(q.triangle, k);
+      if ((m.V.row(v).transpose() - p).squaredNorm() < (m.V.row(best).transpose() - p).squaredNorm()) best = v;
+    }
+    m.input_vertex[i] = best;
+  }
+}
+
+TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& config, TetStageInfo* info) {
+  const double h = config.tet_size * bounding_box_diagonal(surface.V);
+  std::vector<std::string> notes;
+  // A very fine input: mesh a coarser copy (TetGen keeps every input vertex,
+  // so a 345k-triangle surface gives a million tets whatever the tet size).
+  SurfaceMesh coarse;
+  bool simplified = false;
+  if (config.simplify_large && surface.F.rows() >= config.simplify_min_faces &&
+      mean_edge(surface) < config.simplify_below * h) {
+    if (auto s = simplify_surface(surface, 0.5 * h, config.simplify_distance * h)) {
+      coarse = std::move(*s);
+      simplified = true;
+      std::ostringstream line;
+      line << "tetrahedralised a simplified copy of the surface (" << surface.F.rows() << " -> " << coarse.F.rows()
+           << " triangles, within " << config.simplify_distance * h
+           << " of it); the hex mesh is still projected onto and measured against the input";
+      notes.push_back(line.str());
+    } else {
+      notes.push_back("the surface is much finer than the tet size, but simplifying it failed; tetrahedralised it as it is");
+    }
+  }
+  const SurfaceMesh& work = simplified ? coarse : surface;
+
+  auto finish = [&](TetMesh m, const std::string& mesher, bool relink) {
+    if (relink || simplified) link_to_input_surface(m, surface);
+    const TetStageInfo done{mesher, notes};
+    if (info) *info = done;
+    if (config.on_done) config.on_done(done);
+    return m;
+  };
+  std::string tetgen_error;
+  try {
+    return finish(run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen"), "TetGen", false);
+  } catch (const Error& e) {
+    if (!config.fallback || e.code() == ExitCode::unsupported_topology) throw;
+    tetgen_error = e.what();
+  }
+  TetrahedralizeConfig safer = config;
+  safer.preserve_surface = true;
+  safer.radius_edge = std::max(2.0, config.radius_edge);
+  std::string safer_error;
+  try {
+    notes.push_back("TetGen failed (" + tetgen_error + "); retried with -Y, radius-edge 2.0");
+    return finish(run_isolated([&] { return tetrahedralize_in_process(work, safer); }, "TetGen"), "TetGen (-Y q2.0 retry)",
+                  false);
+  } catch (const Error& e) {
+    safer_error = e.what();
+  }
+  try {
+    notes.back() = "TetGen failed (" + tetgen_error + "), also with -Y, radius-edge 2.0 (" + safer_error +
+                   "); tetrahedralised with CGAL Mesh_3";
+    return finish(run_isolated([&] { return tetrahedralize_mesh3(work, h); }, "CGAL Mesh_3"), "CGAL Mesh_3", true);
+  } catch (const Error& e) {
+    throw Error(ExitCode::bad_input, tetgen_error + "; the fallbacks failed too (TetGen -Y: " + safer_error +
+                                         "; CGAL Mesh_3: " + e.what() + ")");
+  }
+}
+
+TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeConfig& config, const std::string& name,
+                             TetStageInfo* info) {
+  try {
+    return tetrahedralize(surface, config, info);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::bad_input || name.empty()) throw;
+    throw Error(e.code(), name + ": " + e.what());
+  }
+}
+
+}  // namespace hexsweep
