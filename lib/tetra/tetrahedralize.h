@@ -35,7 +35,7 @@ struct TetrahedralizeConfig {
   // Inputs far finer than the tet size: when the mean input edge is shorter
   // than simplify_below x the tet edge h and the input has at least
   // simplify_min_faces triangles, tetrahedralise a copy simplified to edges of
-  // about h / 2 with a distance bound of simplify_distance x h
+  // about h / 3 with a distance bound of simplify_distance x h
   // (repair/simplify_surface.h), so the tet count follows the requested size.
   bool simplify_large = true;
   double simplify_below = 0.2;

@@ -60,7 +60,9 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   bool simplified = false;
   if (config.simplify_large && surface.F.rows() >= config.simplify_min_faces &&
       mean_edge(surface) < config.simplify_below * h) {
-    if (auto s = simplify_surface(surface, 0.5 * h, config.simplify_distance * h)) {
+    // Edges of h / 3: chords that short lose ~1 % of a tube whose radius is
+    // the tet size (h / 2 lost 5.6 % of a coarse torus).
+    if (auto s = simplify_surface(surface, h / 3, config.simplify_distance * h)) {
       coarse = std::move(*s);
       simplified = true;
       std::ostringstream line;

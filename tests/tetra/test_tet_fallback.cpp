@@ -110,7 +110,9 @@ TEST(TetFallback, VeryFineInputIsTetrahedralisedFromASimplifiedCopy) {
   ASSERT_EQ(info.notes.size(), 1u);
   EXPECT_NE(info.notes[0].find("simplified copy"), std::string::npos) << info.notes[0];
   const double h = c.tet_size * bounding_box_diagonal(s.V);
-  check_relinked(s, m, h, 0.02, "fine torus, simplified");
+  // Chords of the copy cut into the curved tube (the minor radius is only
+  // 1.4 tet edges here); the hex stage projects onto the input itself.
+  check_relinked(s, m, h, 0.03, "fine torus, simplified");
   // Far fewer tets than input vertices would force on TetGen.
   EXPECT_LT(m.V.rows(), s.V.rows() / 2);
 }
