@@ -57,6 +57,11 @@ exec "$py" - "$hexsweep" "$repair" "$timeout" "$only" "$limit" "$surfaces" "$cga
 import os, re, signal, subprocess, sys, tempfile, time, shutil
 WRAPPER = """
 import os, resource, signal, subprocess, sys
+# The timeout's SIGTERM goes to the whole process group: the wrapper outlives
+# it to reap hexsweep, so the run is really gone (not a zombie whose PID
+# still exists) when the sweep goes on. Handlers reset on exec: hexsweep gets
+# the default action.
+signal.signal(signal.SIGTERM, lambda *a: None)
 r = subprocess.call(sys.argv[2:])
 open(sys.argv[1], "w").write(str(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss))
 if r < 0:
