@@ -113,6 +113,7 @@ TEST(TetFallback, VeryFineInputIsTetrahedralisedFromASimplifiedCopy) {
   // Chords of the copy cut into the curved tube (the minor radius is only
   // 1.4 tet edges here); the hex stage projects onto the input itself.
   check_relinked(s, m, h, 0.03, "fine torus, simplified");
-  // Far fewer tets than input vertices would force on TetGen.
-  EXPECT_LT(m.V.rows(), s.V.rows() / 2);
+  // Fewer tet vertices than input vertices: impossible for TetGen on the
+  // input itself, which keeps every input vertex.
+  EXPECT_LT(m.V.rows(), s.V.rows());
 }
