@@ -212,7 +212,13 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
   };
   int rings = 3;
   grow(rings);
-  for (;;) {
+  // The best state seen (fewest inverted, then the highest minimum) is what
+  // the untangler returns: putting boundary vertices back onto the surface can
+  // fold what a step opened, and a hopeless start must not end worse.
+  Eigen::MatrixX3d best_V = mesh.V;
+  int best_inverted = r.initial_inverted;
+  double best_min = r.initial_min_quality;
+  for (int round = 0; round <= cfg.max_region_growths; ++round) {
     Problem P{mesh, vertex_hexes, motion, cfg, {}, {}, {}, {}, {}, {}, std::vector<int>(size_t(nv), -1),
               {},   {},           1};
     // Movable vertices: those of region hexes that may move.
@@ -242,7 +248,7 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
 
     double detmin = P.min_det();
     P.eps = detmin > 0 ? 1e-10 : std::sqrt(1e-12 + 0.04 * detmin * detmin);
-    int clean_steps = 0;
+    int clean_steps = 0, last_gain = 0;
     for (int step = 0; step < cfg.max_steps; ++step) {
       // Unknowns at the current positions (bases follow the moving mesh).
       int n = 0;
@@ -272,18 +278,28 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
       const double mu = (1 - sigma) * chi(detmin, P.eps);
       P.eps = detmin < mu ? 2 * std::sqrt(mu * (mu - detmin)) : 1e-10;
       r.inverted = count_inverted(mesh, &r.min_quality);
+      if (r.inverted < best_inverted || (r.inverted == best_inverted && r.min_quality > best_min)) {
+        best_V = mesh.V;
+        best_inverted = r.inverted;
+        best_min = r.min_quality;
+        last_gain = step;
+      }
       clean_steps = r.inverted == 0 ? clean_steps + 1 : 0;
       if (clean_steps > 0 && (clean_steps >= cfg.settle_steps || std::abs(E_prev - E) < 1e-5 * std::abs(E)))
         break;
+      if (r.inverted > 0 && step - last_gain >= cfg.patience) break;  // no progress at this region size
     }
     bool whole = true;
     for (char c : in_region) whole = whole && c;
-    if (r.inverted == 0 || whole) break;
+    if (best_inverted == 0 || whole) break;
     // Inversions left: enlarge the region around them (and what was there).
     for (int h = 0; h < nh; ++h) in_region[size_t(h)] = in_region[size_t(h)] || hex_quality(mesh, h) <= 0;
     rings *= 2;
     grow(rings);
   }
+  mesh.V = best_V;
+  r.inverted = best_inverted;
+  r.min_quality = best_min;
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }

@@ -25,7 +25,10 @@
 //     motion:       how each vertex may move (fixed vertices never move).
 //   Preconditions: conforming hex mesh in VTK node order, hexes meant to be
 //   positively oriented. Stops when no hex is inverted (scaled Jacobian <= 0)
-//   and the energy has settled, or after config.max_steps steps.
+//   and the energy has settled; a region that makes no progress for
+//   config.patience steps is grown (at most max_region_growths times). The
+//   mesh returned is the best state seen (fewest inverted, then the highest
+//   minimum scaled Jacobian), never worse than the input.
 #include <vector>
 
 #include "mesh/meshes.h"
@@ -39,6 +42,8 @@ struct UntangleConfig {
   double theta = 0.2;                // weight of the volume term (rest: shape term)
   bool interior_curves_free = true;  // interior singular-curve vertices move freely
   int settle_steps = 3;              // steps kept going after the last inversion is gone
+  int patience = 6;                  // steps without fewer inversions before the region grows
+  int max_region_growths = 3;        // region of 3 hex rings, then 6, 12, 24 (or the whole mesh)
 };
 
 struct UntangleResult {
