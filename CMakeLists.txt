@@ -79,7 +79,7 @@ hexsweep_module(NAME optimize DEPS hexsweep_quality hexsweep_geometry)
 hexsweep_module(NAME sweep DEPS hexsweep_skeleton2d hexsweep_optimize hexsweep_geometry hexsweep_validate hexsweep_tetra)
 hexsweep_module(NAME spline DEPS hexsweep_quality hexsweep_geometry)
 hexsweep_module(NAME iga_export DIR ${CMAKE_CURRENT_SOURCE_DIR}/iga_export
-                DEPS hexsweep_spline hdf5::hdf5_cpp hdf5::hdf5 pugixml::pugixml nlohmann_json::nlohmann_json)
+                DEPS hexsweep_spline hexsweep_io hdf5::hdf5_cpp hdf5::hdf5 pugixml::pugixml nlohmann_json::nlohmann_json)
 hexsweep_module(NAME report DEPS hexsweep_mesh nlohmann_json::nlohmann_json)
 hexsweep_module(NAME pipeline DEPS hexsweep_report hexsweep_io hexsweep_validate hexsweep_tetra hexsweep_sweep hexsweep_iga_export hexsweep_shapes)
 target_compile_definitions(hexsweep_pipeline PRIVATE HEXSWEEP_VERSION_STRING="${PROJECT_VERSION}")

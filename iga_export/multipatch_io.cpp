@@ -21,12 +21,12 @@ std::string extension(const std::string& path) {
 
 }  // namespace
 
-void write_multipatch(const std::string& path, const Multipatch& multipatch) {
+void write_multipatch(const std::string& path, const Multipatch& multipatch, VtkEncoding vtk_encoding) {
   const std::string e = extension(path);
   if (e == ".xml") return write_gismo_xml_file(path, multipatch);
   if (e == ".mfem" || e == ".mesh") return write_mfem_nurbs_file(path, multipatch);
   if (e == ".txt") return write_geopdes_txt_file(path, multipatch);
-  if (e == ".vtu") return write_vtk_bezier_file(path, multipatch);
+  if (e == ".vtu") return write_vtk_bezier_file(path, multipatch, vtk_encoding);
   if (e == ".h5" || e == ".hdf5") return write_hdf5_multipatch(path, multipatch);
   throw OutputError(path, "unknown spline file extension '" + e + "' (use .xml, .mfem, .txt, .vtu or .h5)");
 }

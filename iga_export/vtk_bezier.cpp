@@ -1,8 +1,9 @@
 #include "iga_export/vtk_bezier.h"
 
-#include <sstream>
+#include <tbb/parallel_for.h>
 
-#include "iga_export/text_scan.h"
+#include <algorithm>
+
 #include "iga_export/volume_check.h"
 #include "mesh/atomic_file.h"
 #include "spline/bezier_extraction.h"
@@ -34,14 +35,30 @@ int vtk_hex_point_index(int i, int j, int k, int p, int q, int r) {
   return offset + (i - 1) + (p - 1) * ((j - 1) + (q - 1) * (k - 1));
 }
 
-std::string vtk_bezier_string(const Multipatch& mp) {
-  using iga::format_double;
-  std::ostringstream pts, wts, det, conn, offs, types, degs, pid;
-  long long point_base = 0, cells = 0, offset = 0;
+VtkUnstructuredGrid vtk_bezier_grid(const Multipatch& mp) {
+  VtkUnstructuredGrid g;
+  g.version = "2.2";  // VTK >= 9.1 node order of higher-order hexahedra
+  g.point_data_attributes = {{"RationalWeights", "RationalWeights"}};
+  g.cell_data_attributes = {{"HigherOrderDegrees", "HigherOrderDegrees"}};
+  // One refined net per patch: every element's Bezier net, boundary points shared.
+  std::vector<SplineVolume> nets(mp.patches.size());
+  tbb::parallel_for(size_t(0), mp.patches.size(), [&](size_t p) { nets[p] = bezier_refinement(mp.patches[p]); });
+  Eigen::Index points = 0;
+  size_t cells = 0;
+  for (size_t p = 0; p < nets.size(); ++p) {
+    points += nets[p].control_points.rows();
+    size_t e = 1;
+    for (int d = 0; d < 3; ++d) e *= breaks(mp.patches[p].basis[size_t(d)]).size() - 1;
+    cells += e;
+  }
+  g.points.resize(points, 3);
+  Eigen::MatrixXd weights(points, 1), det(points, 1), degrees(Eigen::Index(cells), 3), patch_id(Eigen::Index(cells), 1);
+  g.offsets.reserve(cells);
+  g.types.assign(cells, vtk_bezier_hexahedron);
+  Eigen::Index point_base = 0, cell = 0;
   for (size_t p = 0; p < mp.patches.size(); ++p) {
     const SplineVolume& v = mp.patches[p];
-    // The refined net is every element's Bezier net, boundary points shared.
-    const SplineVolume net = bezier_refinement(v);
+    const SplineVolume& net = nets[p];
     std::array<int, 3> elements, count;
     // Parameter of each refined point: element start + local lattice fraction.
     std::array<std::vector<double>, 3> par;
@@ -56,71 +73,50 @@ std::string vtk_bezier_string(const Multipatch& mp) {
         par[size_t(d)].push_back(a + (b - a) * double(s - e * deg) / deg);
       }
     }
-    for (int k = 0; k < count[2]; ++k)
+    // det J at every net point: the basis per direction tabulated once, the
+    // evaluations independent, parallel over layers.
+    std::array<std::vector<BasisAt>, 3> basis;
+    for (int d = 0; d < 3; ++d)
+      for (double t : par[size_t(d)]) basis[size_t(d)].push_back(basis_at(v.basis[size_t(d)], t));
+    tbb::parallel_for(0, count[2], [&](int k) {
       for (int j = 0; j < count[1]; ++j)
         for (int i = 0; i < count[0]; ++i) {
-          const Eigen::Index r = net.index(i, j, k);
-          pts << format_double(net.control_points(r, 0)) << " " << format_double(net.control_points(r, 1)) << " "
-              << format_double(net.control_points(r, 2)) << "\n";
-          wts << format_double(net.rational() ? net.weights[r] : 1.0) << "\n";
+          const Eigen::Index r = net.index(i, j, k), at = point_base + r;
+          g.points.row(at) = net.control_points.row(r);
+          weights(at, 0) = net.rational() ? net.weights[r] : 1.0;
           Eigen::Matrix3d J;
-          evaluate_jacobian(v, Vec3(par[0][size_t(i)], par[1][size_t(j)], par[2][size_t(k)]), J);
-          det << format_double(J.determinant()) << "\n";
+          evaluate_jacobian(v, basis[0][size_t(i)], basis[1][size_t(j)], basis[2][size_t(k)], J);
+          // 0 instead of -0: the same bytes for the same geometry.
+          const double dj = J.determinant();
+          det(at, 0) = dj == 0 ? 0.0 : dj;
         }
+    });
     const int P = net.basis[0].degree, Q = net.basis[1].degree, R = net.basis[2].degree;
-    std::vector<long long> local(size_t((P + 1) * (Q + 1) * (R + 1)));
+    std::vector<std::int64_t> local(size_t((P + 1) * (Q + 1) * (R + 1)));
     for (int e2 = 0; e2 < elements[2]; ++e2)
       for (int e1 = 0; e1 < elements[1]; ++e1)
         for (int e0 = 0; e0 < elements[0]; ++e0) {
           for (int c = 0; c <= R; ++c)
             for (int b = 0; b <= Q; ++b)
               for (int a = 0; a <= P; ++a)
-                local[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] = point_base + net.index(e0 * P + a, e1 * Q + b, e2 * R + c);
-          for (size_t m = 0; m < local.size(); ++m) conn << (m ? " " : "") << local[m];
-          conn << "\n";
-          offset += (long long)local.size();
-          offs << offset << "\n";
-          types << "79\n";
-          degs << P << " " << Q << " " << R << "\n";
-          pid << p << "\n";
-          ++cells;
+                local[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] =
+                    point_base + net.index(e0 * P + a, e1 * Q + b, e2 * R + c);
+          g.connectivity.insert(g.connectivity.end(), local.begin(), local.end());
+          g.offsets.push_back(std::int64_t(g.connectivity.size()));
+          degrees.row(cell) << P, Q, R;
+          patch_id(cell, 0) = double(p);
+          ++cell;
         }
     point_base += net.control_points.rows();
   }
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"2.2\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-      << "  <UnstructuredGrid>\n"
-      << "    <Piece NumberOfPoints=\"" << point_base << "\" NumberOfCells=\"" << cells << "\">\n"
-      << "      <PointData RationalWeights=\"RationalWeights\">\n"
-      << "        <DataArray type=\"Float64\" Name=\"RationalWeights\" format=\"ascii\">\n" << wts.str()
-      << "        </DataArray>\n"
-      << "        <DataArray type=\"Float64\" Name=\"DetJ\" format=\"ascii\">\n" << det.str() << "        </DataArray>\n"
-      << "      </PointData>\n"
-      << "      <CellData HigherOrderDegrees=\"HigherOrderDegrees\">\n"
-      << "        <DataArray type=\"Int32\" Name=\"HigherOrderDegrees\" NumberOfComponents=\"3\" format=\"ascii\">\n"
-      << degs.str() << "        </DataArray>\n"
-      << "        <DataArray type=\"Int32\" Name=\"PatchId\" format=\"ascii\">\n" << pid.str() << "        </DataArray>\n"
-      << "      </CellData>\n"
-      << "      <Points>\n"
-      << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n" << pts.str()
-      << "        </DataArray>\n"
-      << "      </Points>\n"
-      << "      <Cells>\n"
-      << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n" << conn.str() << "        </DataArray>\n"
-      << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n" << offs.str() << "        </DataArray>\n"
-      << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n" << types.str() << "        </DataArray>\n"
-      << "      </Cells>\n"
-      << "    </Piece>\n"
-      << "  </UnstructuredGrid>\n"
-      << "</VTKFile>\n";
-  return out.str();
+  g.point_data = {{"RationalWeights", std::move(weights), false}, {"DetJ", std::move(det), false}};
+  g.cell_data = {{"HigherOrderDegrees", std::move(degrees), true}, {"PatchId", std::move(patch_id), true}};
+  return g;
 }
 
-void write_vtk_bezier_file(const std::string& path, const Multipatch& mp) {
+void write_vtk_bezier_file(const std::string& path, const Multipatch& mp, VtkEncoding encoding) {
   iga::check_multipatch_for_output(path, mp);
-  const std::string text = vtk_bezier_string(mp);
-  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+  write_vtu(path, vtk_bezier_grid(mp), encoding);
 }
 
 }  // namespace hexsweep

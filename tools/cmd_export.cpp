@@ -20,6 +20,7 @@ namespace {
 struct ExportOptions {
   std::string input, output;
   bool derive_topology = false;
+  bool ascii = false;  // .vtu as ASCII instead of zlib-compressed binary
 };
 
 void run_export(const ExportOptions& o, const GlobalOptions& global) {
@@ -35,7 +36,7 @@ void run_export(const ExportOptions& o, const GlobalOptions& global) {
     if (!iga::topology_from_corner_ids(ids, mp.interfaces, mp.boundary))
       throw InputError(o.input, "cannot derive a conforming topology from the patch corners");
   }
-  write_multipatch(o.output, mp);
+  write_multipatch(o.output, mp, o.ascii ? VtkEncoding::ascii : VtkEncoding::zlib);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!global.quiet) {
     std::error_code ec;
@@ -56,6 +57,7 @@ void add_export_command(CLI::App& app, Runner& run, const GlobalOptions& global)
   cmd->add_option("input", opts->input, "Spline file: .xml (G+Smo), .mfem/.mesh (MFEM NURBS), .txt (GeoPDEs), .h5")
       ->required();
   cmd->add_option("-o,--output", opts->output, "Output: .xml, .mfem, .txt, .vtu (Bezier hexahedra) or .h5")->required();
+  cmd->add_flag("--ascii", opts->ascii, "Write a .vtu output as ASCII text instead of zlib-compressed binary");
   cmd->add_flag("--derive-topology", opts->derive_topology,
                 "Derive interfaces and boundary from coinciding corners when the input has none");
   cmd->callback([opts, &run, &global] { run = [opts, &global] { run_export(*opts, global); }; });

@@ -25,6 +25,7 @@ struct FitOptions {
   std::string input, surface, output;
   FitConfig config;
   bool no_remedies = false;
+  bool ascii = false;  // .vtu as ASCII instead of zlib-compressed binary
 };
 
 std::string pct(double rel) {
@@ -51,6 +52,7 @@ void add_fit_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--boundary-weight", opt->config.boundary_weight, "Weight of samples on outer faces (default 10)")
       ->check(CLI::Range(1.0, 1e6));
+  cmd->add_flag("--ascii", opt->ascii, "Write a .vtu output as ASCII text instead of zlib-compressed binary");
   cmd->add_flag("--no-remedies", opt->no_remedies, "Report uncertified patches instead of trying remedies");
   cmd->callback([&run, &global, opt] {
     run = [&global, opt] {
@@ -70,7 +72,7 @@ void add_fit_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
       }
       FitReport rep;
       const Multipatch mp = fit_multipatch(mesh, bc, cfg, surface.get(), &rep);
-      write_multipatch(opt->output, mp);
+      write_multipatch(opt->output, mp, opt->ascii ? VtkEncoding::ascii : VtkEncoding::zlib);
       const double total = std::chrono::duration<double>(Clock::now() - t0).count();
 
       std::printf("input: %s (%ld hexes), %d blocks, %d edge classes, %d interfaces, %d boundary faces\n",

@@ -44,12 +44,14 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
 
   Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
   Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
+  const VtkEncoding encoding = o.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
   write_hex_mesh(o.output, h.mesh, {},
                  {{"scaled_jacobian", h.scaled_jacobian, false}, {"block", block, true},
-                  {"layout_patch", patch, true}, {"layer", layer, true}});
+                  {"layout_patch", patch, true}, {"layer", layer, true}},
+                 encoding);
   const std::filesystem::path out(o.output);
   const std::string vtp = (out.parent_path() / "base_complex.vtp").string();
-  write_vtp(vtp, base_complex_polydata(h.mesh, h.base_complex));
+  write_vtp(vtp, base_complex_polydata(h.mesh, h.base_complex), encoding);
 
   std::ostringstream line;
   line.precision(4);

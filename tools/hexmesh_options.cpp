@@ -26,6 +26,9 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "Input edges whose faces' normals differ by more than this (degrees) are creases the hex "
                   "boundary is snapped onto (default 45; 0: no snapping)")
       ->check(CLI::Range(0.0, 179.0));
+  cmd->add_flag("--ascii", s.ascii,
+                "Write .vtu/.vtp data arrays as ASCII text instead of zlib-compressed binary (larger, slower, "
+                "readable by eye)");
   cmd->add_flag("--largest-component", s.largest_component,
                 "Keep only the component enclosing the largest volume instead of failing");
 }

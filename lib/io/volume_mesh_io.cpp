@@ -3,6 +3,7 @@
 #include "io/volume_mesh_io.h"
 
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -33,7 +34,8 @@ Eigen::VectorXi cell_refs(const std::vector<VtkArray>& cell_data, Eigen::Index n
 
 template <class Cells>
 void write_vtu_cells(const std::string& path, const Eigen::MatrixX3d& V, const Cells& C, VtkCellType type,
-                     const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data) {
+                     const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
+                     VtkEncoding encoding) {
   VtkUnstructuredGrid g;
   g.points = V;
   const Eigen::Index k = C.cols();
@@ -46,20 +48,48 @@ void write_vtu_cells(const std::string& path, const Eigen::MatrixX3d& V, const C
   }
   g.point_data = point_data;
   g.cell_data = cell_data;
-  write_vtu(path, g);
+  write_vtu(path, g, encoding);
+}
+
+// Numbers are formatted with std::to_chars into one buffer per line: the same
+// text as `ostream << setprecision(17)` (printf "%.17g"), several times faster.
+void append_number(std::string& line, double v) {
+  char b[32];
+  line.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17).ptr);
+}
+void append_number(std::string& line, long long v) {
+  char b[24];
+  line.append(b, std::to_chars(b, b + sizeof b, v).ptr);
 }
 
 void write_medit_vertices(std::ostream& out, const Eigen::MatrixX3d& V, const Eigen::VectorXi& refs) {
   out << "MeshVersionFormatted 2\nDimension 3\n\nVertices\n" << V.rows() << '\n';
-  for (Eigen::Index i = 0; i < V.rows(); ++i) out << V(i, 0) << ' ' << V(i, 1) << ' ' << V(i, 2) << ' ' << refs[i] << '\n';
+  std::string line;
+  for (Eigen::Index i = 0; i < V.rows(); ++i) {
+    line.clear();
+    for (int d = 0; d < 3; ++d) {
+      append_number(line, V(i, d));
+      line += ' ';
+    }
+    append_number(line, (long long)refs[i]);
+    line += '\n';
+    out << line;
+  }
 }
 
 template <class Cells>
 void write_medit_cells(std::ostream& out, const char* keyword, const Cells& C, const Eigen::VectorXi& refs) {
   out << '\n' << keyword << '\n' << C.rows() << '\n';
+  std::string line;
   for (Eigen::Index c = 0; c < C.rows(); ++c) {
-    for (Eigen::Index j = 0; j < C.cols(); ++j) out << C(c, j) + 1 << ' ';  // MEDIT is 1-based
-    out << refs[c] << '\n';
+    line.clear();
+    for (Eigen::Index j = 0; j < C.cols(); ++j) {
+      append_number(line, (long long)C(c, j) + 1);  // MEDIT is 1-based
+      line += ' ';
+    }
+    append_number(line, (long long)refs[c]);
+    line += '\n';
+    out << line;
   }
 }
 
@@ -71,9 +101,9 @@ void check_cells(const std::string& path, Eigen::Index nv, const Eigen::MatrixXi
 }  // namespace
 
 void write_tet_mesh(const std::string& path, const TetMesh& m, const std::vector<VtkArray>& point_data,
-                    const std::vector<VtkArray>& cell_data) {
+                    const std::vector<VtkArray>& cell_data, VtkEncoding encoding) {
   const std::string ext = extension(path);
-  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.T, vtk_tetra, point_data, cell_data);
+  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.T, vtk_tetra, point_data, cell_data, encoding);
   if (ext != ".mesh") throw OutputError(path, "unknown tet mesh extension '" + ext + "' (use .mesh or .vtu)");
   check_cells(path, m.V.rows(), m.T);
   check_cells(path, m.V.rows(), m.boundary_faces);
@@ -93,9 +123,9 @@ void write_tet_mesh(const std::string& path, const TetMesh& m, const std::vector
 }
 
 void write_hex_mesh(const std::string& path, const HexMesh& m, const std::vector<VtkArray>& point_data,
-                    const std::vector<VtkArray>& cell_data) {
+                    const std::vector<VtkArray>& cell_data, VtkEncoding encoding) {
   const std::string ext = extension(path);
-  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.H, vtk_hexahedron, point_data, cell_data);
+  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.H, vtk_hexahedron, point_data, cell_data, encoding);
   if (ext != ".mesh") throw OutputError(path, "unknown hex mesh extension '" + ext + "' (use .mesh or .vtu)");
   check_cells(path, m.V.rows(), m.H);
   const Eigen::VectorXi href = cell_refs(cell_data, m.H.rows());

@@ -19,13 +19,14 @@ namespace hexsweep {
 // (else 0), vertex refs are 1 on the boundary and 0 inside, and the boundary
 // faces are written as Triangles whose ref is the input triangle index + 1.
 // Throws OutputError for another extension or when the file cannot be written.
+// .vtu data arrays are stored in `encoding` (io/vtk_writer.h; default zlib-compressed binary).
 void write_tet_mesh(const std::string& path, const TetMesh& mesh, const std::vector<VtkArray>& point_data = {},
-                    const std::vector<VtkArray>& cell_data = {});
+                    const std::vector<VtkArray>& cell_data = {}, VtkEncoding encoding = VtkEncoding::zlib);
 
 // Writes a hex mesh (.vtu or .mesh) like write_tet_mesh; in .mesh the first
 // one-column integer cell array (e.g. block id) becomes the hexes' reference ids.
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const std::vector<VtkArray>& point_data = {},
-                    const std::vector<VtkArray>& cell_data = {});
+                    const std::vector<VtkArray>& cell_data = {}, VtkEncoding encoding = VtkEncoding::zlib);
 
 // Reads an all-hex mesh from .mesh (MEDIT ASCII), .vtk (legacy, ASCII or
 // BINARY, versions 2-5.1) or .vtu (VTK XML: ascii, base64 binary, appended

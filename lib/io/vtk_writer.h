@@ -1,10 +1,18 @@
 #pragma once
-// VTK XML writers (.vtu unstructured grids, .vtp poly data) for ParaView and
-// python3-vtk9. Written atomically; ASCII for small files is not needed: data
-// is written as "ascii" DataArrays with 17 significant digits so files are
-// deterministic and exact.
+// VTK XML writers (.vtu unstructured grids, .vtp poly data) for ParaView,
+// python3-vtk9 and meshio. Written atomically. By default every DataArray is
+// binary in one <AppendedData encoding="raw"> section, zlib-compressed in
+// blocks (vtkZLibDataCompressor, header_type UInt64): VTK's own default form,
+// exact (doubles stay doubles) and about 5-10x smaller than ASCII. On request
+// the arrays are appended uncompressed, or written inline as ASCII with 17
+// significant digits (deterministic, exact, readable by eye).
+//
+// Inputs: a grid / poly data whose cells refer to existing points and whose
+// arrays have one row per point (cell). Throws InternalError for inconsistent
+// input (nothing is written then) and OutputError when the file cannot be written.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/meshes.h"
@@ -30,12 +38,23 @@ enum VtkCellType : std::uint8_t {
   vtk_bezier_hexahedron = 79,
 };
 
+// How DataArrays are stored (docs/formats.md, "VTK XML files").
+enum class VtkEncoding {
+  zlib,   // appended raw binary, zlib-compressed blocks (default)
+  raw,    // appended raw binary, uncompressed
+  ascii,  // inline ASCII (--ascii)
+};
+
 struct VtkUnstructuredGrid {
   Eigen::MatrixX3d points;
   std::vector<std::int64_t> connectivity;  // all cells' point ids, concatenated
   std::vector<std::int64_t> offsets;       // end of each cell in `connectivity`
   std::vector<std::uint8_t> types;         // VtkCellType per cell
   std::vector<VtkArray> point_data, cell_data;
+  // Attribute designations of the PointData / CellData elements, e.g.
+  // {"RationalWeights", "RationalWeights"} or {"Scalars", "scaled_jacobian"}.
+  std::vector<std::pair<std::string, std::string>> point_data_attributes, cell_data_attributes;
+  std::string version = "1.0";  // VTKFile version; 2.2 for VTK >= 9.1 higher-order node order
   void add_cell(VtkCellType type, const std::vector<std::int64_t>& ids);
 };
 
@@ -46,7 +65,8 @@ struct VtkPolyData {
   std::vector<VtkArray> point_data, cell_data;
 };
 
-void write_vtu(const std::string& path, const VtkUnstructuredGrid& grid);
-void write_vtp(const std::string& path, const VtkPolyData& poly);
+void write_vtu(const std::string& path, const VtkUnstructuredGrid& grid,
+               VtkEncoding encoding = VtkEncoding::zlib);
+void write_vtp(const std::string& path, const VtkPolyData& poly, VtkEncoding encoding = VtkEncoding::zlib);
 
 }  // namespace hexsweep

@@ -1,17 +1,29 @@
 #include "spline/spline_eval.h"
 
+#include <vector>
+
 #include "mesh/error.h"
 #include "spline/knot_vector.h"
 
 namespace hexsweep {
 
-Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d& J) {
-  thread_local std::vector<std::vector<double>> D[3];
-  int s[3], p[3];
-  for (int d = 0; d < 3; ++d) {
-    p[d] = vol.basis[size_t(d)].degree;
-    s[d] = basis_derivatives(vol.basis[size_t(d)], uvw[d], 1, D[d]);
-  }
+BasisAt basis_at(const KnotVector& basis, double t) {
+  thread_local std::vector<std::vector<double>> D;
+  BasisAt b;
+  b.span = basis_derivatives(basis, t, 1, D);
+  b.value = D[0];
+  b.derivative = D[1];
+  return b;
+}
+
+namespace {
+
+// The Jacobian sum over the (p+1)^3 control points of the spans; N[d] / dN[d]
+// point at degree+1 basis values / derivatives of direction d.
+Vec3 jacobian_sum(const SplineVolume& vol, const int s[3], const double* const N[3], const double* const dN[3],
+                  Eigen::Matrix3d& J) {
+  int p[3];
+  for (int d = 0; d < 3; ++d) p[d] = vol.basis[size_t(d)].degree;
   // Homogeneous sums: value and the three first derivatives of (w x, w).
   Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
   const bool rat = vol.rational();
@@ -22,8 +34,8 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d
         const double wt = rat ? vol.weights[id] : 1.0;
         Eigen::Vector4d c;
         c << wt * vol.control_points.row(id).transpose(), wt;
-        const double n0 = D[0][0][size_t(i)], n1 = D[1][0][size_t(j)], n2 = D[2][0][size_t(k)];
-        const double d0 = D[0][1][size_t(i)], d1 = D[1][1][size_t(j)], d2 = D[2][1][size_t(k)];
+        const double n0 = N[0][i], n1 = N[1][j], n2 = N[2][k];
+        const double d0 = dN[0][i], d1 = dN[1][j], d2 = dN[2][k];
         A += (n0 * n1 * n2) * c;
         Au += (d0 * n1 * n2) * c;
         Av += (n0 * d1 * n2) * c;
@@ -35,6 +47,28 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d
   J.col(1) = (Av.head<3>() - Av[3] * x) / w;
   J.col(2) = (Aw.head<3>() - Aw[3] * x) / w;
   return x;
+}
+
+}  // namespace
+
+Vec3 evaluate_jacobian(const SplineVolume& vol, const Vec3& uvw, Eigen::Matrix3d& J) {
+  thread_local std::vector<std::vector<double>> D[3];
+  int s[3];
+  const double *N[3], *dN[3];
+  for (int d = 0; d < 3; ++d) {
+    s[d] = basis_derivatives(vol.basis[size_t(d)], uvw[d], 1, D[d]);
+    N[d] = D[d][0].data();
+    dN[d] = D[d][1].data();
+  }
+  return jacobian_sum(vol, s, N, dN, J);
+}
+
+Vec3 evaluate_jacobian(const SplineVolume& vol, const BasisAt& u, const BasisAt& v, const BasisAt& w,
+                       Eigen::Matrix3d& J) {
+  const int s[3] = {u.span, v.span, w.span};
+  const double* N[3] = {u.value.data(), v.value.data(), w.value.data()};
+  const double* dN[3] = {u.derivative.data(), v.derivative.data(), w.derivative.data()};
+  return jacobian_sum(vol, s, N, dN, J);
 }
 
 Vec3 evaluate(const SplineVolume& vol, const Vec3& uvw) {

@@ -1,6 +1,8 @@
 #pragma once
 // Evaluation of tensor-product B-spline / NURBS volumes (multipatch.h):
 // points, first derivatives and the Jacobian matrix.
+#include <vector>
+
 #include "spline/multipatch.h"
 
 namespace hexsweep {
@@ -10,6 +12,20 @@ Vec3 evaluate(const SplineVolume& volume, const Vec3& uvw);
 
 // x(u, v, w) and J = [dx/du dx/dv dx/dw] (columns), rational when weights are set.
 Vec3 evaluate_jacobian(const SplineVolume& volume, const Vec3& uvw, Eigen::Matrix3d& J);
+
+// The non-zero basis functions and first derivatives of one direction at one
+// parameter (basis_derivatives with one derivative): tabulate them once per
+// parameter value when a tensor grid of points is evaluated.
+struct BasisAt {
+  int span = 0;
+  std::vector<double> value, derivative;  // degree + 1 each
+};
+BasisAt basis_at(const KnotVector& basis, double t);
+
+// evaluate_jacobian with the basis of each direction given; the same
+// arithmetic, so the same bits as evaluate_jacobian at (u, v, w).
+Vec3 evaluate_jacobian(const SplineVolume& volume, const BasisAt& u, const BasisAt& v, const BasisAt& w,
+                       Eigen::Matrix3d& J);
 
 // Parameter domain [lo, hi] of direction d.
 inline double domain_lo(const SplineVolume& v, int d) {

@@ -65,7 +65,7 @@ TEST(VtkWriter, CoordinatesRoundTripWith17Digits) {
   g.points << 1.0 / 3.0, -2.0 / 7.0, 1e-300;
   g.add_cell(vtk_vertex, {0});
   const std::string path = (dir / "p.vtu").string();
-  write_vtu(path, g);
+  write_vtu(path, g, VtkEncoding::ascii);
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find("<Points>");

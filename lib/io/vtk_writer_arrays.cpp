@@ -1,0 +1,222 @@
+// DataArray encoding for the VTK XML writers (see vtk_writer_arrays.h).
+#include "io/vtk_writer_arrays.h"
+
+#include <tbb/parallel_for.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "mesh/error.h"
+
+namespace hexsweep::detail {
+namespace {
+
+// Uncompressed bytes per zlib block. VTK's own writer uses 32 KiB; larger
+// blocks compress a little better and any size is read back.
+constexpr std::size_t kBlockBytes = std::size_t(1) << 18;
+// zlib settings per kind of data (measured on hex.vtu, docs/formats.md):
+// ids and labels compress 3-100x; level 3 gets nearly all of level 6's gain
+// at level 1's speed. Doubles compress by only 5-6 % with any level; Huffman
+// coding alone gets most of that at 2-3x the speed of level 1.
+struct ZlibSetting {
+  int level, strategy;
+};
+constexpr ZlibSetting kIntegerZlib{3, Z_DEFAULT_STRATEGY};
+constexpr ZlibSetting kFloatZlib{1, Z_HUFFMAN_ONLY};
+
+// One block with deflate (the zlib format `uncompress` reads), like compress2
+// but with a strategy.
+void deflate_block(const Bytef* in, std::size_t n, ZlibSetting z, std::string& out) {
+  z_stream s{};
+  if (deflateInit2(&s, z.level, Z_DEFLATED, 15, 8, z.strategy) != Z_OK)
+    throw InternalError("zlib: deflateInit failed");
+  out.resize(deflateBound(&s, uLong(n)));
+  s.next_in = const_cast<Bytef*>(in);
+  s.avail_in = uInt(n);
+  s.next_out = reinterpret_cast<Bytef*>(&out[0]);
+  s.avail_out = uInt(out.size());
+  const int rc = deflate(&s, Z_FINISH);
+  const std::size_t len = s.total_out;
+  deflateEnd(&s);
+  if (rc != Z_STREAM_END) throw InternalError("zlib compression failed");
+  out.resize(len);
+}
+
+bool host_little_endian() {
+  const std::uint16_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+void append_u64(std::string& s, std::uint64_t v) {
+  char b[8];
+  std::memcpy(b, &v, 8);
+  s.append(b, 8);
+}
+
+// Header + (compressed) payload of one array, in the appended-data layout.
+std::string encode(const void* data, std::size_t bytes, bool compress, ZlibSetting z) {
+  std::string out;
+  if (!compress) {
+    out.reserve(8 + bytes);
+    append_u64(out, bytes);
+    out.append(static_cast<const char*>(data), bytes);
+    return out;
+  }
+  const std::size_t blocks = bytes == 0 ? 0 : (bytes + kBlockBytes - 1) / kBlockBytes;
+  std::vector<std::string> packed(blocks);
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    const std::size_t at = b * kBlockBytes, n = std::min(kBlockBytes, bytes - at);
+    deflate_block(static_cast<const Bytef*>(data) + at, n, z, packed[b]);
+  });
+  std::size_t total = 8 * (3 + blocks);
+  for (const std::string& p : packed) total += p.size();
+  out.reserve(total);
+  append_u64(out, blocks);
+  append_u64(out, kBlockBytes);
+  append_u64(out, blocks == 0 ? 0 : bytes - (blocks - 1) * kBlockBytes);
+  for (const std::string& p : packed) append_u64(out, p.size());
+  for (std::string& p : packed) {
+    out += p;
+    std::string().swap(p);
+  }
+  return out;
+}
+
+void format(std::string& s, double v) {
+  char b[32];
+  // Same text as printf("%.17g"): every double round-trips exactly.
+  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
+  s.append(b, r.ptr);
+}
+template <class Int>
+void format(std::string& s, Int v) {
+  char b[24];
+  const auto r = std::to_chars(b, b + sizeof b, static_cast<long long>(v));
+  s.append(b, r.ptr);
+}
+
+template <class T>
+void write_ascii(std::ostream& xml, int indent, const std::vector<T>& values, int per_line) {
+  const std::string pad(std::size_t(indent + 2), ' ');
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i % std::size_t(per_line) == 0) {
+      if (i) {
+        line += '\n';
+        xml << line;
+      }
+      line = pad;
+    } else {
+      line += ' ';
+    }
+    format(line, values[i]);
+  }
+  if (!values.empty()) xml << line << '\n';
+}
+
+void open_tag(std::ostream& xml, int indent, const char* type, const std::string& name, int components,
+              const char* format) {
+  xml << std::string(std::size_t(indent), ' ') << "<DataArray type=\"" << type << '"';
+  if (!name.empty()) xml << " Name=\"" << name << '"';
+  if (components != 1) xml << " NumberOfComponents=\"" << components << '"';
+  xml << " format=\"" << format << '"';
+}
+
+template <class T>
+void add_any(VtkEncoding e, std::ostream& xml, int indent, const char* type, const std::string& name,
+             int components, const std::vector<T>& values, int per_line,
+             const std::function<void(const void*, std::size_t)>& binary) {
+  if (e != VtkEncoding::ascii) return binary(values.data(), values.size() * sizeof(T));
+  open_tag(xml, indent, type, name, components, "ascii");
+  xml << ">\n";
+  write_ascii(xml, indent, values, per_line);
+  xml << std::string(std::size_t(indent), ' ') << "</DataArray>\n";
+}
+
+}  // namespace
+
+std::string VtkArrayWriter::file_attributes() const {
+  std::string s = std::string(" byte_order=\"") + (host_little_endian() ? "LittleEndian" : "BigEndian") +
+                  "\" header_type=\"UInt64\"";
+  if (encoding_ == VtkEncoding::zlib) s += " compressor=\"vtkZLibDataCompressor\"";
+  return s;
+}
+
+void VtkArrayWriter::add_bytes(std::ostream& xml, int indent, const char* type, const std::string& name,
+                               int components, const void* data, std::size_t bytes) {
+  open_tag(xml, indent, type, name, components, "appended");
+  xml << " offset=\"" << appended_size_ << "\"/>\n";
+  const bool floating = std::string(type).rfind("Float", 0) == 0;
+  appended_.push_back(
+      encode(data, bytes, encoding_ == VtkEncoding::zlib, floating ? kFloatZlib : kIntegerZlib));
+  appended_size_ += appended_.back().size();
+}
+
+#define HEXSWEEP_ADD(T, TYPE)                                                                             \
+  void VtkArrayWriter::add(std::ostream& xml, int indent, const std::string& name, int components,        \
+                           const std::vector<T>& values, int per_line) {                                  \
+    add_any(encoding_, xml, indent, TYPE, name, components, values, per_line,                             \
+            [&](const void* d, std::size_t n) { add_bytes(xml, indent, TYPE, name, components, d, n); }); \
+  }
+HEXSWEEP_ADD(double, "Float64")
+HEXSWEEP_ADD(std::int32_t, "Int32")
+HEXSWEEP_ADD(std::int64_t, "Int64")
+HEXSWEEP_ADD(std::uint8_t, "UInt8")
+#undef HEXSWEEP_ADD
+
+void VtkArrayWriter::finish(std::ostream& out) {
+  if (encoding_ == VtkEncoding::ascii) return;
+  out << "  <AppendedData encoding=\"raw\">\n   _";
+  for (std::string& a : appended_) {
+    out.write(a.data(), std::streamsize(a.size()));
+    std::string().swap(a);
+  }
+  out << "\n  </AppendedData>\n";
+  appended_.clear();
+}
+
+std::vector<double> row_major(const Eigen::MatrixXd& m) {
+  std::vector<double> v(std::size_t(m.size()));
+  const Eigen::Index c = m.cols();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < c; ++j) v[std::size_t(i * c + j)] = m(i, j);
+  return v;
+}
+
+std::vector<double> row_major(const Eigen::MatrixX3d& m) {
+  std::vector<double> v(std::size_t(m.size()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < 3; ++j) v[std::size_t(i * 3 + j)] = m(i, j);
+  return v;
+}
+
+std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::string& what) {
+  std::vector<std::int32_t> v(std::size_t(m.size()));
+  const Eigen::Index c = m.cols();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < c; ++j) {
+      const double x = m(i, j);
+      if (!(std::abs(x) <= double(std::numeric_limits<std::int32_t>::max())))
+        throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
+      v[std::size_t(i * c + j)] = std::int32_t(std::llround(x));
+    }
+  return v;
+}
+
+void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
+             const std::vector<std::int64_t>& ids) {
+  const bool small = std::all_of(ids.begin(), ids.end(), [](std::int64_t i) {
+    return i >= 0 && i <= std::int64_t(std::numeric_limits<std::int32_t>::max());
+  });
+  if (!small || w.ascii()) return w.add(xml, indent, name, 1, ids, 16);
+  const std::vector<std::int32_t> narrow(ids.begin(), ids.end());
+  w.add(xml, indent, name, 1, narrow, 16);
+}
+
+}  // namespace hexsweep::detail

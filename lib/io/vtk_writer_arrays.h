@@ -1,0 +1,67 @@
+#pragma once
+// Internal to the VTK XML writers (vtk_writer.cpp, iga_export/vtk_bezier.cpp):
+// writes the <DataArray> elements of one file in the chosen encoding and, for
+// the binary encodings, the <AppendedData> section that holds their bytes.
+//
+// Binary layout (VTK File Formats, XML "appended" data, header_type UInt64):
+//   raw:  [UInt64 byte count][bytes]
+//   zlib: [UInt64 blocks][UInt64 block size][UInt64 last block size]
+//         [UInt64 compressed size per block][compressed blocks]
+// Blocks are compressed in parallel (TBB); the bytes are the same for any
+// thread count. Values are written in the host's byte order, which the file
+// declares (byte_order), as VTK does.
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "io/vtk_writer.h"
+
+namespace hexsweep::detail {
+
+class VtkArrayWriter {
+ public:
+  explicit VtkArrayWriter(VtkEncoding encoding) : encoding_(encoding) {}
+
+  // Attributes of the <VTKFile> element that depend on the encoding
+  // (byte_order, header_type, compressor), with a leading space.
+  std::string file_attributes() const;
+  bool ascii() const { return encoding_ == VtkEncoding::ascii; }
+
+  // One <DataArray> element (indented by `indent` spaces) with the given VTK
+  // type name, optional Name (empty: none) and component count. `values` are
+  // tuples one after another; ASCII puts `per_line` values on a line.
+  void add(std::ostream& xml, int indent, const std::string& name, int components,
+           const std::vector<double>& values, int per_line);
+  void add(std::ostream& xml, int indent, const std::string& name, int components,
+           const std::vector<std::int32_t>& values, int per_line);
+  void add(std::ostream& xml, int indent, const std::string& name, int components,
+           const std::vector<std::int64_t>& values, int per_line);
+  void add(std::ostream& xml, int indent, const std::string& name, int components,
+           const std::vector<std::uint8_t>& values, int per_line);
+
+  // Writes the <AppendedData> section (nothing for ASCII). Call once, after
+  // the closing tag of the data set element and before </VTKFile>.
+  void finish(std::ostream& out);
+
+ private:
+  void add_bytes(std::ostream& xml, int indent, const char* type, const std::string& name, int components,
+                 const void* data, std::size_t bytes);
+  VtkEncoding encoding_;
+  std::vector<std::string> appended_;  // encoded arrays in file order
+  std::uint64_t appended_size_ = 0;
+};
+
+// Tuples of an Eigen matrix one row after another (the order VTK stores them).
+std::vector<double> row_major(const Eigen::MatrixXd& m);
+std::vector<double> row_major(const Eigen::MatrixX3d& m);
+// Rounds to Int32; throws InternalError naming `what` for values out of range.
+std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::string& what);
+
+// Ids as Int32 when they all fit (smaller files; VTK reads either), else Int64.
+// Writes the array through `w`.
+void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
+             const std::vector<std::int64_t>& ids);
+
+}  // namespace hexsweep::detail
