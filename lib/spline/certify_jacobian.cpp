@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -231,6 +232,14 @@ void scaled_jacobian_gauss(const SplineVolume& vol, double& min, double& mean, V
     g[d] = gauss_legendre_nodes(vol.basis[size_t(d)].degree + 1);
   }
   const int ne[3] = {int(br[0].size()) - 1, int(br[1].size()) - 1, int(br[2].size()) - 1};
+  // Basis at every Gauss parameter of every element, per direction (tabulated
+  // once instead of once per point: the same numbers, a fraction of the work).
+  std::array<std::vector<BasisAt>, 3> basis;
+  for (int d = 0; d < 3; ++d)
+    for (int e = 0; e < ne[d]; ++e)
+      for (double s : g[d])
+        basis[size_t(d)].push_back(
+            basis_at(vol.basis[size_t(d)], br[d][size_t(e)] + s * (br[d][size_t(e + 1)] - br[d][size_t(e)])));
   const size_t total = size_t(ne[0]) * size_t(ne[1]) * size_t(ne[2]);
   std::vector<double> emin(total), esum(total);
   std::vector<Vec3> earg(total);
@@ -242,15 +251,17 @@ void scaled_jacobian_gauss(const SplineVolume& vol, double& min, double& mean, V
     double mn = std::numeric_limits<double>::infinity(), sum = 0;
     int cnt = 0;
     Vec3 arg = Vec3::Zero();
-    for (double a : g[2])
-      for (double b : g[1])
-        for (double c : g[0]) {
-          const double s[3] = {c, b, a};
+    const size_t n0 = g[0].size(), n1 = g[1].size(), n2 = g[2].size();
+    for (size_t a = 0; a < n2; ++a)
+      for (size_t b = 0; b < n1; ++b)
+        for (size_t c = 0; c < n0; ++c) {
+          const double s[3] = {g[0][c], g[1][b], g[2][a]};
           Vec3 uvw;
           for (int d = 0; d < 3; ++d)
             uvw[d] = br[d][size_t(ei[d])] + s[d] * (br[d][size_t(ei[d] + 1)] - br[d][size_t(ei[d])]);
           Eigen::Matrix3d J;
-          evaluate_jacobian(vol, uvw, J);
+          evaluate_jacobian(vol, basis[0][size_t(ei[0]) * n0 + c], basis[1][size_t(ei[1]) * n1 + b],
+                            basis[2][size_t(ei[2]) * n2 + a], J);
           const double den = J.col(0).norm() * J.col(1).norm() * J.col(2).norm();
           const double sj = den > 0 ? std::clamp(J.determinant() / den, -1.0, 1.0) : -1.0;
           if (sj < mn) {

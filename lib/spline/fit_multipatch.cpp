@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -130,6 +131,44 @@ int conjugate_gradient_3(const Eigen::SparseMatrix<double, Eigen::RowMajor>& K, 
   }
   return it;
 }
+
+// Forward iterator over a list of triplet lists, as if they were one list.
+class ChainedTriplets {
+ public:
+  using Lists = std::vector<std::vector<Eigen::Triplet<double>>>;
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = Eigen::Triplet<double>;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const value_type*;
+  using reference = const value_type&;
+  static ChainedTriplets begin(const Lists& l) { return ChainedTriplets(&l, 0, 0).skip_empty(); }
+  static ChainedTriplets end(const Lists& l) { return ChainedTriplets(&l, l.size(), 0); }
+  reference operator*() const { return (*lists_)[list_][item_]; }
+  pointer operator->() const { return &**this; }
+  ChainedTriplets& operator++() {
+    ++item_;
+    return skip_empty();
+  }
+  ChainedTriplets operator++(int) {
+    ChainedTriplets t = *this;
+    ++*this;
+    return t;
+  }
+  bool operator==(const ChainedTriplets& o) const { return list_ == o.list_ && item_ == o.item_; }
+  bool operator!=(const ChainedTriplets& o) const { return !(*this == o); }
+
+ private:
+  ChainedTriplets(const Lists* l, size_t list, size_t item) : lists_(l), list_(list), item_(item) {}
+  ChainedTriplets& skip_empty() {
+    while (list_ < lists_->size() && item_ >= (*lists_)[list_].size()) {
+      ++list_;
+      item_ = 0;
+    }
+    return *this;
+  }
+  const Lists* lists_;
+  size_t list_, item_;
+};
 
 struct Term {
   double coef;
@@ -344,19 +383,14 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
               }
         }
   });
-  size_t ntrip = 0;
-  for (const auto& t : trip) ntrip += t.size();
-  std::vector<Eigen::Triplet<double>> all;
-  all.reserve(ntrip);
-  for (auto& t : trip) {
-    all.insert(all.end(), t.begin(), t.end());
-    std::vector<Eigen::Triplet<double>>().swap(t);
-  }
   Eigen::MatrixX3d solution;
   if (nfree > 0) {
+    // Straight from the per-patch lists, in the same order as one concatenated
+    // list (so duplicates sum in the same order: the same matrix bit for bit),
+    // without a second copy of all triplets.
     Eigen::SparseMatrix<double> K(nfree, nfree);
-    K.setFromTriplets(all.begin(), all.end());
-    std::vector<Eigen::Triplet<double>>().swap(all);
+    K.setFromTriplets(ChainedTriplets::begin(trip), ChainedTriplets::end(trip));
+    for (auto& t : trip) std::vector<Eigen::Triplet<double>>().swap(t);
     Eigen::MatrixX3d F = Eigen::MatrixX3d::Zero(nfree, 3);
     for (const auto& r : rhs)
       for (const auto& e : r) F.row(e.first) += e.second;
@@ -371,6 +405,7 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
       // direct factorisation. All three coordinates at once, matrix-vector
       // products parallel over rows.
       const Eigen::SparseMatrix<double, Eigen::RowMajor> Kfull = K.selfadjointView<Eigen::Lower>();
+      K = Eigen::SparseMatrix<double>();  // the lower half is not needed any more: free it before CG
       const int iters = conjugate_gradient_3(Kfull, F, solution, 1e-10, 4000);
       if (report) report->solver_iterations = iters;
     }
