@@ -1,10 +1,11 @@
 #include "pipeline/base_complex_polydata.h"
 
+#include <cstdint>
+
 namespace hexsweep {
 
 VtkPolyData base_complex_polydata(const HexMesh& mesh, const BaseComplex& bc) {
   VtkPolyData p;
-  p.points = mesh.V;
   std::vector<double> kind, valence, block;
   for (size_t e = 0; e < bc.singular_edges.size(); ++e) {
     p.lines.push_back({bc.singular_edges[e][0], bc.singular_edges[e][1]});
@@ -32,6 +33,27 @@ VtkPolyData base_complex_polydata(const HexMesh& mesh, const BaseComplex& bc) {
         block.push_back(double(b));
       }
   }
+  // Only the mesh vertices the lines use, in order of first use: the file
+  // stays proportional to the base complex, not to the mesh. The point data
+  // `mesh_vertex` keeps the link to hex.vtu.
+  std::vector<std::int64_t> compact(size_t(mesh.V.rows()), -1);
+  std::vector<std::int64_t> used;
+  for (auto& line : p.lines)
+    for (std::int64_t& v : line) {
+      std::int64_t& c = compact[size_t(v)];
+      if (c < 0) {
+        c = std::int64_t(used.size());
+        used.push_back(v);
+      }
+      v = c;
+    }
+  p.points.resize(Eigen::Index(used.size()), 3);
+  Eigen::MatrixXd mesh_vertex(Eigen::Index(used.size()), 1);
+  for (size_t i = 0; i < used.size(); ++i) {
+    p.points.row(Eigen::Index(i)) = mesh.V.row(Eigen::Index(used[i]));
+    mesh_vertex(Eigen::Index(i), 0) = double(used[i]);
+  }
+  p.point_data.push_back({"mesh_vertex", mesh_vertex, true});
   auto column = [](const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).eval();
   };
