@@ -229,6 +229,13 @@ nlohmann::json to_json(const RunReport& r) {
   j["timings_s"] = timings;
   j["stages"] = stages;
   j["peak_memory_mb"] = optional_number(r.peak_memory_mb);
+  json resources = json::array();
+  for (const StageResources& s : r.stage_resources)
+    resources.push_back({{"stage", s.stage},
+                         {"wall_s", number(s.wall_s)},
+                         {"cpu_s", optional_number(s.cpu_s)},
+                         {"peak_memory_mb", optional_number(s.peak_memory_mb)}});
+  j["stage_resources"] = resources;
   j["warnings"] = r.warnings;
   j["output_files"] = r.output_files;
   return j;
@@ -389,6 +396,19 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
     r.total_s = rd.opt_real(*t, "timings_s", "total");
   }
   r.peak_memory_mb = rd.opt_real(j, "", "peak_memory_mb");
+  if (const json* a = rd.maybe(j, "stage_resources")) {  // absent in reports written before it existed
+    if (!a->is_array()) rd.fail("stage_resources", "must be an array");
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::string path = "stage_resources[" + std::to_string(i) + "]";
+      const json& e = (*a)[i];
+      StageResources s;
+      s.stage = rd.text(e, path, "stage");
+      s.wall_s = rd.real(e, path, "wall_s");
+      s.cpu_s = rd.opt_real(e, path, "cpu_s");
+      s.peak_memory_mb = rd.opt_real(e, path, "peak_memory_mb");
+      r.stage_resources.push_back(s);
+    }
+  }
   r.warnings = rd.strings(j, "", "warnings");
   r.output_files = rd.strings(j, "", "output_files");
   return r;

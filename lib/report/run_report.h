@@ -119,6 +119,17 @@ struct PatchesReport {
   std::vector<PatchEntry> per_patch;
 };
 
+// Resources of one stage as the run announced it (its progress line): wall
+// and CPU seconds (all threads; TetGen's child process included) and the peak
+// resident set size while the stage ran. A stage announced as "hexes" covers
+// the timings assemble, optimize and quality.
+struct StageResources {
+  std::string stage;
+  double wall_s = 0;
+  std::optional<double> cpu_s;
+  std::optional<double> peak_memory_mb;  // empty where the kernel cannot reset the peak (no /proc/self/clear_refs)
+};
+
 struct RunReport {
   std::string tool_version;                 // e.g. "0.1.0"
   std::vector<std::string> command_line;    // argv as given
@@ -134,6 +145,7 @@ struct RunReport {
   std::vector<std::pair<std::string, double>> timings_s;
   std::optional<double> total_s;
   std::optional<double> peak_memory_mb;
+  std::vector<StageResources> stage_resources;  // in execution order (empty in older reports)
   std::vector<std::string> warnings;
   std::vector<std::string> output_files;  // file names relative to the output folder
 };
