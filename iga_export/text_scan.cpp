@@ -1,6 +1,7 @@
 #include "iga_export/text_scan.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -131,9 +132,11 @@ bool parse_int(const std::string& s, long long& value) {
 
 std::string format_double(double value) {
   if (value == 0) return "0";  // also maps -0 to 0: same bytes for the same geometry
+  // Same text as printf("%.17g") (std::to_chars with a precision is specified
+  // so), several times faster: the text writers spend most of their time here.
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", value);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 17);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace hexsweep::iga

@@ -12,10 +12,13 @@
 #include "iga_export/multipatch_io.h"
 #include "pipeline/base_complex_polydata.h"
 #include "pipeline/builtin_example.h"
+#include "pipeline/stage_meter.h"
 #include "pipeline/staged_directory.h"
 #include "report/report_html.h"
 #include "report/report_pictures.h"
 #include "spline/fit_multipatch.h"
+
+#include <tbb/task_group.h>
 
 namespace hexsweep {
 namespace {
@@ -161,6 +164,8 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   StagedDirectory out(rc.output_dir);
 
   std::string name;
+  StageMeter meter;
+  meter.start("read");
   const auto t_read = Clock::now();
   const SurfaceMesh surface = load_input_surface(rc.input, config.sweep, name, say);
   const double seconds_read = seconds_since(t_read);
@@ -174,6 +179,7 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
 
   const int stage_count = hexmesh_pipeline_stages + kLaterStages;
   config.progress = [&](const std::string& what, int k, int) {
+    meter.start(what);
     std::ostringstream line;
     line << "[" << k << "/" << stage_count << "] " << what << " (" << (100 * (k - 1)) / stage_count << "%)";
     say(line.str());
@@ -181,6 +187,7 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   int stage = hexmesh_pipeline_stages;
   auto progress = [&](const std::string& what) {
+    meter.start(what);
     ++stage;
     std::ostringstream line;
     line << "[" << stage << "/" << stage_count << "] " << what << " (" << (100 * (stage - 1)) / stage_count << "%)";
@@ -212,17 +219,24 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
 
   progress("export");
   auto t0 = Clock::now();
-  Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
-  Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
-  const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false},
-                                           {"block", block, true},
-                                           {"layout_patch", patch, true},
-                                           {"layer", layer, true}};
-  write_hex_mesh(out.path("hex.vtu"), h.mesh, {}, cell_data);
-  write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data);
-  write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex));
-  for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
-    write_multipatch(out.path(file), mp);
+  {
+    const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
+    Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
+    Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
+    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false},
+                                             {"block", block, true},
+                                             {"layout_patch", patch, true},
+                                             {"layer", layer, true}};
+    // The files are independent: written concurrently (each writer is itself
+    // parallel where it can be). Any writer's error is rethrown by wait().
+    tbb::task_group writers;
+    writers.run([&] { write_hex_mesh(out.path("hex.vtu"), h.mesh, {}, cell_data, encoding); });
+    writers.run([&] { write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data); });
+    writers.run([&] { write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding); });
+    for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
+      writers.run([&, file] { write_multipatch(out.path(file), mp, encoding); });
+    writers.wait();
+  }
   rep.timings_s.push_back({"export", seconds_since(t0)});
 
   progress("report");
@@ -245,9 +259,13 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   result.quality_ok = result.quality_problem.empty();
   if (!result.quality_ok) rep.warnings.push_back("quality: " + result.quality_problem);
 
-  rep.total_s = seconds_since(t_start);
-  rep.peak_memory_mb = peak_memory_mb();
   const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges);
+  rep.total_s = seconds_since(t_start);
+  // Stage peaks reset the kernel's high-water mark: the run's peak is the
+  // largest of them (or, where resets are refused, the process's own figure).
+  meter.finish();
+  rep.stage_resources = meter.stages();
+  rep.peak_memory_mb = std::max(meter.peak_mb().value_or(0.0), peak_memory_mb());
   write_report_files(out.path(""), rep, pictures);
 
   progress("commit");

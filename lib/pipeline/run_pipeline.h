@@ -33,6 +33,7 @@ struct HexmeshSettings {
   bool largest_component = false;
   std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
+  bool ascii = false;         // .vtu/.vtp with ASCII data arrays instead of zlib-compressed binary
 };
 
 struct RunConfig : HexmeshSettings {
