@@ -58,3 +58,9 @@ foreach(_dir ${_test_dirs})
     gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endforeach()
 endforeach()
+
+# The scaling benchmark (bench/bench_scaling.sh) at its smallest size: it must
+# run and print its table with a row for the run; no timing is asserted.
+add_test(NAME bench_scaling_smallest
+         COMMAND bash -c "out=$(HEXSWEEP='$<TARGET_FILE:hexsweep>' bash '${CMAKE_SOURCE_DIR}/bench/bench_scaling.sh' --sizes 20k --threads 2) && echo \"$out\" && echo \"$out\" | grep -Eq '^[|] 20k [|] 2 [|] [0-9]+ [|] [0-9.]+ [|]'")
+set_tests_properties(bench_scaling_smallest PROPERTIES TIMEOUT 900)
