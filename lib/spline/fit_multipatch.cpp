@@ -383,6 +383,9 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
               }
         }
   });
+  // The lists were reserved for full stencils; give the unused part back
+  // before the matrix is built (it would otherwise stay resident at the peak).
+  for (auto& t : trip) t.shrink_to_fit();
   Eigen::MatrixX3d solution;
   if (nfree > 0) {
     // Straight from the per-patch lists, in the same order as one concatenated
