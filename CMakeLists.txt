@@ -64,6 +64,10 @@ hexsweep_module(NAME io DEPS hexsweep_mesh OpenMeshCore pugixml::pugixml z)
 hexsweep_module(NAME repair DEPS hexsweep_mesh CGAL::CGAL)
 hexsweep_module(NAME validate DEPS hexsweep_mesh hexsweep_repair CGAL::CGAL)
 hexsweep_module(NAME tetra DEPS hexsweep_mesh hexsweep_repair hexsweep_geometry CGAL::CGAL ${TETGEN_LIBRARY})
+# GCC 12 reports -Wmaybe-uninitialized inside boost::detail::edge_desc_impl as
+# CGAL Mesh_3 instantiates it (a false positive in third-party templates that
+# -isystem does not silence, because the instantiation is in our file).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/tetra/mesh3_tetrahedralize.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_compile_definitions(hexsweep_tetra PRIVATE TETLIBRARY)
 hexsweep_module(NAME geometry DEPS hexsweep_mesh CGAL::CGAL)
 hexsweep_module(NAME field DEPS hexsweep_mesh ${CHOLMOD_LIBRARY} nlohmann_json::nlohmann_json)
