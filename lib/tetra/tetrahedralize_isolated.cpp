@@ -102,6 +102,17 @@ TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& me
     }
     const int out = fds[1];
     char status = 0;
+    // The error record the parent reads: status 1, exit code, message.
+    auto send_error = [&](int code, const std::string& what) {
+      status = 1;
+      const long long len = (long long)what.size();
+      write_all(out, &status, 1);
+      write_all(out, &code, sizeof code);
+      write_all(out, &len, sizeof len);
+      write_all(out, what.data(), what.size());
+      std::fflush(nullptr);
+      ::_exit(0);
+    };
     try {
       const TetMesh m = work();
       bool ok = write_all(out, &status, 1) && write_matrix(out, m.V) && write_matrix(out, m.T) &&
@@ -110,27 +121,9 @@ TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& me
       std::fflush(nullptr);
       ::_exit(ok ? 0 : 3);
     } catch (const Error& e) {
-      status = 1;
-      const int code = int(e.code());
-      const std::string what = e.what();
-      const long long len = (long long)what.size();
-      write_all(out, &status, 1);
-      write_all(out, &code, sizeof code);
-      write_all(out, &len, sizeof len);
-      write_all(out, what.data(), what.size());
-      std::fflush(nullptr);
-      ::_exit(0);
+      send_error(int(e.code()), e.what());
     } catch (const std::exception& e) {  // CGAL's failed preconditions, bad_alloc
-      status = 1;
-      const int code = int(ExitCode::internal_error);
-      const std::string what = mesher + ": " + e.what();
-      const long long len = (long long)what.size();
-      write_all(out, &status, 1);
-      write_all(out, &code, sizeof code);
-      write_all(out, &len, sizeof len);
-      write_all(out, what.data(), what.size());
-      std::fflush(nullptr);
-      ::_exit(0);
+      send_error(int(ExitCode::internal_error), mesher + ": " + e.what());
     } catch (...) {
       std::fflush(nullptr);
       ::_exit(4);
