@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "check_page.h"
 #include "commands.h"
 #include "iga_export/multipatch_io.h"
 #include "iga_export/patch_topology.h"
@@ -258,7 +258,6 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
   if (!json_out.empty()) write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   if (!outputs.html.empty()) {
     const auto t4 = std::chrono::steady_clock::now();
-    const auto t_page = t4;
     pr.jacobian.certified_positive = !mp.patches.empty() && certified == int(mp.patches.size());
     pr.jacobian.min_det_bound = mp.patches.empty() ? 0 : min_bound;
     pr.jacobian.scaled_min = mp.patches.empty() ? 0 : sj_all_min;
@@ -286,13 +285,7 @@ void check_spline_file(const std::string& path, const CheckOutputs& outputs) {
     if (!outputs.surface.empty()) rep.timings_s.push_back({"deviation", deviation_seconds});
     const ReportPictures pictures = report_pictures_from_multipatch(mp);
     rep.timings_s.push_back({"report", since(t4)});
-    rep.total_s = since(t_start);
-    rep.peak_memory_mb = peak_memory_mb();
-    write_report_html(outputs.html, rep, pictures);
-    std::cout << "wrote " << outputs.html << " (" << std::filesystem::file_size(outputs.html)
-              << " bytes, page built in "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_page).count() << " s)\n"
-              << std::flush;
+    write_check_page(outputs.html, rep, pictures, t_start, t4);
   }
   if (negative + undecided > 0)
     throw QualityError(path + ": " + std::to_string(negative + undecided) +

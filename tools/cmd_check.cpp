@@ -12,7 +12,6 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -20,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "check_page.h"
 #include "commands.h"
 #include "io/volume_mesh_io.h"
 #include "mesh/atomic_file.h"
@@ -205,19 +205,12 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   if (!json_out.empty()) write_file_atomically(json_out, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   if (!outputs.html.empty()) {
     const auto t_report = std::chrono::steady_clock::now();
-    const auto t_page = t_report;
     const ReportPictures pictures = report_pictures_from_hex(mesh, hex_block, singular, sj);
     rep.timings_s = {{"read", read_seconds},
                      {"quality", quality_seconds},
                      {"base complex", base_complex_seconds},
                      {"report", seconds_since(t_report)}};
-    rep.total_s = seconds_since(t_start);
-    rep.peak_memory_mb = peak_memory_mb();
-    write_report_html(outputs.html, rep, pictures);
-    std::cout << "wrote " << outputs.html << " (" << std::filesystem::file_size(outputs.html)
-              << " bytes, page built in "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t_page).count() << " s)\n"
-              << std::flush;
+    write_check_page(outputs.html, rep, pictures, t_start, t_report);
   }
   if (code == ExitCode::quality_failure)
     throw QualityError(path + ": " + std::to_string(q.inverted) + " hexes with scaled Jacobian <= 0");
