@@ -47,6 +47,13 @@ std::vector<std::vector<int>> colour_vertices(const HexMesh& mesh, const HexStru
   return classes;
 }
 
+// Mean length of the mesh edges at v (0 for an isolated vertex).
+double mean_edge_at(const HexMesh& mesh, const HexStructure& s, int v) {
+  double sum = 0;
+  for (int w : s.neighbours[size_t(v)]) sum += (mesh.V.row(w) - mesh.V.row(v)).norm();
+  return s.neighbours[size_t(v)].empty() ? 0.0 : sum / double(s.neighbours[size_t(v)].size());
+}
+
 struct Context {
   HexMesh& mesh;
   const HexStructure& s;
@@ -102,11 +109,7 @@ struct Context {
     return m / double(nb->size());
   }
 
-  double mean_edge(int v) const {
-    double sum = 0;
-    for (int w : s.neighbours[size_t(v)]) sum += (mesh.V.row(w) - mesh.V.row(v)).norm();
-    return s.neighbours[size_t(v)].empty() ? 0.0 : sum / double(s.neighbours[size_t(v)].size());
-  }
+  double mean_edge(int v) const { return mean_edge_at(mesh, s, v); }
 
   // Pattern search raising v's local minimum quality.
   // Lexicographic: the minimum never drops; at an equal minimum the capped
@@ -227,9 +230,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     for (int v = 0; v < nv; ++v) {
       if (s.mobility[size_t(v)] != VertexMobility::curve || s.boundary_neighbours[size_t(v)].empty()) continue;
       if (!snap.vertex_chain.empty() && snap.vertex_chain[size_t(v)] >= 0) continue;
-      double edge = 0;
-      for (int w : s.neighbours[size_t(v)]) edge += (mesh.V.row(w) - mesh.V.row(v)).norm();
-      edge /= std::max<size_t>(1, s.neighbours[size_t(v)].size());
+      const double edge = mean_edge_at(mesh, s, v);
       bool near_crease = false;
       for (int c = 0; c < int(features->chains.size()) && !near_crease; ++c) {
         double d = 0;

@@ -52,6 +52,15 @@ void parallel_each(size_t n, const std::vector<SliceComponent>& slices, F f) {
 
 }  // namespace
 
+double slice_area(const SliceComponent& s) {
+  double A = 0;
+  for (int f = 0; f < s.F.rows(); ++f) {
+    const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
+    A += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return A;
+}
+
 bool can_leave_out(const std::vector<char>& failed) {
   size_t count = 0, run = 0, longest = 0;
   for (char f : failed) {
@@ -66,14 +75,11 @@ LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& sli
   std::vector<double> as, bs, areas;
   for (const auto& s : slices) {
     if (s.boundary_loops.empty()) continue;
-    double P = 0, A = 0;
+    double P = 0;
+    const double A = slice_area(s);
     const auto& loop = s.boundary_loops[0];
     for (size_t i = 0; i < loop.size(); ++i)
       P += (s.V.row(loop[(i + 1) % loop.size()]) - s.V.row(loop[i])).norm();
-    for (int f = 0; f < s.F.rows(); ++f) {
-      const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
-      A += 0.5 * (b - a).cross(c - a).norm();
-    }
     const double disc = P * P / 16 - A;
     const double r = disc > 0 ? std::sqrt(disc) : 0;
     as.push_back(P / 4 + r);
@@ -164,14 +170,7 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
     double h = cfg.target_edge;
     if (!(h > 0)) {
       std::vector<double> areas;
-      for (const auto& s : sweep) {
-        double A = 0;
-        for (int f = 0; f < s.F.rows(); ++f) {
-          const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
-          A += 0.5 * (b - a).cross(c - a).norm();
-        }
-        areas.push_back(A);
-      }
+      for (const auto& s : sweep) areas.push_back(slice_area(s));
       h = std::sqrt(median(areas)) / 8;
     }
     res = resolution_from_corners(curves, st.chains.smoothed, h);

@@ -85,6 +85,9 @@ struct LayoutStats {
 
 LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& slices, double target_edge);
 
+// 3D area of a slice's triangles.
+double slice_area(const SliceComponent& slice);
+
 //   LayoutResolution resolution_from_corners(curves, corners, target_edge)
 //     Square cells of edge target_edge from the layout's own sides: per slice
 //     the 3D arc lengths of the four boundary sides between the matched

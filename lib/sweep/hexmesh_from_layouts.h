@@ -38,7 +38,7 @@ struct HexStageResult {
   BaseComplex base_complex;
   HexFidelity fidelity;
   AspectSummary aspect;      // Verdict hex aspect ratio (quality/hex_aspect.h)
-  SweepShear shear;          // lean of the sweep edges, quality per layer (sweep_shear.h)
+  SweepShear shear;          // lean of the sweep edges, overall and per layer (sweep_shear.h)
   double seconds_assemble = 0, seconds_optimize = 0, seconds_quality = 0;
 };
 

@@ -26,15 +26,6 @@ double HexmeshPipelineResult::total_seconds() const {
 
 namespace {
 
-double component_area(const SliceComponent& c) {
-  double a = 0;
-  for (int f = 0; f < c.F.rows(); ++f) {
-    const Vec3 p = c.V.row(c.F(f, 0)), q = c.V.row(c.F(f, 1)), r = c.V.row(c.F(f, 2));
-    a += 0.5 * (q - p).cross(r - p).norm();
-  }
-  return a;
-}
-
 struct PrincipalAxes {
   std::array<Vec3, 3> axis;  // unit, largest spread first
 };
@@ -74,7 +65,7 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
     // of edge h along the layout's own sides); the user's directions override.
     if (!(lc.target_edge > 0)) {
       std::vector<double> areas;
-      for (const auto& s : slices) areas.push_back(component_area(s));
+      for (const auto& s : slices) areas.push_back(slice_area(s));
       std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
       lc.target_edge = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
     }

@@ -3,17 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "optimize/hex_objective.h"
-
 namespace hexsweep {
 
 SweepShear sweep_shear(const HexMesh& mesh, const Eigen::VectorXi& hex_layer, int n_layers) {
   SweepShear s;
   n_layers = std::max(n_layers, hex_layer.size() ? hex_layer.maxCoeff() + 1 : 0);
   s.layer_mean_deg.assign(size_t(std::max(0, n_layers)), 0.0);
-  s.layer_min_sj.assign(s.layer_mean_deg.size(), 1.0);
-  s.layer_mean_sj.assign(s.layer_mean_deg.size(), 0.0);
-  std::vector<long> edges(s.layer_mean_deg.size(), 0), hexes(s.layer_mean_deg.size(), 0);
+  std::vector<long> edges(s.layer_mean_deg.size(), 0);
   const double deg = 180.0 / std::acos(-1.0);
   long total = 0;
   for (Eigen::Index h = 0; h < mesh.H.rows(); ++h) {
@@ -21,12 +17,6 @@ SweepShear sweep_shear(const HexMesh& mesh, const Eigen::VectorXi& hex_layer, in
     for (int c = 0; c < 8; ++c) p[c] = mesh.V.row(mesh.H(h, c)).transpose();
     const Vec3 n = (p[2] - p[0]).cross(p[3] - p[1]);
     const int l = h < hex_layer.size() ? hex_layer[h] : -1;
-    if (l >= 0 && size_t(l) < hexes.size()) {
-      const double q = hex_quality(p);
-      s.layer_min_sj[size_t(l)] = std::min(s.layer_min_sj[size_t(l)], q);
-      s.layer_mean_sj[size_t(l)] += q;
-      ++hexes[size_t(l)];
-    }
     if (!(n.norm() > 0)) continue;
     for (int k = 0; k < 4; ++k) {
       const Vec3 e = p[k + 4] - p[k];
@@ -42,10 +32,8 @@ SweepShear sweep_shear(const HexMesh& mesh, const Eigen::VectorXi& hex_layer, in
     }
   }
   if (total > 0) s.mean_deg /= double(total);
-  for (size_t l = 0; l < edges.size(); ++l) {
+  for (size_t l = 0; l < edges.size(); ++l)
     if (edges[l] > 0) s.layer_mean_deg[l] /= double(edges[l]);
-    if (hexes[l] > 0) s.layer_mean_sj[l] /= double(hexes[l]);
-  }
   return s;
 }
 

@@ -9,8 +9,9 @@
 //     mesh:      hexes with nodes 0-3 on one layer and 4-7 on the next
 //                (join_layouts' contract);
 //     hex_layer: layer per hex (SweepHexes::hex_layer), n_layers layers.
-//   Returns the mean and maximum angle over all sweep edges, and the mean and
-//   the minimum scaled Jacobian per layer.
+//   Returns the mean and maximum angle over all sweep edges and the mean per
+//   layer (the scaled Jacobian per layer follows from HexStageResult's
+//   scaled_jacobian and hex_layer).
 #include <vector>
 
 #include "mesh/meshes.h"
@@ -20,8 +21,6 @@ namespace hexsweep {
 struct SweepShear {
   double mean_deg = 0, max_deg = 0;
   std::vector<double> layer_mean_deg;  // per layer
-  std::vector<double> layer_min_sj;    // per layer: minimum scaled Jacobian
-  std::vector<double> layer_mean_sj;   // per layer: mean scaled Jacobian
 };
 
 SweepShear sweep_shear(const HexMesh& mesh, const Eigen::VectorXi& hex_layer, int n_layers);
