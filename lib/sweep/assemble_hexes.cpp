@@ -204,6 +204,11 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
   // The rim angle at two cells (see end_rim_angle): a fillet below the mesh's
   // resolution is a crease there.
   const double scale = 2 * mean_layout_edge(layers[layers.size() / 2]);
+  // padding_angle is meant one cell from the rim; on a smooth end the angle's
+  // deficit from 180 grows with the distance it is seen at (twice at two
+  // cells), a crease's does not, so the same curvature reads 180 - 2 (180 -
+  // padding_angle) here (150 -> 120).
+  const double threshold = 180.0 - 2.0 * (180.0 - config.padding_angle);
   std::array<std::string, 2> reason;
   for (int end = 0; end < 2; ++end) {
     rim[size_t(end)] = end_rim_angle(layers, end, scale);
@@ -218,11 +223,11 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
       why << "; capped as requested";
     } else if (!capped) {
       why << "; the end is not carried onto the surface, capped";
-    } else if (rim[size_t(end)] > config.padding_angle) {
+    } else if (rim[size_t(end)] > threshold) {
       padded[size_t(end)] = true;
-      why << " > " << config.padding_angle << ": the end surface continues the wall, padded";
+      why << " > " << threshold << ": the end surface continues the wall, padded";
     } else {
-      why << " <= " << config.padding_angle << ": a crease, capped";
+      why << " <= " << threshold << ": a crease, capped";
     }
     reason[size_t(end)] = why.str();
   }
