@@ -1,5 +1,6 @@
-// bench_robust_shapes [OUTDIR] [--defaults] [--only NAME]: the procedural shapes of the
-// robust sweep core (shapes/swept_solid.h; issue 12) through the whole
+// bench_robust_shapes [OUTDIR] [--defaults] [--only NAME] [--branching]: the procedural shapes of the
+// robust sweep core (shapes/swept_solid.h; issue 12), or with --branching those
+// of the generalized sweep (splits and merges; issue 13), through the whole
 // `hexsweep run` pipeline, each with the config a user would write (flat end
 // face to flat end face, tip to tip). Writes OUTDIR/NAME.off and
 // OUTDIR/NAME.json (so the CLI can rerun them), the run into OUTDIR/NAME/, and
@@ -25,8 +26,10 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 && argv[1][0] != '-' ? argv[1] : "robust-shapes";
   bool defaults = false;
   std::string only;  // --only NAME: just that shape
+  bool branching = false;
   for (int i = 1; i < argc; ++i) {
     defaults = defaults || std::string(argv[i]) == "--defaults";
+    branching = branching || std::string(argv[i]) == "--branching";
     if (std::string(argv[i]) == "--only" && i + 1 < argc) only = argv[++i];
   }
   std::filesystem::create_directories(dir);
@@ -34,7 +37,7 @@ int main(int argc, char** argv) {
       "| shape | config | exit | hexes | inverted | SJ min / mean | aspect mean / max | shear mean / max "
       "(deg) | volume error %% | input->hex %% | patches | ends | time s |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
-  for (const shapes::RobustShape& s : shapes::robust_shapes()) {
+  for (const shapes::RobustShape& s : branching ? shapes::branching_shapes() : shapes::robust_shapes()) {
     if (!only.empty() && s.name != only) continue;
     const std::string off = dir + "/" + s.name + ".off", json = dir + "/" + s.name + ".json";
     write_surface(off, s.surface);

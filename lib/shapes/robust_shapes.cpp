@@ -1,5 +1,8 @@
 #include "shapes/robust_shapes.h"
 
+#include "shapes/branching.h"
+#include "shapes/procedural.h"
+
 #include <stdexcept>
 
 #include "shapes/swept_solid.h"
@@ -41,6 +44,39 @@ RobustShape robust_shape(const std::string& name) {
   for (RobustShape& s : robust_shapes())
     if (s.name == name) return s;
   throw std::out_of_range("no robust shape named " + name);
+}
+
+}  // namespace hexsweep::shapes
+
+namespace hexsweep::shapes {
+
+std::vector<RobustShape> branching_shapes() {
+  std::vector<RobustShape> out;
+  const std::string stem_bottom = R"({"halfspace": {"normal": [0, 0, 1], "offset": -1.75}})";
+  const std::string tips = R"({"ball": {"center": [1.3, 0, 1.5], "radius": 0.5}}, {"ball": {"center": [-1.3, 0, 1.5], "radius": 0.5}})";
+  out.push_back({"y_split", y_shape(0.08), "{\"min\": [" + stem_bottom + "], \"max\": [" + tips + "]}"});
+  out.push_back({"y_merge", y_shape(0.08), "{\"min\": [" + tips + "], \"max\": [" + stem_bottom + "]}"});
+  out.push_back({"trident",
+                 capsule_union({{Vec3(0, 0, -1.5), Vec3(0, 0, 0), 0.55},
+                                {Vec3(0, 0, 0), Vec3(1.4, 0, 1.4), 0.4},
+                                {Vec3(0, 0, 0), Vec3(0, 0, 1.6), 0.4},
+                                {Vec3(0, 0, 0), Vec3(-1.4, 0, 1.4), 0.4}},
+                               0.1, 0.08),
+                 R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": -1.85}}],
+                     "max": [{"ball": {"center": [1.4, 0, 1.4], "radius": 0.45}},
+                             {"ball": {"center": [0, 0, 1.6], "radius": 0.45}},
+                             {"ball": {"center": [-1.4, 0, 1.4], "radius": 0.45}}]})"});
+  out.push_back({"ring", torus(3.0, 1.0, 24),
+                 R"({"min": [{"halfspace": {"normal": [1, 0, 0], "offset": -3.7}}],
+                     "max": [{"halfspace": {"normal": [-1, 0, 0], "offset": -3.7}}]})"});
+  out.push_back({"hand", hand_shape(0.07),
+                 R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": -1.4}}],
+                     "max": [{"ball": {"center": [-1.17, 0, 3.6], "radius": 0.3}},
+                             {"ball": {"center": [-0.39, 0, 4.0], "radius": 0.3}},
+                             {"ball": {"center": [0.39, 0, 3.9], "radius": 0.3}},
+                             {"ball": {"center": [1.17, 0, 3.4], "radius": 0.3}},
+                             {"ball": {"center": [-2.2, 0, 2.0], "radius": 0.33}}]})"});
+  return out;
 }
 
 }  // namespace hexsweep::shapes

@@ -30,3 +30,16 @@ std::vector<RobustShape> robust_shapes();
 RobustShape robust_shape(const std::string& name);
 
 }  // namespace hexsweep::shapes
+
+namespace hexsweep::shapes {
+
+// The procedural shapes of the generalized sweep (issue 13), with their configs:
+//   y_split:  Y (branching.h), stem bottom -> both tips: one split;
+//   y_merge:  the same swept tips -> stem bottom: one merge;
+//   trident:  stem with three prongs from one point: a 3-way split;
+//   ring:     flat torus swept from one side to the other: a split, then a merge
+//             (the two arcs around the hole);
+//   hand:     palm and five fingers, wrist -> fingertips: four splits.
+std::vector<RobustShape> branching_shapes();
+
+}  // namespace hexsweep::shapes

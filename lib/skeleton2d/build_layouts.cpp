@@ -140,15 +140,16 @@ LayoutResolution resolution_from_corners(const std::vector<BoundaryCurve>& curve
   return res;
 }
 
-std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg,
-                                       LayoutStats* stats) {
+SweepCorners match_sweep_corners(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg) {
   if (sweep.empty()) throw TopologyError("build_layouts: no slices");
   if (!(cfg.chains.epsilon > 0)) throw ConfigError("corner matching epsilon must be > 0");
   const size_t N = sweep.size();
-  LayoutStats st;
+  SweepCorners out;
+  LayoutStats& st = out.stats;
+  std::vector<BoundaryCurve>& curves = out.curves;
 
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<BoundaryCurve> curves(N);
+  curves.resize(N);
   st.corners.resize(N);
   if (cfg.keep_diagnostics) st.medial.resize(N);
   CornerConfig ccfg = cfg.corners;
@@ -160,30 +161,53 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
   st.seconds_corners = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  LayoutResolution res = cfg.resolution;
-  if (res.n_u <= 0 || res.n_v <= 0 || res.n_ring <= 0) res = choose_layout_resolution(sweep, cfg.target_edge);
-  st.resolution = res;
   ChainConfig chcfg = cfg.chains;
-  chcfg.long_side_first = res.n_u >= res.n_v;
+  // The long pair of sides gets n_u cells: with a given resolution, the pair
+  // its n_u >= n_v says; automatically, always.
+  const LayoutResolution& given = cfg.resolution;
+  chcfg.long_side_first = (given.n_u <= 0 || given.n_v <= 0) || given.n_u >= given.n_v;
   st.chains = match_corner_chains(curves, st.corners, chcfg);
-  if (cfg.resolution.n_u <= 0 || cfg.resolution.n_v <= 0 || cfg.resolution.n_ring <= 0) {
-    double h = cfg.target_edge;
-    if (!(h > 0)) {
-      std::vector<double> areas;
-      for (const auto& s : sweep) areas.push_back(slice_area(s));
-      h = std::sqrt(median(areas)) / 8;
-    }
-    res = resolution_from_corners(curves, st.chains.smoothed, h);
-    if (cfg.override_u > 0) res.n_u = cfg.override_u;
-    if (cfg.override_v > 0) {
-      res.n_ring = std::max(1, int(std::lround(double(res.n_ring) * cfg.override_v / std::max(1, res.n_v))));
-      res.n_v = cfg.override_v;
-    }
-    st.resolution = res;
-  }
   st.seconds_matching = seconds_since(t0);
+  return out;
+}
 
-  t0 = std::chrono::steady_clock::now();
+double sweep_cell_size(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg) {
+  if (cfg.target_edge > 0) return cfg.target_edge;
+  std::vector<double> areas;
+  for (const auto& s : sweep) areas.push_back(slice_area(s));
+  return std::sqrt(median(areas)) / 8;
+}
+
+LayoutResolution sweep_resolution(const std::vector<SliceComponent>& sweep, const SweepCorners& corners,
+                                  const LayoutConfig& cfg) {
+  if (cfg.resolution.n_u > 0 && cfg.resolution.n_v > 0 && cfg.resolution.n_ring > 0) return cfg.resolution;
+  LayoutResolution res = resolution_from_corners(corners.curves, corners.stats.chains.smoothed, sweep_cell_size(sweep, cfg));
+  if (cfg.override_u > 0) res.n_u = cfg.override_u;
+  if (cfg.override_v > 0) {
+    res.n_ring = std::max(1, int(std::lround(double(res.n_ring) * cfg.override_v / std::max(1, res.n_v))));
+    res.n_v = cfg.override_v;
+  }
+  return res;
+}
+
+std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg,
+                                       LayoutStats* stats) {
+  SweepCorners corners = match_sweep_corners(sweep, cfg);
+  const LayoutResolution res = sweep_resolution(sweep, corners, cfg);
+  std::vector<SliceLayout> layouts = layouts_from_corners(sweep, corners, res, cfg);
+  if (stats) *stats = std::move(corners.stats);
+  return layouts;
+}
+
+std::vector<SliceLayout> layouts_from_corners(const std::vector<SliceComponent>& sweep, SweepCorners& corners,
+                                              const LayoutResolution& res, const LayoutConfig& cfg) {
+  const size_t N = sweep.size();
+  if (corners.curves.size() != N) throw InternalError("layouts_from_corners: corners of another sweep");
+  LayoutStats& st = corners.stats;
+  const std::vector<BoundaryCurve>& curves = corners.curves;
+  st.resolution = res;
+  auto t0 = std::chrono::steady_clock::now();
+
   std::vector<SliceLayout> layouts(N);
   st.slices.resize(N);
   std::vector<std::string> failure(N);
@@ -289,7 +313,6 @@ std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep,
   if (!cfg.keep_diagnostics) {
     for (auto& s : st.slices) s.inner = InnerStructure{};
   }
-  if (stats) *stats = std::move(st);
   return layouts;
 }
 

@@ -110,4 +110,23 @@ bool can_leave_out(const std::vector<char>& failed);
 std::vector<SliceLayout> build_layouts(const std::vector<SliceComponent>& sweep, const LayoutConfig& config,
                                        LayoutStats* stats = nullptr);
 
+// build_layouts in its two phases, for sweeps whose resolution is decided
+// elsewhere (a branching sweep's sizes must agree across its bifurcations):
+//   match_sweep_corners: steps 1 and 3 (boundary curves, Algorithm 1, matching
+//     and SVDSA); fills stats.corners, medial, chains, seconds_corners/matching;
+//   sweep_resolution: step 2 (config.resolution if set, else from the matched
+//     corners with cell size sweep_cell_size);
+//   layouts_from_corners: step 4 with the given resolution, and the repair or
+//     leave-out of failed slices; fills the rest of corners.stats.
+struct SweepCorners {
+  std::vector<BoundaryCurve> curves;  // per slice
+  LayoutStats stats;
+};
+SweepCorners match_sweep_corners(const std::vector<SliceComponent>& sweep, const LayoutConfig& config);
+double sweep_cell_size(const std::vector<SliceComponent>& sweep, const LayoutConfig& config);
+LayoutResolution sweep_resolution(const std::vector<SliceComponent>& sweep, const SweepCorners& corners,
+                                  const LayoutConfig& config);
+std::vector<SliceLayout> layouts_from_corners(const std::vector<SliceComponent>& sweep, SweepCorners& corners,
+                                              const LayoutResolution& resolution, const LayoutConfig& config);
+
 }  // namespace hexsweep

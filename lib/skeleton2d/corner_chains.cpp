@@ -85,7 +85,21 @@ CornerChains match_corner_chains(const std::vector<BoundaryCurve>& curves,
   out.rule.resize(N);
 
   // Slice 0.
-  {
+  if (cfg.first_corners) {
+    const auto& c = curves[0];
+    std::array<BoundaryPoint, 4> q;
+    for (int j = 0; j < 4; ++j) q[size_t(j)] = closest_point_3d(c, (*cfg.first_corners)[size_t(j)]);
+    out.rule[0] = "inherited";
+    if (!cyclic_order_ok(c, params(q), 0.5 * cfg.min_gap_ratio * c.length())) {
+      // The closest points fold over (a small slice far from the given
+      // points): keep the slice's own corners, turned to lie nearest them.
+      std::array<BoundaryPoint, 4> given;
+      for (int j = 0; j < 4; ++j) given[size_t(j)].xyz = (*cfg.first_corners)[size_t(j)];
+      q = best_shift(corners[0].p, given);
+      out.rule[0] = "inherited-turn";
+    }
+    out.raw[0] = out.matched[0] = q;
+  } else {
     auto p = corners[0].p;
     if (cfg.long_side_first) {
       const auto& c = curves[0];

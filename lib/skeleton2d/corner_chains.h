@@ -19,6 +19,7 @@
 //   CornerChains match_corner_chains(curves, corners, config)
 //   Precondition: curves.size() == corners.size() >= 1, same slice order.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ struct ChainConfig {
   int smoothing_rounds = 100;  // paper's n
   bool long_side_first = true; // slice 0: pieces 0 and 2 the longer pair
   double min_gap_ratio = 0.04; // minimum corner separation (fraction of perimeter)
+  // Slice 0's corners given (rule "inherited"): the boundary points closest to
+  // these 3D points, in this CCW order; long_side_first is then ignored and the
+  // corners stay fixed through SVDSA. A branch that starts at a bifurcation
+  // inherits its first corners from the layout it splits from or merges into.
+  // When the four closest points do not run CCW, the slice's own corners are
+  // used instead, cyclically shifted to lie nearest the given points (rule
+  // "inherited-turn").
+  std::optional<std::array<Vec3, 4>> first_corners;
 };
 
 struct CornerChains {

@@ -164,18 +164,23 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
   std::vector<SliceLayout> chain;
   chain.reserve(order.size() + 2);
   for (int v : order) chain.push_back(graph.nodes[size_t(v)]);
+  return assemble_chain(std::move(chain), projector, config);
+}
+
+SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector* projector,
+                          const AssembleConfig& config, std::array<bool, 2> open_end) {
   double travel[2] = {0, 0};
   int misses = 0;
   if (projector && chain.size() >= 2) {
     // A cap that does not move (the chain already ends on the surface) adds nothing.
     const double tiny = 1e-9 * (1 + mean_layout_edge(chain.front()));
-    if (config.cap_min) {
+    if (config.cap_min && !open_end[0]) {
       CapResult c = cap_layout(chain[0], chain[1], *projector);
       travel[0] = c.mean_travel;
       misses += c.ray_misses;
       if (c.max_travel > tiny) chain.insert(chain.begin(), std::move(c.layout));
     }
-    if (config.cap_max) {
+    if (config.cap_max && !open_end[1]) {
       CapResult c = cap_layout(chain[chain.size() - 1], chain[chain.size() - 2], *projector);
       travel[1] = c.mean_travel;
       misses += c.ray_misses;
@@ -191,7 +196,7 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
     if (projector) {
       const LayoutTopology topo = layout_topology(layers.front().resolution);
       for (size_t l : {size_t(0), layers.size() - 1})
-        if ((l == 0 && config.cap_min) || (l + 1 == layers.size() && config.cap_max))
+        if ((l == 0 && config.cap_min && !open_end[0]) || (l + 1 == layers.size() && config.cap_max && !open_end[1]))
           for (int v = 0; v < topo.vertex_count; ++v)
             layers[l].V.row(v) = projector->closest(layers[l].V.row(v).transpose()).point.transpose();
     }
@@ -216,6 +221,10 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
     std::ostringstream why;
     why.precision(3);
     why << "rim angle " << rim[size_t(end)] << " deg at " << scale << " (two cells)";
+    if (open_end[size_t(end)]) {
+      reason[size_t(end)] = "joins a bifurcation";
+      continue;
+    }
     if (config.ends == SweepEnd::padded) {
       padded[size_t(end)] = true;
       why << "; padded as requested";
@@ -239,6 +248,14 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
       reason[size_t(drop)] += "; too few layers to pad, capped";
     }
   SweepHexes out = join_layouts(layers, padded);
+  // A bifurcation continues an open end: its corners are not base-complex corners.
+  std::vector<int> corners;
+  const int nv = layout_topology(layers.front().resolution).vertex_count;
+  for (int v : out.corner_vertices) {
+    const bool first = v < nv;
+    if (!(first ? open_end[0] : open_end[1])) corners.push_back(v);
+  }
+  out.corner_vertices = std::move(corners);
   out.rim_angle = rim;
   out.end_reason = reason;
   out.sweep_length = chain_arc_length(chain).back();

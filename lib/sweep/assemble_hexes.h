@@ -68,4 +68,11 @@ SweepHexes join_layouts(const std::vector<SliceLayout>& layers, std::array<bool,
 SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* projector,
                           const AssembleConfig& config = {});
 
+// The same for one chain of layouts already in sweep order (one resolution).
+// open_end (min, max): that end continues into a bifurcation junction, so it
+// is neither carried onto the surface nor padded, and its corners are not
+// locked (end_reason says "joins a bifurcation").
+SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector* projector,
+                          const AssembleConfig& config = {}, std::array<bool, 2> open_end = {false, false});
+
 }  // namespace hexsweep

@@ -53,10 +53,17 @@ std::string inverted_hex_summary(const HexStageResult& r) {
 
 HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& surface,
                                     const SurfaceProjector& projector, const HexStageConfig& config) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepHexes sweep = assemble_hexes(graph, &projector, config.assemble);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return finish_hex_stage(std::move(sweep), seconds, surface, projector, config);
+}
+
+HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const SurfaceMesh& surface,
+                                const SurfaceProjector& projector, const HexStageConfig& config) {
   using Clock = std::chrono::steady_clock;
   HexStageResult r;
-  auto t0 = Clock::now();
-  r.sweep = assemble_hexes(graph, &projector, config.assemble);
+  r.sweep = std::move(sweep);
   r.mesh = r.sweep.mesh;
   auto t1 = Clock::now();
   if (config.optimize_mesh) {
@@ -82,7 +89,7 @@ HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& 
   r.aspect = summarize_aspect(r.mesh);
   r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);
   auto t3 = Clock::now();
-  r.seconds_assemble = std::chrono::duration<double>(t1 - t0).count();
+  r.seconds_assemble = seconds_assemble;
   r.seconds_optimize = std::chrono::duration<double>(t2 - t1).count();
   r.seconds_quality = std::chrono::duration<double>(t3 - t2).count();
   return r;

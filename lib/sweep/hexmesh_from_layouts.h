@@ -47,6 +47,12 @@ struct HexStageResult {
 HexStageResult hexmesh_from_layouts(const SweepGraph& graph, const SurfaceMesh& surface,
                                     const SurfaceProjector& projector, const HexStageConfig& config = {});
 
+// Stages 10-11 on an assembled mesh (hexmesh_from_layouts after assembly; the
+// branching sweep assembles its own): snapping and optimisation, quality,
+// base complex, fidelity, shape figures.
+HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const SurfaceMesh& surface,
+                                const SurfaceProjector& projector, const HexStageConfig& config = {});
+
 // One line saying how many hexes are inverted and where along the sweep, e.g.
 // "98 inverted hexes, in layers 0-6 and 64-65 of 66 (min end, max end)";
 // empty when none is.

@@ -129,33 +129,49 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
 
     starting("slices");
     r.levels = extract_level_sets(r.tets, r.field.u, sweep.slices);
-    for (const LevelSet& ls : r.levels)
-      if (ls.components.size() != 1) {
-        std::ostringstream msg;
-        msg << name << ": level set " << ls.level << " (u = " << ls.value << ") has " << ls.components.size()
-            << " components: the sweep bifurcates";
-        if (!r.critical.saddles.empty()) msg << " (" << r.critical.saddles.size() << " saddles in the field)";
-        msg << "; bifurcations are not supported yet, choose other min/max constraints";
-        throw TopologyError(msg.str());
-      }
+    bool branching = false;
+    for (const LevelSet& ls : r.levels) branching = branching || ls.components.size() != 1;
     require_disk_slices(r.levels);
     flatten_level_sets(r.levels);
-    for (const LevelSet& ls : r.levels) r.sweep_slices.push_back(ls.components[0]);
+    for (const LevelSet& ls : r.levels)
+      for (const SliceComponent& c : ls.components) r.sweep_slices.push_back(c);
     lap("slices");
 
     starting("layouts");
     const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
-    r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
-    for (const DroppedSlice& d : r.layout_stats.dropped)
-      r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" + d.reason +
-                           ")");
-    lap("layouts");
-
-    starting("hexes");
     HexStageConfig hc = config.hex;
     if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
     const SurfaceProjector projector(r.surface.mesh);
-    r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
+    if (branching) {
+      // Splits and merges (paper §5): branches, junctions, one mesh.
+      BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, hc.assemble);
+      r.layouts.clear();
+      for (auto& b : bs.layouts)
+        for (auto& L : b) r.layouts.push_back(std::move(L));
+      r.layout_stats = std::move(bs.stats.front());
+      r.warnings.insert(r.warnings.end(), bs.warnings.begin(), bs.warnings.end());
+      std::ostringstream what;
+      what << "the sweep branches: " << describe(bs.summary.structure) << "; layouts";
+      for (size_t b = 0; b < bs.summary.resolution.size(); ++b) {
+        const LayoutResolution& res = bs.summary.resolution[b];
+        what << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
+      }
+      if (config.resolution_w > 0) what << "; the W resolution is ignored (every branch takes its layers from its length)";
+      r.warnings.push_back(what.str());
+      r.branching = bs.summary;
+      r.times.push_back({"layouts", bs.seconds_layouts});
+      t = Clock::now();
+      starting("hexes");
+      r.hex = finish_hex_stage(std::move(bs.hexes), bs.seconds_assemble, r.surface.mesh, projector, hc);
+    } else {
+      r.layouts = build_layouts(r.sweep_slices, lc, &r.layout_stats);
+      for (const DroppedSlice& d : r.layout_stats.dropped)
+        r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" +
+                             d.reason + ")");
+      lap("layouts");
+      starting("hexes");
+      r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
+    }
     r.times.push_back({"assemble", r.hex.seconds_assemble});
     r.times.push_back({"optimize", r.hex.seconds_optimize});
     r.times.push_back({"quality", r.hex.seconds_quality});

@@ -6,11 +6,12 @@
 // fidelity. Every intermediate result and per-stage wall time is kept.
 // Reading files is the caller's job (stages never read files).
 //
-// Only bifurcation-free sweeps are supported for now: every level set must be
-// one disk, else TopologyError names the first level that splits. With
+// Level sets may split and merge (branching_sweep.h); every component must be
+// a disk. With
 // automatic constraints, stages 3-6 run once per candidate (end-region sizes,
 // principal-axis slabs) and the best mesh is kept; `warnings` says what was tried.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "field/sweep_config.h"
 #include "skeleton2d/build_layouts.h"
 #include "slice/slice.h"
+#include "sweep/branching_sweep.h"
 #include "sweep/hexmesh_from_layouts.h"
 #include "tetra/tetrahedralize.h"
 #include "validate/validate_surface.h"
@@ -74,9 +76,11 @@ struct HexmeshPipelineResult {
   SweepField field;
   CriticalPoints critical;
   std::vector<LevelSet> levels;             // flattened
-  std::vector<SliceComponent> sweep_slices; // the chain: one disk per level
+  std::vector<SliceComponent> sweep_slices; // the chain: one disk per level (branching: all branches')
   std::vector<SliceLayout> layouts;
-  LayoutStats layout_stats;
+  LayoutStats layout_stats;                 // branching: of the first branch
+  // Set when the level sets split or merge (branching_sweep.h).
+  std::optional<BranchingSummary> branching;
   HexStageResult hex;                       // mesh, quality, base complex, fidelity
   std::vector<StageTime> times;
   // What the run left out or worked around, one line each (the input's own

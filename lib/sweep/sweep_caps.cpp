@@ -117,4 +117,41 @@ CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const
   return result;
 }
 
+std::vector<Vec3> first_exits(const std::vector<Vec3>& origins, const std::vector<Vec3>& dirs,
+                              const SurfaceProjector& projector, int* misses) {
+  const SurfaceMesh& surface = projector.surface();
+  std::vector<Vec3> out(origins.size());
+  if (origins.empty()) return out;
+  Vec3 lo = origins[0], hi = origins[0];
+  for (const Vec3& o : origins) lo = lo.cwiseMin(o), hi = hi.cwiseMax(o);
+  const double reach = 2.0 * (hi - lo).norm() + 1e-12;
+  std::vector<int> near;
+  for (int f = 0; f < surface.F.rows(); ++f) {
+    Vec3 tlo = surface.V.row(surface.F(f, 0)).transpose(), thi = tlo;
+    for (int k = 1; k < 3; ++k) {
+      tlo = tlo.cwiseMin(surface.V.row(surface.F(f, k)).transpose());
+      thi = thi.cwiseMax(surface.V.row(surface.F(f, k)).transpose());
+    }
+    if (((tlo.array() <= (hi.array() + reach)) && (thi.array() >= (lo.array() - reach))).all()) near.push_back(f);
+  }
+  std::vector<char> missed(origins.size(), 0);
+  tbb::parallel_for(size_t(0), origins.size(), [&](size_t i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int f : near) {
+      const double t = ray_triangle(origins[i], dirs[i], surface.V.row(surface.F(f, 0)).transpose(),
+                                    surface.V.row(surface.F(f, 1)).transpose(),
+                                    surface.V.row(surface.F(f, 2)).transpose());
+      if (t >= 0 && t < best) best = t;
+    }
+    if (std::isfinite(best)) {
+      out[i] = origins[i] + best * dirs[i];
+    } else {
+      out[i] = projector.closest(origins[i]).point;
+      missed[i] = 1;
+    }
+  });
+  if (misses) *misses += int(std::count(missed.begin(), missed.end(), 1));
+  return out;
+}
+
 }  // namespace hexsweep

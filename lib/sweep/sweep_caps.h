@@ -11,6 +11,8 @@
 // The carried layout becomes the new end of the chain, so the hex layers reach
 // the surface: thin gaps merge into the first/last layer, thick domes get as
 // many layers as arc-length resampling gives them. No gap, no sliver.
+#include <vector>
+
 #include "geometry/surface_projector.h"
 #include "skeleton2d/slice_layout.h"
 
@@ -28,5 +30,11 @@ struct CapResult {
 // Preconditions: same numbering; `projector` built on the closed input surface
 // enclosing both layouts.
 CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const SurfaceProjector& projector);
+
+// Where each ray origins[i] + t dirs[i] (t >= 0, dirs unit) first meets the
+// surface (brute force over the triangles near the origins' box, in parallel);
+// a ray that meets none gets the closest surface point and counts in `misses`.
+std::vector<Vec3> first_exits(const std::vector<Vec3>& origins, const std::vector<Vec3>& dirs,
+                              const SurfaceProjector& projector, int* misses = nullptr);
 
 }  // namespace hexsweep

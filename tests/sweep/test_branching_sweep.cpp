@@ -1,0 +1,127 @@
+// The generalized sweep end to end (issue 13): level sets that split and
+// merge give one conforming hex mesh through the bifurcation junctions,
+// with no inverted hex, every boundary face on the input surface (so no gap
+// or T-junction opened inside) and the volume filled.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <iostream>
+#include <map>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
+#include "field/sweep_config.h"
+#include "geometry/surface_projector.h"
+#include "shapes/robust_shapes.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+namespace {
+
+struct Checked {
+  HexmeshPipelineResult r;
+  int boundary_faces = 0;
+  double worst_boundary_distance = 0;  // relative to the bounding-box diagonal
+  int components = 0;
+};
+
+// Faces shared by more than two hexes fail the test; boundary faces must lie
+// on the input surface; the hexes must form one connected piece.
+Checked run(const std::string& name) {
+  const auto shapes_list = shapes::branching_shapes();
+  const auto it = std::find_if(shapes_list.begin(), shapes_list.end(),
+                               [&](const shapes::RobustShape& s) { return s.name == name; });
+  EXPECT_NE(it, shapes_list.end());
+  HexmeshPipelineConfig config;
+  config.sweep = parse_sweep_config(nlohmann::json::parse(it->config_json), name);
+  Checked c;
+  c.r = run_hexmesh_pipeline(it->surface, name, config);
+  const HexMesh& m = c.r.hex.mesh;
+  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::map<std::array<int, 4>, std::vector<int>> owner;
+  for (int h = 0; h < m.H.rows(); ++h)
+    for (const auto& f : faces) {
+      std::array<int, 4> k = {m.H(h, f[0]), m.H(h, f[1]), m.H(h, f[2]), m.H(h, f[3])};
+      std::sort(k.begin(), k.end());
+      owner[k].push_back(h);
+    }
+  const SurfaceProjector projector(it->surface);
+  const double diag = (it->surface.V.colwise().maxCoeff() - it->surface.V.colwise().minCoeff()).norm();
+  std::vector<int> parent(size_t(m.H.rows()));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
+    return x;
+  };
+  for (const auto& [key, hs] : owner) {
+    EXPECT_LE(hs.size(), 2u) << name << ": a face shared by " << hs.size() << " hexes";
+    if (hs.size() == 2) parent[size_t(find(hs[0]))] = find(hs[1]);
+    if (hs.size() != 1) continue;
+    ++c.boundary_faces;
+    Vec3 centre = Vec3::Zero();
+    for (int v : key) centre += m.V.row(v).transpose() / 4.0;
+    c.worst_boundary_distance = std::max(c.worst_boundary_distance, projector.closest(centre).distance / diag);
+  }
+  for (int h = 0; h < m.H.rows(); ++h) c.components += find(h) == h;
+  const auto& q = c.r.hex.quality;
+  std::cout << name << ": " << m.H.rows() << " hexes, " << describe(c.r.branching->structure) << ", SJ min "
+            << q.min << " mean " << q.mean << ", inverted " << q.inverted << ", volume error "
+            << 100 * c.r.hex.fidelity.volume_error << "%, worst boundary face " << 100 * c.worst_boundary_distance
+            << "% of the diagonal off the surface\n";
+  return c;
+}
+
+int count_patch(const HexStageResult& h, int patch) { return int((h.sweep.hex_patch.array() == patch).count()); }
+
+void expect_clean(const Checked& c, double min_sj) {
+  const HexStageResult& h = c.r.hex;
+  EXPECT_EQ(c.components, 1);
+  EXPECT_EQ(h.quality.inverted, 0);
+  EXPECT_GE(h.quality.min, min_sj);
+  EXPECT_GE(h.quality.mean, 0.8);
+  // A face left open inside the volume (a T-junction or a gap at the
+  // junction) would be a boundary face far from the surface: farther than
+  // the chord of a coarse face on the round tips (about 2 % of the diagonal).
+  EXPECT_LT(c.worst_boundary_distance, 0.03);
+  EXPECT_LT(h.fidelity.volume_error, 0.05);
+  EXPECT_GT(count_patch(h, 7), 0);  // hexes joining W to the parts
+  EXPECT_GT(count_patch(h, 8), 0);  // crotch hexes on the arches
+}
+
+TEST(BranchingSweep, YSplitsIntoTwoBranches) {
+  const Checked c = run("y_split");
+  ASSERT_TRUE(c.r.branching);
+  const SweepStructure& s = c.r.branching->structure;
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events[0].kind, SweepEvent::Kind::split);
+  EXPECT_EQ(s.branches.size(), 3u);
+  // Conforming sizes: the parent's columns are the children's, the rows shared.
+  const auto& res = c.r.branching->resolution;
+  const int w = s.events[0].below[0], a = s.events[0].above[0], b = s.events[0].above[1];
+  const bool turned = res[size_t(w)].n_u != res[size_t(a)].n_u + res[size_t(b)].n_u;
+  EXPECT_EQ(turned ? res[size_t(w)].n_v : res[size_t(w)].n_u, res[size_t(a)].n_u + res[size_t(b)].n_u);
+  EXPECT_EQ(res[size_t(a)].n_v, res[size_t(b)].n_v);
+  expect_clean(c, 0.15);
+}
+
+TEST(BranchingSweep, YMergesTwoBranchesIntoOne) {
+  const Checked c = run("y_merge");
+  ASSERT_TRUE(c.r.branching);
+  ASSERT_EQ(c.r.branching->structure.events.size(), 1u);
+  EXPECT_EQ(c.r.branching->structure.events[0].kind, SweepEvent::Kind::merge);
+  expect_clean(c, 0.15);
+}
+
+TEST(BranchingSweep, ThreeProngsSplitInOneEvent) {
+  const Checked c = run("trident");
+  ASSERT_TRUE(c.r.branching);
+  ASSERT_EQ(c.r.branching->structure.events.size(), 1u);
+  EXPECT_EQ(c.r.branching->structure.events[0].above.size(), 3u);
+  EXPECT_EQ(c.r.branching->junctions.size(), 1u);
+  expect_clean(c, 1e-3);  // the junction of three parts is the weakest spot so far (docs/bifurcations.md)
+}
+
+}  // namespace
+}  // namespace hexsweep
