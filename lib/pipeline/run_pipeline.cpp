@@ -70,6 +70,38 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   if (h.optimization.untangle_ran)
     hx.untangle = HexReport::Untangle{h.optimization.untangle_inverted_before, h.optimization.untangle_inverted_after,
                                       h.optimization.untangle_steps, h.optimization.untangle_vertices};
+  if (r.branching) {
+    const BranchingSummary& b = *r.branching;
+    HexReport::Branching xb;
+    auto event_name = [&](int e) {
+      return std::string(b.structure.events[size_t(e)].kind == SweepEvent::Kind::split ? "split " : "merge ") +
+             std::to_string(e);
+    };
+    for (size_t i = 0; i < b.structure.branches.size(); ++i) {
+      const SweepBranch& s = b.structure.branches[i];
+      HexReport::Branching::Branch x;
+      x.first_level = s.slices.front()[0];
+      x.last_level = s.slices.back()[0];
+      x.slices = i < b.slices.size() ? b.slices[i] : int(s.slices.size());
+      x.layers = i < b.layers.size() ? b.layers[i] : 0;
+      const LayoutResolution& res = b.resolution[i];
+      x.resolution = {res.n_u, res.n_v, res.n_ring};
+      x.start = s.start_event < 0 ? "min" : event_name(s.start_event);
+      x.end = s.end_event < 0 ? "max" : event_name(s.end_event);
+      xb.branches.push_back(x);
+    }
+    for (size_t e = 0; e < b.structure.events.size(); ++e) {
+      const SweepEvent& ev = b.structure.events[e];
+      HexReport::Branching::Event x;
+      x.kind = ev.kind == SweepEvent::Kind::split ? "split" : "merge";
+      x.value = ev.value;
+      x.below = ev.below;
+      x.above = ev.above;
+      if (e < b.junctions.size()) x.hexes = b.junctions[e].hexes, x.crotch_hexes = b.junctions[e].crotch_hexes;
+      xb.events.push_back(x);
+    }
+    hx.branching = xb;
+  }
   rep.hex = hx;
 
   BaseComplexReport bc;

@@ -183,6 +183,16 @@ nlohmann::json to_json(const RunReport& r) {
     if (const auto& u = r.hex->untangle)
       j["hex"]["untangle"] = {{"inverted_before", u->inverted_before}, {"inverted_after", u->inverted_after},
                               {"steps", u->steps}, {"vertices", u->vertices}};
+    if (const auto& b = r.hex->branching) {
+      json branches = json::array(), events = json::array();
+      for (const auto& x : b->branches)
+        branches.push_back({{"levels", {x.first_level, x.last_level}}, {"slices", x.slices}, {"layers", x.layers},
+                            {"resolution", x.resolution}, {"start", x.start}, {"end", x.end}});
+      for (const auto& e : b->events)
+        events.push_back({{"kind", e.kind}, {"u", number(e.value)}, {"below", e.below}, {"above", e.above},
+                          {"hexes", e.hexes}, {"crotch_hexes", e.crotch_hexes}});
+      j["hex"]["branching"] = {{"branches", branches}, {"events", events}};
+    }
   } else {
     j["hex"] = nullptr;
   }
@@ -374,6 +384,53 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x_u.steps = int(rd.integer(*u, "hex.untangle", "steps"));
       x_u.vertices = int(rd.integer(*u, "hex.untangle", "vertices"));
       x.untangle = x_u;
+    }
+    if (const json* br = rd.maybe(*h, "branching")) {
+      HexReport::Branching xb;
+      const json& bs = rd.need(*br, "hex.branching", "branches");
+      const json& es = rd.need(*br, "hex.branching", "events");
+      if (!bs.is_array() || !es.is_array()) rd.fail("hex.branching", "branches and events must be arrays");
+      auto ints = [&](const json& a, const std::string& path) {
+        std::vector<int> v;
+        if (!a.is_array()) rd.fail(path, "must be an array of integers");
+        for (const json& k : a) {
+          if (!k.is_number_integer()) rd.fail(path, "must be an array of integers");
+          v.push_back(k.get<int>());
+        }
+        return v;
+      };
+      auto text = [&](const json& o, const std::string& path, const char* key) {
+        const json& t = rd.need(o, path, key);
+        if (!t.is_string()) rd.fail(path + "." + key, "must be a string");
+        return t.get<std::string>();
+      };
+      for (const json& e : bs) {
+        const std::string path = "hex.branching.branches[]";
+        HexReport::Branching::Branch x_b;
+        const std::vector<int> lv = ints(rd.need(e, path, "levels"), path + ".levels");
+        const std::vector<int> res = ints(rd.need(e, path, "resolution"), path + ".resolution");
+        if (lv.size() != 2 || res.size() != 3) rd.fail(path, "levels must be [first, last], resolution [u, v, ring]");
+        x_b.first_level = lv[0];
+        x_b.last_level = lv[1];
+        x_b.resolution = {res[0], res[1], res[2]};
+        x_b.slices = int(rd.integer(e, path, "slices"));
+        x_b.layers = int(rd.integer(e, path, "layers"));
+        x_b.start = text(e, path, "start");
+        x_b.end = text(e, path, "end");
+        xb.branches.push_back(x_b);
+      }
+      for (const json& e : es) {
+        const std::string path = "hex.branching.events[]";
+        HexReport::Branching::Event x_e;
+        x_e.kind = text(e, path, "kind");
+        x_e.value = rd.real(e, path, "u");
+        x_e.below = ints(rd.need(e, path, "below"), path + ".below");
+        x_e.above = ints(rd.need(e, path, "above"), path + ".above");
+        x_e.hexes = int(rd.integer(e, path, "hexes"));
+        x_e.crotch_hexes = int(rd.integer(e, path, "crotch_hexes"));
+        xb.events.push_back(x_e);
+      }
+      x.branching = xb;
     }
     if (const json* ends = rd.maybe(*h, "ends")) {
       if (!ends->is_array()) rd.fail("hex.ends", "must be an array");

@@ -89,6 +89,25 @@ struct HexReport {
     int steps = 0, vertices = 0;
   };
   std::optional<Untangle> untangle;
+  // A sweep whose level sets split and merge (sweep/branching_sweep.h): its
+  // branches (runs of one disk per level) and events (splits and merges).
+  struct Branching {
+    struct Branch {
+      int first_level = 0, last_level = 0;  // the level sets the branch runs through
+      int slices = 0, layers = 0;
+      std::array<int, 3> resolution{};       // n_u, n_v, n_ring
+      std::string start, end;                // "min", "max", or "split N" / "merge N"
+    };
+    struct Event {
+      std::string kind;          // "split" or "merge"
+      double value = 0;          // u between the two slices it lies between
+      std::vector<int> below, above;  // branch ids
+      int hexes = 0, crotch_hexes = 0;  // of its junction
+    };
+    std::vector<Branch> branches;
+    std::vector<Event> events;
+  };
+  std::optional<Branching> branching;
 };
 
 // One block of the base complex: its structured size and the quality of its hexes.

@@ -4,7 +4,11 @@
 // or T-junction opened inside) and the volume filled.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <array>
 #include <iostream>
 #include <map>
@@ -15,6 +19,9 @@
 #include "field/sweep_config.h"
 #include "geometry/surface_projector.h"
 #include "shapes/robust_shapes.h"
+#include "io/write_surface.h"
+#include "pipeline/run_pipeline.h"
+#include "report/run_report.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep {
@@ -121,6 +128,44 @@ TEST(BranchingSweep, ThreeProngsSplitInOneEvent) {
   EXPECT_EQ(c.r.branching->structure.events[0].above.size(), 3u);
   EXPECT_EQ(c.r.branching->junctions.size(), 1u);
   expect_clean(c, 1e-3);  // the junction of three parts is the weakest spot so far (docs/bifurcations.md)
+}
+
+// The whole `hexsweep run` on the Y split: certified patches and a report that
+// says how the sweep branched, written and read back.
+TEST(BranchingSweep, RunReportsBranchesAndEventsAndCertifiesThePatches) {
+  namespace fs = std::filesystem;
+  const auto all = shapes::branching_shapes();
+  const shapes::RobustShape& s = *std::find_if(all.begin(), all.end(), [](const auto& x) { return x.name == "y_split"; });
+  const fs::path dir = fs::temp_directory_path() / ("hexsweep-branching-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_surface((dir / "y.off").string(), s.surface);
+  std::ofstream(dir / "y.json") << s.config_json;
+  RunConfig rc;
+  rc.input = (dir / "y.off").string();
+  rc.config_file = (dir / "y.json").string();
+  rc.output_dir = (dir / "out").string();
+  const RunResult r = run_pipeline(rc, [](const std::string&) {});
+  ASSERT_TRUE(r.report.patches);
+  EXPECT_EQ(certified_patch_count(*r.report.patches), r.report.patches->count);
+  const RunReport back = read_report_file((dir / "out" / "report.json").string());
+  ASSERT_TRUE(back.hex && back.hex->branching);
+  const auto& b = *back.hex->branching;
+  ASSERT_EQ(b.branches.size(), 3u);
+  ASSERT_EQ(b.events.size(), 1u);
+  EXPECT_EQ(b.events[0].kind, "split");
+  ASSERT_EQ(b.events[0].above.size(), 2u);
+  EXPECT_GT(b.events[0].crotch_hexes, 0);
+  const auto& stem = b.branches[size_t(b.events[0].below[0])];
+  EXPECT_EQ(stem.start, "min");
+  EXPECT_EQ(stem.end, "split 0");
+  // The stem's columns are the two branches' (the stem may be numbered a quarter turned).
+  int sum = 0;
+  for (int p : b.events[0].above) {
+    EXPECT_EQ(b.branches[size_t(p)].start, "split 0");
+    sum += b.branches[size_t(p)].resolution[0];
+  }
+  EXPECT_TRUE(stem.resolution[0] == sum || stem.resolution[1] == sum);
+  fs::remove_all(dir);
 }
 
 }  // namespace
