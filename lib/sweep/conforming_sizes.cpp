@@ -7,34 +7,22 @@
 #include <numeric>
 
 #include "mesh/error.h"
+#include "mesh/union_find.h"
 
 namespace hexsweep {
-namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  int find(int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  }
-};
-
-}  // namespace
-
 std::vector<std::array<int, 2>> solve_conforming_sizes(const std::vector<SizeTarget>& targets,
                                                        const std::vector<SizeJunction>& junctions) {
   const int nb = int(targets.size());
   // Variable 2b + a: size a (0 = n_u, 1 = n_v) of branch b in its own numbering.
   const int nvar = 2 * nb;
   auto var = [&](int b, bool turned, int axis) { return 2 * b + (turned ? 1 - axis : axis); };
-  UnionFind uf{std::vector<int>(size_t(nvar))};
-  std::iota(uf.parent.begin(), uf.parent.end(), 0);
+  UnionFind uf(nvar);
   for (const SizeJunction& j : junctions) {
     if (j.whole < 0 || j.whole >= nb || j.parts.empty() || j.part_turned.size() != j.parts.size())
       throw InternalError("solve_conforming_sizes: malformed junction");
     const int v = var(j.whole, j.whole_turned, 1);
     for (size_t p = 0; p < j.parts.size(); ++p)
-      uf.parent[size_t(uf.find(var(j.parts[p], j.part_turned[p], 1)))] = uf.find(v);
+      uf.unite(var(j.parts[p], j.part_turned[p], 1), v);
   }
   // Classes of equal sizes.
   std::vector<int> cls(size_t(nvar), -1);

@@ -6,18 +6,10 @@
 #include <sstream>
 
 #include "mesh/error.h"
+#include "mesh/union_find.h"
 
 namespace hexsweep {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  int find(int x) {
-    while (parent[size_t(x)] != x) x = parent[size_t(x)] = parent[size_t(parent[size_t(x)])];
-    return x;
-  }
-  void join(int a, int b) { parent[size_t(find(a))] = find(b); }
-};
 
 // Face neighbours of every tet (-1 on the boundary).
 Eigen::MatrixX4i tet_neighbours(const TetMesh& m) {
@@ -73,8 +65,7 @@ SweepStructure sweep_structure(const std::vector<LevelSet>& levels, const TetMes
   std::vector<int> by_lo(size_t(tets.T.rows()));
   std::iota(by_lo.begin(), by_lo.end(), 0);
   std::sort(by_lo.begin(), by_lo.end(), [&](int a, int b) { return lo[a] < lo[b]; });
-  UnionFind uf{std::vector<int>(size_t(tets.T.rows()))};
-  std::iota(uf.parent.begin(), uf.parent.end(), 0);
+  UnionFind uf(int(tets.T.rows()));
   std::vector<char> in_band(size_t(tets.T.rows()), 0);
   for (int l = 0; l + 1 < nl; ++l) {
     const double a = levels[size_t(l)].value, b = levels[size_t(l) + 1].value;
@@ -87,7 +78,7 @@ SweepStructure sweep_structure(const std::vector<LevelSet>& levels, const TetMes
     for (int t : band)
       for (int k = 0; k < 4; ++k) {
         const int o = nb(t, k);
-        if (o >= 0 && in_band[size_t(o)]) uf.join(t, o);
+        if (o >= 0 && in_band[size_t(o)]) uf.unite(t, o);
       }
     std::map<int, std::vector<int>> below, above;  // band root -> nodes
     for (int side = 0; side < 2; ++side) {
@@ -110,7 +101,7 @@ SweepStructure sweep_structure(const std::vector<LevelSet>& levels, const TetMes
     }
     for (int t : band) {
       in_band[size_t(t)] = 0;
-      uf.parent[size_t(t)] = t;
+      uf.reset(t);
     }
   }
 

@@ -28,6 +28,22 @@ double ray_triangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, 
   return e2.dot(q) * inv;
 }
 
+// Triangles whose bounding box meets the box [lo, hi] grown by `reach`: the
+// candidates for rays leaving the volume near an end (within a few layout
+// diameters).
+std::vector<int> triangles_near_box(const SurfaceMesh& surface, const Vec3& lo, const Vec3& hi, double reach) {
+  std::vector<int> near;
+  for (int f = 0; f < surface.F.rows(); ++f) {
+    Vec3 tlo = surface.V.row(surface.F(f, 0)).transpose(), thi = tlo;
+    for (int k = 1; k < 3; ++k) {
+      tlo = tlo.cwiseMin(surface.V.row(surface.F(f, k)).transpose());
+      thi = thi.cwiseMax(surface.V.row(surface.F(f, k)).transpose());
+    }
+    if (((tlo.array() <= (hi.array() + reach)) && (thi.array() >= (lo.array() - reach))).all()) near.push_back(f);
+  }
+  return near;
+}
+
 }  // namespace
 
 CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const SurfaceProjector& projector) {
@@ -46,15 +62,7 @@ CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const
   // near the end of the sweep exits within a few layout diameters).
   const Vec3 lo = end.V.colwise().minCoeff().transpose(), hi = end.V.colwise().maxCoeff().transpose();
   const double reach = 2.0 * (hi - lo).norm() + 1e-12;
-  std::vector<int> near;
-  for (int f = 0; f < surface.F.rows(); ++f) {
-    Vec3 tlo = surface.V.row(surface.F(f, 0)).transpose(), thi = tlo;
-    for (int k = 1; k < 3; ++k) {
-      tlo = tlo.cwiseMin(surface.V.row(surface.F(f, k)).transpose());
-      thi = thi.cwiseMax(surface.V.row(surface.F(f, k)).transpose());
-    }
-    if (((tlo.array() <= (hi.array() + reach)) && (thi.array() >= (lo.array() - reach))).all()) near.push_back(f);
-  }
+  const std::vector<int> near = triangles_near_box(surface, lo, hi, reach);
 
   std::vector<char> on_boundary(size_t(n), 0);
   for (int v : topo.boundary_loop) on_boundary[size_t(v)] = 1;
@@ -124,16 +132,7 @@ std::vector<Vec3> first_exits(const std::vector<Vec3>& origins, const std::vecto
   if (origins.empty()) return out;
   Vec3 lo = origins[0], hi = origins[0];
   for (const Vec3& o : origins) lo = lo.cwiseMin(o), hi = hi.cwiseMax(o);
-  const double reach = 2.0 * (hi - lo).norm() + 1e-12;
-  std::vector<int> near;
-  for (int f = 0; f < surface.F.rows(); ++f) {
-    Vec3 tlo = surface.V.row(surface.F(f, 0)).transpose(), thi = tlo;
-    for (int k = 1; k < 3; ++k) {
-      tlo = tlo.cwiseMin(surface.V.row(surface.F(f, k)).transpose());
-      thi = thi.cwiseMax(surface.V.row(surface.F(f, k)).transpose());
-    }
-    if (((tlo.array() <= (hi.array() + reach)) && (thi.array() >= (lo.array() - reach))).all()) near.push_back(f);
-  }
+  const std::vector<int> near = triangles_near_box(surface, lo, hi, 2.0 * (hi - lo).norm() + 1e-12);
   std::vector<char> missed(origins.size(), 0);
   tbb::parallel_for(size_t(0), origins.size(), [&](size_t i) {
     double best = std::numeric_limits<double>::infinity();

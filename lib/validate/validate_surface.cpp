@@ -1,6 +1,7 @@
 // validate_surface: combinatorial checks on a halfedge-free edge map (cheap,
 // and it must work on the non-manifold soups it rejects), geometric checks,
 // then CGAL's self-intersection test on the cleaned mesh.
+#include "mesh/union_find.h"
 #include "validate/validate_surface.h"
 
 #include <algorithm>
@@ -16,16 +17,6 @@
 
 namespace hexsweep {
 namespace {
-
-struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(int n) : p(size_t(n)) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) {
-    while (p[size_t(x)] != x) x = p[size_t(x)] = p[size_t(p[size_t(x)])];
-    return x;
-  }
-  void unite(int a, int b) { p[size_t(find(a))] = find(b); }
-};
 
 std::string plural(long n, const std::string& word) {
   if (n == 1) return "1 " + word;
