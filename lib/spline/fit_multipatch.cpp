@@ -1,13 +1,11 @@
 #include "spline/fit_multipatch.h"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
-#include <iterator>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -15,6 +13,7 @@
 #include "mesh/error.h"
 #include "spline/block_topology.h"
 #include "spline/certify_multipatch.h"
+#include "spline/fit_system.h"
 #include "spline/knot_vector.h"
 
 namespace hexsweep {
@@ -34,7 +33,8 @@ struct PatchSetting {
 };
 
 const char* remedy_name(int level) {
-  static const char* names[] = {"none", "fairness x10", "fairness x100", "fewer spans", "lower degree", "trilinear"};
+  static const char* names[] = {"none",        "fairness x10", "fairness x100",
+                                "fewer spans", "lower degree", "trilinear"};
   return names[std::clamp(level, 0, 5)];
 }
 
@@ -66,7 +66,8 @@ struct UnionFind {
 };
 
 // Applies M (rows x n_d) along direction d of a tensor (dims, u fastest) with 3 columns.
-Eigen::MatrixX3d tensor_apply(const Eigen::MatrixX3d& X, std::array<int, 3>& dims, int d, const Eigen::MatrixXd& M) {
+Eigen::MatrixX3d tensor_apply(const Eigen::MatrixX3d& X, std::array<int, 3>& dims, int d,
+                              const Eigen::MatrixXd& M) {
   std::array<int, 3> nd = dims;
   nd[size_t(d)] = int(M.rows());
   Eigen::MatrixX3d Y = Eigen::MatrixX3d::Zero(Eigen::Index(nd[0]) * nd[1] * nd[2], 3);
@@ -87,94 +88,6 @@ Eigen::MatrixX3d tensor_apply(const Eigen::MatrixX3d& X, std::array<int, 3>& dim
   return Y;
 }
 
-// Jacobi-preconditioned conjugate gradients for the three right-hand sides at
-// once (the columns are independent CG runs sharing the matrix products).
-// Stops when every column's residual is below tol * |F column|. Returns the iterations.
-int conjugate_gradient_3(const Eigen::SparseMatrix<double, Eigen::RowMajor>& K, const Eigen::MatrixX3d& F,
-                         Eigen::MatrixX3d& X, double tol, int max_iter) {
-  const Eigen::Index n = K.rows();
-  const Eigen::VectorXd dinv = K.diagonal().cwiseInverse();
-  auto matvec = [&](const Eigen::MatrixX3d& P, Eigen::MatrixX3d& Q) {
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 2048), [&](const tbb::blocked_range<Eigen::Index>& r) {
-      for (Eigen::Index i = r.begin(); i < r.end(); ++i) {
-        Eigen::RowVector3d acc = Eigen::RowVector3d::Zero();
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(K, i); it; ++it)
-          acc += it.value() * P.row(it.col());
-        Q.row(i) = acc;
-      }
-    });
-  };
-  X = dinv.asDiagonal() * F;  // Jacobi initial guess
-  Eigen::MatrixX3d R(n, 3), Z(n, 3), P(n, 3), Q(n, 3);
-  matvec(X, Q);
-  R = F - Q;
-  Z = dinv.asDiagonal() * R;
-  P = Z;
-  Eigen::Array3d rz = (R.array() * Z.array()).colwise().sum().transpose();
-  const Eigen::Array3d fn = F.colwise().norm().transpose().array().max(1e-300);
-  int it = 0;
-  for (; it < max_iter; ++it) {
-    const Eigen::Array3d rn = R.colwise().norm().transpose().array();
-    if ((rn <= tol * fn).all()) break;
-    matvec(P, Q);
-    const Eigen::Array3d pq = (P.array() * Q.array()).colwise().sum().transpose();
-    Eigen::Array3d alpha;
-    for (int c = 0; c < 3; ++c) alpha[c] = (rn[c] <= tol * fn[c] || pq[c] == 0) ? 0.0 : rz[c] / pq[c];
-    X += P * alpha.matrix().asDiagonal();
-    R -= Q * alpha.matrix().asDiagonal();
-    Z = dinv.asDiagonal() * R;
-    const Eigen::Array3d rz_new = (R.array() * Z.array()).colwise().sum().transpose();
-    Eigen::Array3d beta;
-    for (int c = 0; c < 3; ++c) beta[c] = rz[c] == 0 ? 0.0 : rz_new[c] / rz[c];
-    P = Z + P * beta.matrix().asDiagonal();
-    rz = rz_new;
-  }
-  return it;
-}
-
-// Forward iterator over a list of triplet lists, as if they were one list.
-class ChainedTriplets {
- public:
-  using Lists = std::vector<std::vector<Eigen::Triplet<double>>>;
-  using iterator_category = std::forward_iterator_tag;
-  using value_type = Eigen::Triplet<double>;
-  using difference_type = std::ptrdiff_t;
-  using pointer = const value_type*;
-  using reference = const value_type&;
-  static ChainedTriplets begin(const Lists& l) { return ChainedTriplets(&l, 0, 0).skip_empty(); }
-  static ChainedTriplets end(const Lists& l) { return ChainedTriplets(&l, l.size(), 0); }
-  reference operator*() const { return (*lists_)[list_][item_]; }
-  pointer operator->() const { return &**this; }
-  ChainedTriplets& operator++() {
-    ++item_;
-    return skip_empty();
-  }
-  ChainedTriplets operator++(int) {
-    ChainedTriplets t = *this;
-    ++*this;
-    return t;
-  }
-  bool operator==(const ChainedTriplets& o) const { return list_ == o.list_ && item_ == o.item_; }
-  bool operator!=(const ChainedTriplets& o) const { return !(*this == o); }
-
- private:
-  ChainedTriplets(const Lists* l, size_t list, size_t item) : lists_(l), list_(list), item_(item) {}
-  ChainedTriplets& skip_empty() {
-    while (list_ < lists_->size() && item_ >= (*lists_)[list_].size()) {
-      ++list_;
-      item_ = 0;
-    }
-    return *this;
-  }
-  const Lists* lists_;
-  size_t list_, item_;
-};
-
-struct Term {
-  double coef;
-  const Eigen::MatrixXd* A[3];
-};
-
 struct Problem {
   const HexMesh* mesh;
   const BaseComplex* cx;
@@ -191,7 +104,8 @@ std::vector<SplineVolume> make_volumes(const Problem& pb, const std::vector<Clas
   for (int b = 0; b < nb; ++b)
     for (int d = 0; d < 3; ++d) {
       const int c = pb.topo->edge_class[size_t(b)][size_t(d)];
-      vols[size_t(b)].basis[size_t(d)] = pb.topo->class_forward[size_t(b)][size_t(d)] ? ckv[size_t(c)] : reversed(ckv[size_t(c)]);
+      vols[size_t(b)].basis[size_t(d)] =
+          pb.topo->class_forward[size_t(b)][size_t(d)] ? ckv[size_t(c)] : reversed(ckv[size_t(c)]);
     }
   return vols;
 }
@@ -203,7 +117,8 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
   const BlockTopology& topo = *pb.topo;
   std::vector<int> offset(size_t(nb + 1), 0);
   for (int b = 0; b < nb; ++b)
-    offset[size_t(b + 1)] = offset[size_t(b)] + vols[size_t(b)].count(0) * vols[size_t(b)].count(1) * vols[size_t(b)].count(2);
+    offset[size_t(b + 1)] =
+        offset[size_t(b)] + vols[size_t(b)].count(0) * vols[size_t(b)].count(1) * vols[size_t(b)].count(2);
   UnionFind uf(static_cast<size_t>(offset[size_t(nb)]));
   auto slot = [&](int b, const std::array<int, 3>& ijk) {
     return offset[size_t(b)] + vols[size_t(b)].index(ijk[0], ijk[1], ijk[2]);
@@ -248,14 +163,16 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     for (size_t i = 1; i < list.size(); ++i) {
       const auto& g = list[i];
       if (vols[size_t(g[0])].count(g[1] / 4) != n) throw InternalError("edge control counts differ");
-      for (int t = 0; t < n; ++t) uf.unite(edge_slot(f[0], f[1], t, true), edge_slot(g[0], g[1], t, g[2] == 1));
+      for (int t = 0; t < n; ++t)
+        uf.unite(edge_slot(f[0], f[1], t, true), edge_slot(g[0], g[1], t, g[2] == 1));
     }
   }
   for (const auto& list : topo.shared_corners)
     for (size_t i = 1; i < list.size(); ++i) {
       auto cs = [&](int b, int c) {
         const SplineVolume& V = vols[size_t(b)];
-        return slot(b, {(c & 1) ? V.count(0) - 1 : 0, (c & 2) ? V.count(1) - 1 : 0, (c & 4) ? V.count(2) - 1 : 0});
+        return slot(
+            b, {(c & 1) ? V.count(0) - 1 : 0, (c & 2) ? V.count(1) - 1 : 0, (c & 4) ? V.count(2) - 1 : 0});
       };
       uf.unite(cs(list[0][0], list[0][1]), cs(list[i][0], list[i][1]));
     }
@@ -295,8 +212,9 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
   std::vector<std::array<bool, 6>> outer(size_t(nb), {false, false, false, false, false, false});
   for (const PatchBoundary& pbd : topo.boundary) outer[size_t(pbd.patch)][size_t(pbd.side)] = true;
 
-  // Per-patch assembly (parallel): lower-triangle triplets and right-hand sides.
-  std::vector<std::vector<Eigen::Triplet<double>>> trip(static_cast<size_t>(nb));
+  // Per-patch Kronecker factors and right-hand sides (parallel); the matrix
+  // is then gathered row by row from the patches' stencils (fit_system.h).
+  std::vector<PatchStencil> stencil(static_cast<size_t>(nb));
   std::vector<std::vector<std::pair<int, Eigen::RowVector3d>>> rhs(static_cast<size_t>(nb));
   std::vector<int> samples(size_t(nb), 0);
   const FitConfig& cfg = *pb.cfg;
@@ -305,14 +223,17 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     const auto& bl = pb.cx->blocks[size_t(b)];
     const int n[3] = {V.count(0), V.count(1), V.count(2)};
     const int m[3] = {bl.a + 1, bl.b + 1, bl.c + 1};
-    Eigen::MatrixXd Bm[3], G[3], Rlo[3], Rhi[3], S[3], I[3];
-    int hb[3];
+    // Factors per direction d: G (Gram), Rlo/Rhi (first/last sample row), S (fairness), I.
+    enum { kG = 0, kRlo = 3, kRhi = 6, kS = 9, kI = 12 };
+    PatchStencil& P = stencil[size_t(b)];
+    P.matrices.resize(15);
+    Eigen::MatrixXd Bm[3];
     for (int d = 0; d < 3; ++d) {
       Bm[d] = collocation_matrix(V.basis[size_t(d)], block_params(topo, b, d));
-      G[d] = Bm[d].transpose() * Bm[d];
-      Rlo[d] = Bm[d].row(0).transpose() * Bm[d].row(0);
-      Rhi[d] = Bm[d].row(m[d] - 1).transpose() * Bm[d].row(m[d] - 1);
-      I[d] = Eigen::MatrixXd::Identity(n[d], n[d]);
+      P.matrices[size_t(kG + d)] = Bm[d].transpose() * Bm[d];
+      P.matrices[size_t(kRlo + d)] = Bm[d].row(0).transpose() * Bm[d].row(0);
+      P.matrices[size_t(kRhi + d)] = Bm[d].row(m[d] - 1).transpose() * Bm[d].row(m[d] - 1);
+      P.matrices[size_t(kI + d)] = Eigen::MatrixXd::Identity(n[d], n[d]);
       // Second divided differences over the Greville abscissae, scaled by the
       // squared mean spacing (dimension of a length).
       const std::vector<double> g = greville(V.basis[size_t(d)]);
@@ -324,25 +245,26 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
         D(i - 1, i) = -h / h0 - h / h1;
         D(i - 1, i + 1) = h / h1;
       }
-      S[d] = D.transpose() * D;
-      hb[d] = std::max(V.basis[size_t(d)].degree, 2);
+      P.matrices[size_t(kS + d)] = D.transpose() * D;
+      P.n[size_t(d)] = n[d];
+      P.half[size_t(d)] = std::max(V.basis[size_t(d)].degree, 2);
     }
     const double nctrl = double(n[0]) * n[1] * n[2], nsamp = double(m[0]) * m[1] * m[2];
     samples[size_t(b)] = int(nsamp);
-    const double lambda = ps[size_t(b)].trilinear ? 0.0 : cfg.fairness * ps[size_t(b)].fairness_factor * nsamp / nctrl;
-    std::vector<Term> terms;
-    terms.push_back({1.0, {&G[0], &G[1], &G[2]}});
+    const double lambda =
+        ps[size_t(b)].trilinear ? 0.0 : cfg.fairness * ps[size_t(b)].fairness_factor * nsamp / nctrl;
+    P.terms.push_back({1.0, {kG, kG + 1, kG + 2}});
     for (int s = 0; s < 6; ++s) {
       if (!outer[size_t(b)][size_t(s)] || cfg.boundary_weight == 1.0) continue;
       const int d = s / 2;
-      Term t{cfg.boundary_weight - 1.0, {&G[0], &G[1], &G[2]}};
-      t.A[d] = side_is_max(s) ? &Rhi[d] : &Rlo[d];
-      terms.push_back(t);
+      PatchStencil::Term t{cfg.boundary_weight - 1.0, {kG, kG + 1, kG + 2}};
+      t.factor[size_t(d)] = (side_is_max(s) ? kRhi : kRlo) + d;
+      P.terms.push_back(t);
     }
     if (lambda > 0) {
-      terms.push_back({lambda, {&S[0], &I[1], &I[2]}});
-      terms.push_back({lambda, {&I[0], &S[1], &I[2]}});
-      terms.push_back({lambda, {&I[0], &I[1], &S[2]}});
+      P.terms.push_back({lambda, {kS, kI + 1, kI + 2}});
+      P.terms.push_back({lambda, {kI, kS + 1, kI + 2}});
+      P.terms.push_back({lambda, {kI, kI + 1, kS + 2}});
     }
     // Weighted data tensor and its projection (B_u^T x B_v^T x B_w^T) W X.
     Eigen::MatrixX3d X(Eigen::Index(nsamp), 3);
@@ -358,9 +280,8 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
         }
     std::array<int, 3> dims{m[0], m[1], m[2]};
     for (int d = 0; d < 3; ++d) X = tensor_apply(X, dims, d, Bm[d].transpose());
-    auto& T = trip[size_t(b)];
+    // Right-hand side: the projection, minus the fixed neighbours' terms.
     auto& R = rhs[size_t(b)];
-    T.reserve(size_t(nctrl) * size_t((2 * hb[0] + 1) * (2 * hb[1] + 1) * (2 * hb[2] + 1)) / 2);
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
@@ -368,48 +289,35 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
           const int gr = unknown[size_t(offset[size_t(b)] + lr)];
           if (gr < 0) continue;  // fixed row: no equation
           R.emplace_back(gr, X.row(lr));
-          for (int kk = std::max(0, k - hb[2]); kk <= std::min(n[2] - 1, k + hb[2]); ++kk)
-            for (int jj = std::max(0, j - hb[1]); jj <= std::min(n[1] - 1, j + hb[1]); ++jj)
-              for (int ii = std::max(0, i - hb[0]); ii <= std::min(n[0] - 1, i + hb[0]); ++ii) {
-                double v = 0;
-                for (const Term& t : terms) v += t.coef * (*t.A[0])(i, ii) * (*t.A[1])(j, jj) * (*t.A[2])(k, kk);
-                if (v == 0.0) continue;
+          if (nfixed == 0) continue;
+          for (int kk = std::max(0, k - P.half[2]); kk <= std::min(n[2] - 1, k + P.half[2]); ++kk)
+            for (int jj = std::max(0, j - P.half[1]); jj <= std::min(n[1] - 1, j + P.half[1]); ++jj)
+              for (int ii = std::max(0, i - P.half[0]); ii <= std::min(n[0] - 1, i + P.half[0]); ++ii) {
                 const int gc = unknown[size_t(offset[size_t(b)] + V.index(ii, jj, kk))];
-                if (gc >= 0) {
-                  if (gr >= gc) T.emplace_back(gr, gc, v);
-                } else {
-                  R.emplace_back(gr, -v * fixed_value.row(-gc - 1));
-                }
+                if (gc >= 0) continue;
+                const double v = P.entry(i, j, k, ii, jj, kk);
+                if (v != 0.0) R.emplace_back(gr, -v * fixed_value.row(-gc - 1));
               }
         }
   });
-  // The lists were reserved for full stencils; give the unused part back
-  // before the matrix is built (it would otherwise stay resident at the peak).
-  for (auto& t : trip) t.shrink_to_fit();
   Eigen::MatrixX3d solution;
   if (nfree > 0) {
-    // Straight from the per-patch lists, in the same order as one concatenated
-    // list (so duplicates sum in the same order: the same matrix bit for bit),
-    // without a second copy of all triplets.
-    Eigen::SparseMatrix<double> K(nfree, nfree);
-    K.setFromTriplets(ChainedTriplets::begin(trip), ChainedTriplets::end(trip));
-    for (auto& t : trip) std::vector<Eigen::Triplet<double>>().swap(t);
+    SymmetricRows K = assemble_normal_matrix(stencil, offset, unknown, nfree);
     Eigen::MatrixX3d F = Eigen::MatrixX3d::Zero(nfree, 3);
     for (const auto& r : rhs)
       for (const auto& e : r) F.row(e.first) += e.second;
     const auto ts = Clock::now();
     if (nfree <= pb.cfg->direct_solver_limit) {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K);
-      if (ldlt.info() != Eigen::Success) throw InternalError("fit: least-squares matrix is not positive definite");
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K.lower());
+      if (ldlt.info() != Eigen::Success)
+        throw InternalError("fit: least-squares matrix is not positive definite");
       solution = ldlt.solve(F);
     } else {
       // Large systems: the matrix is a B-spline Gram matrix plus a small fairness
       // term (well conditioned), so Jacobi-preconditioned CG beats the fill-in of a
       // direct factorisation. All three coordinates at once, matrix-vector
       // products parallel over rows.
-      const Eigen::SparseMatrix<double, Eigen::RowMajor> Kfull = K.selfadjointView<Eigen::Lower>();
-      K = Eigen::SparseMatrix<double>();  // the lower half is not needed any more: free it before CG
-      const int iters = conjugate_gradient_3(Kfull, F, solution, 1e-10, 4000);
+      const int iters = conjugate_gradient_3(K, F, solution, 1e-10, 4000);
       if (report) report->solver_iterations = iters;
     }
     if (report) report->seconds_solve += seconds_since(ts);
@@ -433,8 +341,8 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
 
 }  // namespace
 
-Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitConfig& cfg, const SurfaceMesh* surface,
-                          FitReport* report) {
+Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitConfig& cfg,
+                          const SurfaceMesh* surface, FitReport* report) {
   if (cfg.degree < 1) throw ConfigError("fit: degree must be at least 1");
   if (cfg.spans < 0) throw ConfigError("fit: spans must be non-negative");
   if (!(cfg.cells_per_span > 0)) throw ConfigError("fit: cells per span must be positive");
@@ -467,7 +375,8 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     solve_global(pb, ps, vols, &rep);
     seconds_fit += seconds_since(tf);
     const auto tc = Clock::now();
-    tbb::parallel_for(0, nb, [&](int b) { cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cfg.certify); });
+    tbb::parallel_for(0, nb,
+                      [&](int b) { cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cfg.certify); });
     seconds_certify += seconds_since(tc);
     mp.patches = std::move(vols);
     rep.remedy_rounds = round;

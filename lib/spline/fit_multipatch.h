@@ -17,7 +17,10 @@
 //    second divided differences of the control net over the Greville abscissae
 //    (zero for linear maps, so the fit keeps linear precision). Every term is a
 //    Kronecker product of 1D matrices (the samples are a tensor grid), which
-//    makes assembly cheap and parallel per patch; solved by SimplicialLDLT.
+//    makes assembly cheap: the matrix is gathered row by row from the
+//    patches' stencils straight into compressed rows (fit_system.h, no
+//    triplet lists); SimplicialLDLT up to direct_solver_limit unknowns,
+//    Jacobi-preconditioned CG above.
 //  * certify_jacobian() per patch; patches that are not certified get remedies in
 //    order: fairness x10, x100, fewer spans, lower degree, and last the
 //    trilinear patch that interpolates the block's hex vertices (degree 1, knots
