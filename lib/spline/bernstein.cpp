@@ -23,18 +23,36 @@ Bernstein3 Bernstein3::zero(const std::array<int, 3>& degree) {
   return f;
 }
 
+namespace {
+// Rows C(n, .) of Pascal's triangle for n < 64, computed once by binomial()
+// (the same numbers as per call; certification calls product() millions of times).
+const double* binomial_row(int n, std::vector<double>& spare) {
+  static const std::vector<std::vector<double>> table = [] {
+    std::vector<std::vector<double>> t(64);
+    for (int m = 0; m < 64; ++m) t[size_t(m)] = binomials(m);
+    return t;
+  }();
+  if (n < int(table.size())) return table[size_t(n)].data();
+  spare = binomials(n);
+  return spare.data();
+}
+}  // namespace
+
 Bernstein3 product(const Bernstein3& f, const Bernstein3& g) {
   std::array<int, 3> dh;
   for (int d = 0; d < 3; ++d) dh[size_t(d)] = f.degree[size_t(d)] + g.degree[size_t(d)];
   Bernstein3 h = Bernstein3::zero(dh);
-  std::vector<double> bf[3], bg[3], bh[3];
+  std::vector<double> spare[9];
+  const double *bf[3], *bg[3], *bh[3];
   for (int d = 0; d < 3; ++d) {
-    bf[d] = binomials(f.degree[size_t(d)]);
-    bg[d] = binomials(g.degree[size_t(d)]);
-    bh[d] = binomials(dh[size_t(d)]);
+    bf[d] = binomial_row(f.degree[size_t(d)], spare[d]);
+    bg[d] = binomial_row(g.degree[size_t(d)], spare[3 + d]);
+    bh[d] = binomial_row(dh[size_t(d)], spare[6 + d]);
   }
   // Scaled coefficients C(m,i) f_i make the product a plain convolution.
-  std::vector<double> fs(f.c.size()), gs(g.c.size());
+  thread_local std::vector<double> fs, gs;
+  fs.resize(f.c.size());
+  gs.resize(g.c.size());
   for (int k = 0; k < f.count(2); ++k)
     for (int j = 0; j < f.count(1); ++j)
       for (int i = 0; i < f.count(0); ++i) {
@@ -47,7 +65,7 @@ Bernstein3 product(const Bernstein3& f, const Bernstein3& g) {
         const int id = g.index(i, j, k);
         gs[size_t(id)] = g.c[size_t(id)] * bg[0][size_t(i)] * bg[1][size_t(j)] * bg[2][size_t(k)];
       }
-  const int h0 = h.count(0), h01 = h.count(0) * h.count(1);
+  const int h0 = h.count(0), h01 = h.count(0) * h.count(1), g0 = g.count(0);
   for (int k = 0; k < f.count(2); ++k)
     for (int j = 0; j < f.count(1); ++j)
       for (int i = 0; i < f.count(0); ++i) {
@@ -55,9 +73,9 @@ Bernstein3 product(const Bernstein3& f, const Bernstein3& g) {
         if (a == 0.0) continue;
         for (int kk = 0; kk < g.count(2); ++kk)
           for (int jj = 0; jj < g.count(1); ++jj) {
-            double* out = &h.c[size_t(i + h0 * (j + jj) + h01 * (k + kk))];
-            const double* in = &gs[size_t(g.index(0, jj, kk))];
-            for (int ii = 0; ii < g.count(0); ++ii) out[ii] += a * in[ii];
+            double* __restrict out = &h.c[size_t(i + h0 * (j + jj) + h01 * (k + kk))];
+            const double* __restrict in = &gs[size_t(g.index(0, jj, kk))];
+            for (int ii = 0; ii < g0; ++ii) out[ii] += a * in[ii];
           }
       }
   for (int k = 0; k < h.count(2); ++k)
@@ -122,7 +140,8 @@ double evaluate(const Bernstein3& f, const std::array<double, 3>& s) {
     for (int r = 0; r < rest; ++r) {
       std::vector<double> t(cur.begin() + r * n, cur.begin() + (r + 1) * n);
       for (int lvl = 1; lvl < n; ++lvl)
-        for (int q = 0; q + lvl < n; ++q) t[size_t(q)] = (1 - s[size_t(d)]) * t[size_t(q)] + s[size_t(d)] * t[size_t(q + 1)];
+        for (int q = 0; q + lvl < n; ++q)
+          t[size_t(q)] = (1 - s[size_t(d)]) * t[size_t(q)] + s[size_t(d)] * t[size_t(q + 1)];
       next[size_t(r)] = t[0];
     }
     cur.swap(next);

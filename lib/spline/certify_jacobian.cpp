@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -142,7 +143,8 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
   if (evaluate(f, {0.5, 0.5, 0.5}) <= 0) {
     Vec3 uvw;
     for (int d = 0; d < 3; ++d)
-      uvw[d] = el.lo[size_t(d)] + 0.5 * (lo[size_t(d)] + hi[size_t(d)]) * (el.hi[size_t(d)] - el.lo[size_t(d)]);
+      uvw[d] =
+          el.lo[size_t(d)] + 0.5 * (lo[size_t(d)] + hi[size_t(d)]) * (el.hi[size_t(d)] - el.lo[size_t(d)]);
     if (witness(uvw)) return;
   }
   if (depth >= cfg.max_depth) {
@@ -168,10 +170,15 @@ void recurse(const SplineVolume& vol, const BezierElement& el, const Bernstein3&
 JacobianCertificate certify_jacobian(const SplineVolume& vol, const CertifyConfig& cfg) {
   const std::vector<BezierElement> els = extract_bezier_elements(vol);
   std::vector<ElementResult> res(els.size());
+  std::atomic<bool> failed{false};
   tbb::parallel_for(size_t(0), els.size(), [&](size_t e) {
+    ElementResult& r = res[e];
+    if (cfg.stop_at_failure && failed.load(std::memory_order_relaxed)) {
+      r.state = 2;  // not checked
+      return;
+    }
     double sp = 1, sn = 1;
     const Bernstein3 f = element_jacobian_determinant(els[e], sp, sn);
-    ElementResult& r = res[e];
     r.state = 1;
     r.bound = std::numeric_limits<double>::infinity();
     recurse(vol, els[e], f, {0, 0, 0}, {1, 1, 1}, 0, cfg, sp, sn, r);
@@ -180,12 +187,14 @@ JacobianCertificate certify_jacobian(const SplineVolume& vol, const CertifyConfi
       const double mn = *std::min_element(f.c.begin(), f.c.end());
       r.bound = std::min(r.bound, mn * (mn < 0 ? sn : sp));
     }
+    if (r.state != 1) failed.store(true, std::memory_order_relaxed);
   });
   JacobianCertificate out;
   out.elements = int(els.size());
   out.min_det_bound = std::numeric_limits<double>::infinity();
   bool negative = false, undecided = false;
   for (const ElementResult& r : res) {
+    if (r.state == 2) continue;
     out.min_det_bound = std::min(out.min_det_bound, r.bound);
     out.subdivided_elements += r.subdivided;
     if (r.state == -1 && !negative) {

@@ -18,13 +18,17 @@
 namespace hexsweep {
 
 struct CertifyConfig {
-  int max_depth = 12;          // binary splits per element (cycling u, v, w)
+  int max_depth = 12;                 // binary splits per element (cycling u, v, w)
   double relative_tolerance = 1e-12;  // coefficients must exceed this * max|coefficient|
+  // Stop at the first element that is not certified: the status is then still
+  // "certified" exactly when every element is, but the other figures cover only
+  // the elements checked (for fits that will refit an uncertified patch anyway).
+  bool stop_at_failure = false;
 };
 
 struct JacobianCertificate {
   std::string status = "unchecked";  // "certified", "negative", "undecided"
-  double min_det_bound = 0;  // lower bound of det J over the volume (exact arithmetic up to rounding)
+  double min_det_bound = 0;          // lower bound of det J over the volume (exact arithmetic up to rounding)
   Vec3 negative_point = Vec3::Zero();  // parameter point with det J <= 0 ("negative")
   double negative_value = 0;
   int elements = 0;

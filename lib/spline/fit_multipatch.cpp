@@ -375,8 +375,13 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     solve_global(pb, ps, vols, &rep);
     seconds_fit += seconds_since(tf);
     const auto tc = Clock::now();
-    tbb::parallel_for(0, nb,
-                      [&](int b) { cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cfg.certify); });
+    // A patch that will be refitted when it is not certified needs only the
+    // verdict: its certification stops at the first uncertified element.
+    tbb::parallel_for(0, nb, [&](int b) {
+      CertifyConfig cc = cfg.certify;
+      cc.stop_at_failure = cfg.remedies && round < cfg.max_remedy_rounds && ps[size_t(b)].level < 5;
+      cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cc);
+    });
     seconds_certify += seconds_since(tc);
     mp.patches = std::move(vols);
     rep.remedy_rounds = round;
