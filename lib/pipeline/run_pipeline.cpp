@@ -215,6 +215,9 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   int stage = hexmesh_pipeline_stages;
   auto progress = [&](const std::string& what) {
+    // The stages after the hex mesh start on a trimmed heap (their peaks would
+    // otherwise include the hex stage's freed memory).
+    release_free_heap();
     meter.start(what);
     ++stage;
     std::ostringstream line;

@@ -1,6 +1,9 @@
 #include "pipeline/stage_meter.h"
 
 #include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <fstream>
@@ -47,6 +50,12 @@ bool reset_high_water() {
 }
 
 }  // namespace
+
+void release_free_heap() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 void StageMeter::start(const std::string& stage) {
   close();

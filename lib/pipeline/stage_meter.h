@@ -19,6 +19,13 @@
 
 namespace hexsweep {
 
+// Hands heap memory freed so far back to the system (glibc malloc_trim; a
+// no-op elsewhere). glibc keeps freed small and medium blocks resident, so
+// the garbage of earlier stages otherwise sits under a later stage's peak:
+// at 1M hexes about 450 MiB freed by the hex stage stayed resident under the
+// fit's matrix. Changes no result.
+void release_free_heap();
+
 class StageMeter {
  public:
   void start(const std::string& stage);
