@@ -1,8 +1,10 @@
 #include "report/report_pictures.h"
 
-#include <tbb/parallel_sort.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <tuple>
 #include <unordered_map>
 
@@ -14,6 +16,27 @@ namespace {
 using Edge = std::array<int, 2>;
 
 Edge edge_key(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+
+// The items that each(emit) emits, sorted by `less`, which must order by
+// key(item) (a vertex id in [0, nv)) first: a counting sort by that vertex,
+// then a sort of each vertex's few items. The same order as one full sort,
+// in linear instead of n log n time and without a second copy of the items
+// (the report's face and edge lists at 1M hexes hold 6.4M and 12.9M items).
+template <class T, class Each, class Key, class Less>
+std::vector<T> grouped_sort(Eigen::Index nv, Each&& each, Key&& key, Less&& less) {
+  std::vector<std::int64_t> start(size_t(nv) + 1, 0);
+  each([&](const T& t) { ++start[size_t(key(t)) + 1]; });
+  for (size_t v = 0; v < size_t(nv); ++v) start[v + 1] += start[v];
+  std::vector<T> out(size_t(start.back()));
+  std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+  each([&](const T& t) { out[size_t(at[size_t(key(t))]++)] = t; });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, size_t(nv), 1024),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t v = r.begin(); v < r.end(); ++v)
+                        std::sort(out.begin() + start[v], out.begin() + start[v + 1], less);
+                    });
+  return out;
+}
 
 }  // namespace
 
@@ -73,8 +96,8 @@ std::vector<Eigen::MatrixX3d> chain_edges(const Eigen::MatrixX3d& V, const std::
 }
 
 ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::VectorXi& hex_block,
-                                        const std::vector<Edge>& singular_edges, const Eigen::VectorXd& hex_value,
-                                        const std::string& value_name) {
+                                        const std::vector<Edge>& singular_edges,
+                                        const Eigen::VectorXd& hex_value, const std::string& value_name) {
   const Eigen::Index nh = mesh.H.rows();
   if (hex_value.size() != 0 && hex_value.size() != nh)
     throw InternalError("report_pictures_from_hex: hex_value has " + std::to_string(hex_value.size()) +
@@ -89,18 +112,20 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
     std::array<int, 4> key;
     int hex, face;
   };
-  std::vector<FaceRef> faces;
-  faces.reserve(size_t(nh) * 6);
-  for (Eigen::Index h = 0; h < nh; ++h)
-    for (int f = 0; f < 6; ++f) {
-      std::array<int, 4> key;
-      for (int k = 0; k < 4; ++k) key[size_t(k)] = mesh.H(h, hex_topology::faces[f][k]);
-      std::sort(key.begin(), key.end());
-      faces.push_back({key, int(h), f});
-    }
-  tbb::parallel_sort(faces.begin(), faces.end(), [](const FaceRef& a, const FaceRef& b) {
-    return std::tie(a.key, a.hex, a.face) < std::tie(b.key, b.hex, b.face);
-  });
+  auto each_face = [&](auto&& emit) {
+    for (Eigen::Index h = 0; h < nh; ++h)
+      for (int f = 0; f < 6; ++f) {
+        std::array<int, 4> key;
+        for (int k = 0; k < 4; ++k) key[size_t(k)] = mesh.H(h, hex_topology::faces[f][k]);
+        std::sort(key.begin(), key.end());
+        emit(FaceRef{key, int(h), f});
+      }
+  };
+  const std::vector<FaceRef> faces = grouped_sort<FaceRef>(
+      mesh.V.rows(), each_face, [](const FaceRef& a) { return a.key[0]; },
+      [](const FaceRef& a, const FaceRef& b) {
+        return std::tie(a.key, a.hex, a.face) < std::tie(b.key, b.hex, b.face);
+      });
   std::vector<const FaceRef*> boundary;
   for (size_t i = 0; i < faces.size();) {
     size_t j = i + 1;
@@ -128,12 +153,14 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
   // number of hexes around it (1: convex block edge, 3: concave; an even count
   // means the edge is inside a block or inside a flat sheet between two blocks).
   // On the mesh boundary the same rule covers edges where two blocks meet.
-  std::vector<std::pair<Edge, int>> edge_blocks;  // (edge, block)
-  edge_blocks.reserve(size_t(nh) * 12);
-  for (Eigen::Index h = 0; h < nh; ++h)
-    for (const auto& e : hex_topology::edges)
-      edge_blocks.push_back({edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
-  tbb::parallel_sort(edge_blocks.begin(), edge_blocks.end());
+  auto each_edge = [&](auto&& emit) {
+    for (Eigen::Index h = 0; h < nh; ++h)
+      for (const auto& e : hex_topology::edges)
+        emit(std::pair<Edge, int>{edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
+  };
+  const std::vector<std::pair<Edge, int>> edge_blocks = grouped_sort<std::pair<Edge, int>>(  // (edge, block)
+      mesh.V.rows(), each_edge, [](const std::pair<Edge, int>& a) { return a.first[0]; },
+      [](const std::pair<Edge, int>& a, const std::pair<Edge, int>& b) { return a < b; });
   std::vector<Edge> block_edges;
   for (size_t i = 0; i < edge_blocks.size();) {
     size_t j = i;
