@@ -107,8 +107,12 @@ struct Problem {
 
   double energy(const Eigen::VectorXd& y, Eigen::VectorXd& grad) {
     positions(y);
-    const double f = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, hexes.size()), 0.0,
+    // Deterministic split (fixed grain, simple partitioner): a floating-point
+    // sum whose order followed the thread schedule made L-BFGS take another
+    // path on every run (CGAL u.off: 6 -> 6 inverted in 28 steps on one run,
+    // 6 -> 2 in 134 on the next), so no run could be reproduced.
+    const double f = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<size_t>(0, hexes.size(), 256), 0.0,
         [&](const tbb::blocked_range<size_t>& r, double acc) {
           for (size_t e = r.begin(); e < r.end(); ++e) acc += hex_energy(e, &grad_hex[24 * e]);
           return acc;
