@@ -28,6 +28,10 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "Input edges whose faces' normals differ by more than this (degrees) are creases the hex "
                   "boundary is snapped onto (default 45; 0: no snapping)")
       ->check(CLI::Range(0.0, 179.0));
+  cmd->add_option("--search-budget", s.search_budget,
+                  "Without a config: stop starting new automatic candidates once their screening has taken "
+                  "this many seconds (default 60; 0: try them all; docs/config.md)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--ascii", s.ascii,
                 "Write .vtu/.vtp data arrays as ASCII text instead of zlib-compressed binary (larger, slower, "
                 "readable by eye)");

@@ -1,20 +1,17 @@
 #include "sweep/hexmesh_pipeline.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <iomanip>
 #include <optional>
 #include <sstream>
-#include <tuple>
 
-#include "field/selectors.h"
 #include "mesh/error.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
+#include "sweep/automatic_candidates.h"
 
 namespace hexsweep {
 
@@ -23,36 +20,6 @@ double HexmeshPipelineResult::total_seconds() const {
   for (const auto& t : times) s += t.seconds;
   return s;
 }
-
-namespace {
-
-struct PrincipalAxes {
-  std::array<Vec3, 3> axis;  // unit, largest spread first
-};
-
-// Principal axes of the surface (area-weighted triangle centroids).
-PrincipalAxes principal_axes(const SurfaceMesh& s) {
-  double total = 0;
-  Vec3 mean = Vec3::Zero();
-  std::vector<std::pair<Vec3, double>> pts;
-  for (int f = 0; f < s.F.rows(); ++f) {
-    const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
-    const double w = 0.5 * (b - a).cross(c - a).norm();
-    pts.push_back({(a + b + c) / 3.0, w});
-    mean += w * pts.back().first;
-    total += w;
-  }
-  PrincipalAxes out{{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}};
-  if (!(total > 0)) return out;
-  mean /= total;
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& [p, w] : pts) C += w * (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
-  for (int k = 0; k < 3; ++k) out.axis[size_t(k)] = eig.eigenvectors().col(2 - k).normalized();
-  return out;
-}
-
-}  // namespace
 
 bool fills_shape(const HexFidelity& f, double limit) {
   return f.volume_error <= limit && f.input_to_hex <= limit;
@@ -76,8 +43,11 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
 }
 
 HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
-                                           const HexmeshPipelineConfig& config) {
+                                           const HexmeshPipelineConfig& given) {
   using Clock = std::chrono::steady_clock;
+  // The stages read this copy; the automatic search switches its untangler
+  // off while it screens candidates (automatic_screening).
+  HexmeshPipelineConfig config = given;
   HexmeshPipelineResult r;
   r.name = name;
   auto t = Clock::now();
@@ -186,54 +156,39 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // Automatic constraints: the end regions' size decides how the sweep starts
   // and ends (tiny regions give tiny bowl-shaped end slices, large ones cut
   // into the shape), and no single size suits every shape. Try the candidates
-  // in order and keep the first with no inverted hex and a minimum scaled
-  // Jacobian of at least automatic_good_enough, else the best seen (fewest
-  // inverted hexes, then highest minimum); a candidate that fails (a
-  // bifurcation, a layout) is skipped; if all fail, the first one's error stands.
-  // Candidates: geodesic-diameter end regions of each radius, then slabs at
-  // both ends of each principal axis of the surface (largest first): the
-  // natural sweep of a box or a beam is face to face, not corner to corner.
-  struct Candidate {
-    SweepConfig sweep;
-    std::string label;
-  };
-  std::vector<Candidate> candidates;
-  for (double radius : config.automatic_radii) {
-    Candidate c{config.sweep, ""};
-    c.sweep.automatic_radius = radius;
-    std::ostringstream l;
-    l << "end regions " << 100 * radius << "%";
-    c.label = l.str();
-    candidates.push_back(c);
-  }
-  if (config.automatic_axes) {
-    const PrincipalAxes axes = principal_axes(r.surface.mesh);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 n = axes.axis[k];
-      double lo = 1e300, hi = -1e300;
-      for (int v = 0; v < r.surface.mesh.V.rows(); ++v) {
-        const double p = n.dot(r.surface.mesh.V.row(v).transpose());
-        lo = std::min(lo, p);
-        hi = std::max(hi, p);
-      }
-      const double slab = config.automatic_slab * (hi - lo);
-      Candidate c{config.sweep, ""};
-      c.sweep.min = {halfspace_selector(n, lo + slab)};
-      c.sweep.max = {halfspace_selector(-n, -(hi - slab))};
-      std::ostringstream l;
-      l << "slabs across principal axis " << k + 1 << " (" << n.x() << ", " << n.y() << ", " << n.z() << ")";
-      c.label = l.str();
-      candidates.push_back(c);
-    }
-  }
+  // (automatic_candidates.h) in order and keep the first with no inverted hex,
+  // a minimum scaled Jacobian of at least automatic_good_enough and a mesh
+  // that fills the shape, else the best seen (candidate_rank); a candidate
+  // that fails (a bifurcation, a layout) is skipped; if all fail, the first
+  // one's error stands.
+  // Screening: the candidates run without the global untangler, which on
+  // shapes that keep inverted hexes costs more than the rest of the search
+  // (CGAL fandisk: over 300 s at defaults when every candidate ran it). A
+  // candidate with no inverted hex after the local optimiser is final as it
+  // is (the untangler would not run); a winner that keeps some runs once more
+  // with the untangler, so the result is that of its constraints run directly.
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
+  const bool screening = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
+  if (screening) config.hex.optimize.untangle = false;
   const HexmeshPipelineResult base = r;
   const int base_stage = stage;
-  std::optional<HexmeshPipelineResult> best;
-  std::string best_label;
+  std::optional<HexmeshPipelineResult> best, runner_up;
+  size_t best_index = 0;
   std::exception_ptr first_error;
   std::ostringstream tried;
   double other_seconds = 0;
+  bool good_enough = false;
+  size_t skipped = 0;
+  const auto search_started = Clock::now();
+  auto seconds_since = [](Clock::time_point from) {
+    return std::chrono::duration<double>(Clock::now() - from).count();
+  };
   for (size_t i = 0; i < candidates.size(); ++i) {
+    if (best && config.automatic_budget_seconds > 0 &&
+        seconds_since(search_started) >= config.automatic_budget_seconds) {
+      skipped = candidates.size() - i;
+      break;
+    }
     const SweepConfig& sweep = candidates[i].sweep;
     HexmeshPipelineResult candidate = base;
     stage = base_stage;
@@ -248,33 +203,54 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       if (e.code() != ExitCode::unsupported_topology && e.code() != ExitCode::bad_config) throw;
       if (!first_error) first_error = std::current_exception();
       tried << e.what();
-      other_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+      other_seconds += seconds_since(started);
       continue;
     }
+    tried << candidate_figures(candidate.hex) << " (" << std::setprecision(3) << seconds_since(started) << " s)"
+          << std::setprecision(6);
+    const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, config.fidelity_limit); };
     const QualitySummary& q = candidate.hex.quality;
-    const HexFidelity& f = candidate.hex.fidelity;
-    tried << q.inverted << " inverted, min SJ " << q.min << ", volume error " << 100 * f.volume_error << "%";
-    // Fewest inverted hexes, then a mesh that fills the shape (with the best
-    // minimum), else the one that misses least of it.
-    const auto rank = [&](const HexStageResult& h) {
-      const bool fills = fills_shape(h.fidelity, config.fidelity_limit);
-      const double miss = std::max(h.fidelity.volume_error, h.fidelity.input_to_hex);
-      return std::make_tuple(-h.quality.inverted, fills, fills ? h.quality.min : -miss);
-    };
-    const bool filled = fills_shape(f, config.fidelity_limit);
-    if (!best || rank(candidate.hex) > rank(best->hex)) {
+    good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
+                  fills_shape(candidate.hex.fidelity, config.fidelity_limit);
+    if (!best || rank(candidate) > rank(*best)) {
       if (best) other_seconds += best->total_seconds() - base.total_seconds();
+      runner_up = std::move(best);
       best = std::move(candidate);
-      best_label = candidates[i].label;
+      best_index = i;
     } else {
-      other_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+      if (!runner_up || rank(candidate) > rank(*runner_up)) runner_up = std::move(candidate);
+      other_seconds += seconds_since(started);
     }
-    if (q.inverted == 0 && q.min >= config.automatic_good_enough && filled) break;
+    if (good_enough) break;
   }
+  config.hex = given.hex;
   if (!best) std::rethrow_exception(first_error);
+  const std::string& best_label = candidates[best_index].label;
+  std::ostringstream kept;
+  kept << "kept " << best_label << ": ";
+  if (good_enough)
+    kept << "the first with no inverted hex, min SJ >= " << config.automatic_good_enough << " and filling the shape";
+  else if (runner_up)
+    kept << why_better(best->hex, runner_up->hex, config.fidelity_limit) << " than the next best";
+  else
+    kept << "the only one that gave a hex mesh";
+  if (skipped > 0)
+    kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: the search budget of "
+         << config.automatic_budget_seconds << " s was used up";
+  if (screening && best->hex.quality.inverted > 0) {
+    // The winner keeps inverted hexes: its full run, with the untangler.
+    other_seconds += best->total_seconds() - base.total_seconds();
+    HexmeshPipelineResult full = base;
+    stage = base_stage;
+    t = Clock::now();
+    run_sweep(full, candidates[best_index].sweep, "(automatic, " + best_label + ", with the untangler)");
+    kept << "; run again with the global untangler: " << candidate_figures(full.hex);
+    best = std::move(full);
+  }
   r = std::move(*best);
   r.constraints.description = "automatic: " + best_label;
-  r.warnings.push_back("automatic constraints tried: " + tried.str() + "; kept " + best_label);
+  r.warnings.push_back("automatic constraints tried" + std::string(screening ? " (ranked without the global untangler)" : "") +
+                       ": " + tried.str() + "; " + kept.str());
   if (other_seconds > 0) r.times.push_back({"other candidates", other_seconds});
   return r;
 }

@@ -9,7 +9,8 @@
 // Level sets may split and merge (branching_sweep.h); every component must be
 // a disk. With
 // automatic constraints, stages 3-6 run once per candidate (end-region sizes,
-// principal-axis slabs) and the best mesh is kept; `warnings` says what was tried.
+// principal-axis slabs; sweep/automatic_candidates.h), ranked on a run without
+// the global untangler, and the best is kept; `warnings` says what was tried.
 #include <functional>
 #include <optional>
 #include <string>
@@ -48,6 +49,21 @@ struct HexmeshPipelineConfig {
   bool automatic_axes = true;
   double automatic_slab = 0.02;
   double automatic_good_enough = 0.3;
+  // The search ranks candidates on a screening run of the hex stage without
+  // the global untangler (hex.optimize.untangle; the local optimiser still
+  // runs), the untangler being most of the time on shapes that keep inverted
+  // hexes. Only the winner, if it keeps inverted hexes, runs again with the
+  // full hex stage, so the result is exactly that of running its constraints
+  // directly. false: every candidate runs the full hex stage (slow).
+  bool automatic_screening = true;
+  // Wall-time budget of the screening in seconds (0: none): once it is used
+  // up no further candidate is started and the ones screened so far compete;
+  // candidates keep being started until one gave a hex mesh. The winner's
+  // final run comes on top.
+  // A budget makes the choice depend on the machine's speed (warnings say
+  // which candidates were skipped), so the library default is none; the CLI
+  // sets 60 s (--search-budget).
+  double automatic_budget_seconds = 0;
   // A hex mesh "fills the shape" when its volume error and input->hex
   // distance (hex_fidelity.h) are both within this fraction (of the input
   // volume, of the diagonal). Ranks automatic candidates; run_pipeline's

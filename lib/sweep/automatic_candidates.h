@@ -1,0 +1,46 @@
+#pragma once
+// The automatic constraint search of the hex-mesh pipeline (hexmesh_pipeline.h,
+// HexmeshPipelineConfig::automatic_*): which sweeps it tries, how their hex
+// meshes are ranked, and the lines that say so in the run's warnings.
+//
+//   automatic_candidates(surface, config) -> candidates in the order tried:
+//     geodesic-diameter end regions of each radius in config.automatic_radii,
+//     then (config.automatic_axes) slabs config.automatic_slab x the extent
+//     thick at both ends of each principal axis of `surface` (area-weighted,
+//     largest spread first). Each candidate's `sweep` is config.sweep with only
+//     the constraints changed, so running the pipeline with that sweep (and
+//     automatic_radii = {radius} for an end-region candidate) reproduces it.
+//   candidate_rank(hex, limit) -> a tuple ordered like "better": fewest inverted
+//     hexes, then a mesh that fills the shape (fills_shape with `limit`) with
+//     the highest minimum scaled Jacobian, else the one missing least of it.
+//   candidate_figures(hex) -> "3 inverted, min SJ -0.12, mean SJ 0.93, volume
+//     error 0.4%".
+//   why_better(winner, runner_up, limit) -> the first criterion of candidate_rank
+//     on which they differ, in words with both figures.
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "field/sweep_config.h"
+#include "mesh/meshes.h"
+#include "sweep/hexmesh_from_layouts.h"
+
+namespace hexsweep {
+
+struct HexmeshPipelineConfig;
+
+struct AutomaticCandidate {
+  SweepConfig sweep;
+  std::string label;  // e.g. "end regions 5%", "slabs across principal axis 1 (1, 0, 0)"
+};
+
+std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
+                                                     const HexmeshPipelineConfig& config);
+
+std::tuple<int, bool, double> candidate_rank(const HexStageResult& hex, double fidelity_limit);
+
+std::string candidate_figures(const HexStageResult& hex);
+
+std::string why_better(const HexStageResult& winner, const HexStageResult& runner_up, double fidelity_limit);
+
+}  // namespace hexsweep

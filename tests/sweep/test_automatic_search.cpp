@@ -1,0 +1,117 @@
+// The automatic constraint search (sweep/automatic_candidates.h): candidates
+// are screened without the global untangler, the winner's mesh is exactly the
+// one its constraints give when run directly, the warnings list every
+// candidate and why the winner won, and the search budget stops it early.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <iostream>
+
+#include "shapes/procedural.h"
+#include "sweep/automatic_candidates.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+namespace {
+
+HexmeshPipelineConfig coarse() {
+  HexmeshPipelineConfig config;
+  config.sweep.slices = 30;
+  config.tetra.tet_size = 0.06;
+  config.cells_across = 6;
+  return config;
+}
+
+// One thread: fewer ways for two runs to differ (see expect_same_mesh).
+tbb::global_control one_thread() {
+  return tbb::global_control(tbb::global_control::max_allowed_parallelism, 1);
+}
+
+// The winner's constraints as a user would give them: the slabs' selectors
+// as a config, an end-region radius as the only automatic radius.
+HexmeshPipelineResult run_directly(const SurfaceMesh& surface, const HexmeshPipelineConfig& automatic,
+                                   const HexmeshPipelineResult& searched) {
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(searched.surface.mesh, automatic);
+  for (const AutomaticCandidate& c : candidates)
+    if (searched.constraints.description == "automatic: " + c.label) {
+      HexmeshPipelineConfig direct = automatic;
+      direct.sweep = c.sweep;
+      direct.automatic_radii = {c.sweep.automatic_radius};
+      direct.automatic_axes = false;
+      return run_hexmesh_pipeline(surface, "direct", direct);
+    }
+  ADD_FAILURE() << "no candidate is called " << searched.constraints.description;
+  return {};
+}
+
+// The same mesh: same hexes, same untangler decision, the same figures, and
+// vertices within 1 % of the diagonal. Not bit for bit: the pipeline's
+// stages vary in the last digits from run to run (docs/config.md), and a
+// mesh the untangler worked on amplifies that.
+void expect_same_mesh(const HexStageResult& a, const HexStageResult& b) {
+  ASSERT_EQ(a.mesh.H.rows(), b.mesh.H.rows());
+  EXPECT_TRUE(a.mesh.H == b.mesh.H);
+  const double diagonal = (a.mesh.V.colwise().maxCoeff() - a.mesh.V.colwise().minCoeff()).norm();
+  EXPECT_LT((a.mesh.V - b.mesh.V).cwiseAbs().maxCoeff(), 0.01 * diagonal);
+  EXPECT_EQ(a.optimization.untangle_ran, b.optimization.untangle_ran);
+  EXPECT_NEAR(a.quality.mean, b.quality.mean, 0.01);
+}
+
+TEST(AutomaticSearch, WinnerIsWhatItsConstraintsGiveDirectly) {
+  const auto threads = one_thread();
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_radii = {0.02};  // then the three slabs; the first is good enough
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
+  const std::string& why = r.warnings.back();
+  std::cout << why << "\n";
+  // Every candidate up to the winner is listed with its figures, and the reason.
+  EXPECT_EQ(why.rfind("automatic constraints tried (ranked without the global untangler): ", 0), 0u) << why;
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
+  ASSERT_EQ(candidates.size(), 4u);
+  EXPECT_NE(why.find(candidates[0].label + ": "), std::string::npos) << why;
+  EXPECT_NE(why.find("; kept " + r.constraints.description.substr(11) + ": "), std::string::npos) << why;
+  EXPECT_NE(why.find(" inverted, min SJ "), std::string::npos) << why;
+  EXPECT_NE(why.find("mean SJ"), std::string::npos) << why;
+  EXPECT_EQ(r.hex.quality.inverted, 0);
+  expect_same_mesh(r.hex, run_directly(box, config, r).hex);
+}
+
+TEST(AutomaticSearch, WinnerWithInvertedHexesIsUntangledAndReproducible) {
+  // No local optimisation on a cylinder swept corner to corner: the screened meshes
+  // keep inverted hexes, so the winner runs again with the untangler.
+  const auto threads = one_thread();
+  const SurfaceMesh cylinder = shapes::cylinder(1.0, 4.0, 24);
+  HexmeshPipelineConfig config = coarse();
+  config.hex.optimize.optimization_passes = 0;
+  config.hex.optimize.smoothing_iterations = 0;
+  config.automatic_radii = {0.05, 0.08};
+  config.automatic_axes = false;
+  // A short untangler (the path matters here, not how far it gets).
+  config.hex.optimize.untangle_config.max_steps = 8;
+  config.hex.optimize.untangle_config.max_region_growths = 0;
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(cylinder, "cylinder", config);
+  const std::string& why = r.warnings.back();
+  std::cout << why << "\n";
+  if (!r.hex.optimization.untangle_ran) GTEST_SKIP() << "no inverted hex left to untangle: " << why;
+  EXPECT_NE(why.find("; run again with the global untangler: "), std::string::npos) << why;
+  expect_same_mesh(r.hex, run_directly(cylinder, config, r).hex);
+}
+
+TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_radii = {};       // the three slabs only
+  config.automatic_good_enough = 2;  // unreachable: without a budget, all three run
+  config.automatic_budget_seconds = 1e-6;
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
+  const std::string& why = r.warnings.back();
+  std::cout << why << "\n";
+  EXPECT_NE(why.find("not tried: the search budget of 1e-06 s was used up"), std::string::npos) << why;
+  // Candidates ran until the first hex mesh, no further.
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
+  EXPECT_EQ(why.find(candidates.back().label), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace hexsweep
