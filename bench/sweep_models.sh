@@ -19,8 +19,10 @@
 # sweep checks (its exit status is 1 when a run breaks it):
 #   - no crash: the exit code is 0-6 (docs/exit-codes.md), never a signal, never 7;
 #   - no hang: every run ends within the timeout;
-#   - no partial output: a run that exits 1-4 or 6 leaves no output folder, and
-#     no run that ended by itself leaves a `.OUT.partial-PID` staging folder.
+#   - no partial output: a run that exits 1 or 6 leaves no output folder, one
+#     that exits 2-4 only its failure report (report.json with `error.code` the
+#     exit code, and report.html; docs/report-schema.md), and no run that ended
+#     by itself leaves a `.OUT.partial-PID` staging folder.
 # Runs killed at the timeout are hangs; their staging folder is expected (the
 # next run into the same output removes it, docs/exit-codes.md) and the sweep
 # checks that: it runs the next model into the same output folder's parent and
@@ -54,7 +56,7 @@ if [ ! -x "$hexsweep" ]; then
   exit 1
 fi
 exec "$py" - "$hexsweep" "$repair" "$timeout" "$only" "$limit" "$surfaces" "$cgal" <<'PYEOF'
-import os, re, signal, subprocess, sys, tempfile, time, shutil
+import json, os, re, signal, subprocess, sys, tempfile, time, shutil
 WRAPPER = """
 import os, resource, signal, subprocess, sys
 # The timeout's SIGTERM goes to the whole process group: the wrapper outlives
@@ -133,8 +135,20 @@ for i, (label, path) in enumerate(models):
         verdict.append(f"unknown exit {rc}")
     if not hung and left:
         verdict.append("staging folder left: " + ", ".join(left))
-    if not hung and rc in (1, 2, 3, 4, 6) and os.path.exists(out):
+    if not hung and rc in (1, 6) and os.path.exists(out):
         verdict.append("output folder written by a failed run")
+    if not hung and rc in (2, 3, 4):
+        files = sorted(os.listdir(out)) if os.path.isdir(out) else []
+        if files != ["report.html", "report.json"]:
+            verdict.append("failure report missing or other files written: " + ", ".join(files))
+        else:
+            try:
+                with open(os.path.join(out, "report.json")) as f:
+                    code = (json.load(f).get("error") or {}).get("code")
+            except (OSError, ValueError):
+                code = None
+            if code != rc:
+                verdict.append(f"failure report error.code {code} for exit {rc}")
     if hung and left:
         # The next run into the same output must remove it: check right away
         # with a run that fails fast (an input that does not exist).

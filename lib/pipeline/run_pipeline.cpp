@@ -33,14 +33,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // own stages come first).
 constexpr int kLaterStages = 4;  // fit + certify, export, report, commit
 
+// The sections from the slices on (input and tet come from their stages).
 void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
-  InputReport in;
-  in.vertices = r.surface.mesh.V.rows();
-  in.faces = r.surface.mesh.F.rows();
-  in.genus = r.surface.genus;
-  in.bbox_diagonal = bounding_box_diagonal(r.surface.mesh.V);
-  rep.input = in;
-  rep.tet = TetReport{r.tets.V.rows(), r.tets.T.rows()};
   SlicesReport sl;
   sl.count = int(r.levels.size());
   for (const CriticalPoint& s : r.critical.saddles)
@@ -143,6 +137,83 @@ PatchesReport patches_section(const Multipatch& mp, const FitReport& fit, int de
   return p;
 }
 
+InputReport input_section(const ValidatedSurface& v, const std::string& file) {
+  InputReport in;
+  in.file = file;
+  in.vertices = v.mesh.V.rows();
+  in.faces = v.mesh.F.rows();
+  in.genus = v.genus;
+  in.bbox_diagonal = bounding_box_diagonal(v.mesh.V);
+  if (v.repairs) {
+    const RepairCounts& c = *v.repairs;
+    InputReport::Repairs x;
+    x.counts = {{"merged_vertices", c.merged_vertices},
+                {"duplicate_faces", c.duplicate_faces},
+                {"degenerate_faces", c.degenerate_faces},
+                {"unreferenced_vertices", c.unreferenced_vertices},
+                {"reoriented_faces", c.reoriented_faces},
+                {"split_vertices", c.split_vertices},
+                {"stitched_edges", c.stitched_edges},
+                {"needle_faces", c.needle_faces},
+                {"filled_holes", c.filled_holes},
+                {"hole_faces", c.hole_faces},
+                {"open_holes", c.open_holes},
+                {"self_intersecting_pairs", c.self_intersecting_pairs}};
+    x.self_intersections_removed = c.self_intersections_removed;
+    x.total = c.total();
+    in.repairs = x;
+  }
+  return in;
+}
+
+const char* exit_code_name(ExitCode code) {
+  switch (code) {
+    case ExitCode::success: return "success";
+    case ExitCode::usage: return "usage";
+    case ExitCode::bad_input: return "bad_input";
+    case ExitCode::bad_config: return "bad_config";
+    case ExitCode::unsupported_topology: return "unsupported_topology";
+    case ExitCode::quality_failure: return "quality_failure";
+    case ExitCode::output_error: return "output_error";
+    case ExitCode::internal_error: return "internal_error";
+  }
+  return "unknown";
+}
+
+// What a run has computed so far, for the report of a run that stops early.
+struct RunSoFar {
+  RunReport report;
+  std::string stage = "config";  // the stage running (progress name without its candidate tag)
+  StageMeter meter;
+  Clock::time_point started = Clock::now();
+  void starting(const std::string& what) {
+    meter.start(what);
+    stage = what.substr(0, what.find(" ("));
+  }
+};
+
+// A run that stopped with exit 2, 3 or 4: report.json and report.html with
+// what was computed before and the error, moved into the output folder
+// atomically (only these two files; any other file there is an earlier run's).
+// A failure to write them is a warning: the run's own error is what counts.
+void write_failure_report(const RunConfig& rc, RunSoFar& so_far, const Error& e,
+                          const std::function<void(const std::string&)>& say) {
+  RunReport& rep = so_far.report;
+  rep.error = ReportError{int(e.code()), exit_code_name(e.code()), e.what(), so_far.stage};
+  rep.output_files = {"report.json", "report.html"};
+  rep.total_s = seconds_since(so_far.started);
+  so_far.meter.finish();
+  rep.stage_resources = so_far.meter.stages();
+  rep.peak_memory_mb = std::max(so_far.meter.peak_mb().value_or(0.0), peak_memory_mb());
+  try {
+    StagedDirectory out(rc.output_dir);
+    write_report_files(out.path(""), rep, ReportPictures{});
+    out.commit();
+  } catch (const std::exception& w) {
+    say(std::string("warning: could not write the failure report: ") + w.what());
+  }
+}
+
 }  // namespace
 
 void parse_resolution(const std::string& text, HexmeshPipelineConfig& c) {
@@ -185,6 +256,9 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (!(s.feature_angle >= 0 && s.feature_angle < 180))
     throw ConfigError("--feature-angle must be in [0, 180) degrees (0: no feature snapping)");
   config.hex.feature_angle = s.feature_angle;
+  if (!(s.search_budget >= 0 && std::isfinite(s.search_budget)))
+    throw ConfigError("--search-budget must be a number of seconds (0: no budget)");
+  config.automatic_budget_seconds = s.search_budget;
   return config;
 }
 
@@ -202,8 +276,11 @@ SurfaceMesh load_input_surface(const std::string& input, SweepConfig& sweep, std
   return surface;
 }
 
-RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::string&)>& say) {
-  const auto t_start = Clock::now();
+namespace {
+
+// run_pipeline's stages; `so_far` holds the report as far as it got.
+RunResult run_stages(const RunConfig& rc, const std::function<void(const std::string&)>& say, RunSoFar& so_far) {
+  const auto t_start = so_far.started;
   if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
   HexmeshPipelineConfig config = hexmesh_config(rc);
 
@@ -211,28 +288,28 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   StagedDirectory out(rc.output_dir);
 
   std::string name;
-  StageMeter meter;
-  meter.start("read");
+  StageMeter& meter = so_far.meter;
+  so_far.starting("read");
   const auto t_read = Clock::now();
   const SurfaceMesh surface = load_input_surface(rc.input, config.sweep, name, say);
   const double seconds_read = seconds_since(t_read);
 
   RunResult result;
-  RunReport& rep = result.report;
-  rep.tool_version = HEXSWEEP_VERSION_STRING;
-  rep.command_line = rc.command_line;
-  rep.degree = rc.degree;
+  RunReport& rep = so_far.report;
   rep.timings_s.push_back({"read", seconds_read});
 
   const int stage_count = hexmesh_pipeline_stages + kLaterStages;
   config.progress = [&](const std::string& what, int k, int) {
-    meter.start(what);
+    so_far.starting(what);
     std::ostringstream line;
     line << "[" << k << "/" << stage_count << "] " << what << " (" << (100 * (k - 1)) / stage_count << "%)";
     say(line.str());
   };
   TetStageInfo tet_info;
-  config.tetra.on_done = [&tet_info](const TetStageInfo& i) { tet_info = i; };
+  config.tetra.on_done = [&](const TetStageInfo& i) {
+    tet_info = i;
+    rep.tet = TetReport{i.vertices, i.tets, i.mesher, i.notes};
+  };
   // The repair line goes out as soon as validation is done, so a run that
   // fails later (e.g. a bifurcating sweep) still says what was changed.
   std::string repair_line;
@@ -242,12 +319,15 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
       repair_line = v.warnings.front();
       say("warning: " + repair_line);
     }
+    rep.input = input_section(v, rc.input);
+    rep.warnings = v.warnings;
     if (write_repaired) write_repaired(v);
   };
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
+  rep.warnings.clear();  // collected again below, with the later stages' lines
   int stage = hexmesh_pipeline_stages;
   auto progress = [&](const std::string& what) {
-    meter.start(what);
+    so_far.starting(what);
     ++stage;
     std::ostringstream line;
     line << "[" << stage << "/" << stage_count << "] " << what << " (" << (100 * (stage - 1)) / stage_count << "%)";
@@ -264,7 +344,8 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
   }
   for (const auto& t : r.times) rep.timings_s.push_back({t.stage, t.seconds});
   fill_hex_sections(r, rep);
-  if (rep.input) rep.input->file = rc.input;
+  rep.input = input_section(r.surface, rc.input);
+  rep.tet = TetReport{r.tets.V.rows(), r.tets.T.rows(), tet_info.mesher, tet_info.notes};
   rep.resolution = std::array<int, 3>{r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v,
                                       r.hex.sweep.n_w};
   const HexStageResult& h = r.hex;
@@ -336,7 +417,28 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
 
   progress("commit");
   result.files = out.commit();
+  result.report = std::move(rep);
   return result;
+}
+
+}  // namespace
+
+RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::string&)>& say) {
+  RunSoFar so_far;
+  so_far.report.tool_version = HEXSWEEP_VERSION_STRING;
+  so_far.report.command_line = rc.command_line;
+  so_far.report.degree = rc.degree;
+  try {
+    return run_stages(rc, say, so_far);
+  } catch (const Error& e) {
+    // Bad input, config or topology: a result for batch workflows, so the
+    // report says what was computed and why the run stopped. Output and
+    // internal errors write nothing (the folder may be the problem).
+    if (e.code() == ExitCode::bad_input || e.code() == ExitCode::bad_config ||
+        e.code() == ExitCode::unsupported_topology)
+      write_failure_report(rc, so_far, e, say);
+    throw;
+  }
 }
 
 }  // namespace hexsweep

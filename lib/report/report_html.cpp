@@ -1,5 +1,6 @@
 #include "report/report_html.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -388,6 +389,21 @@ void details_section(std::ostringstream& out, const RunReport& r) {
     out << row("genus", checked("", "input.genus", r.input->genus, std::to_string(r.input->genus)));
     out << row("bounding-box diagonal", checked("", "input.bbox_diagonal", r.input->bbox_diagonal,
                                                 format_number(r.input->bbox_diagonal, 4) + " model units"));
+    if (const auto& rep = r.input->repairs) {
+      // Only the kinds that changed something; the JSON has every count.
+      std::string changed;
+      for (const auto& [kind, n] : rep->counts)
+        if (n > 0) {
+          std::string label = kind;
+          std::replace(label.begin(), label.end(), '_', ' ');
+          changed += (changed.empty() ? "" : ", ") + escape(label) + " " +
+                     checked("", "input.repairs." + kind, double(n), count_text(n));
+        }
+      out << row("repairs (--repair)",
+                 rep->total == 0 ? std::string("none needed")
+                                 : checked("", "input.repairs.total", double(rep->total), count_text(rep->total)) +
+                                       " changes: " + changed);
+    }
   } else {
     out << row("input", kNotComputed);
   }
@@ -395,6 +411,7 @@ void details_section(std::ostringstream& out, const RunReport& r) {
              r.tet ? checked("", "tet.vertices", double(r.tet->vertices), count_text(r.tet->vertices)) + " / " +
                          checked("", "tet.tets", double(r.tet->tets), count_text(r.tet->tets))
                    : std::string(kNotComputed));
+  if (r.tet && !r.tet->mesher.empty()) out << row("tets made by", escape(r.tet->mesher));
   out << row("slices", r.slices ? checked("", "slices.count", r.slices->count, std::to_string(r.slices->count)) +
                                       " (" + std::to_string(r.slices->saddles.size()) + " saddles)"
                                 : std::string(kNotComputed));
@@ -478,6 +495,10 @@ std::string render_report_html(const RunReport& r, const ReportPictures& picture
       << escape(name) << (check && !r.checked_format.empty() ? " (" + escape(r.checked_format) + ")" : "")
       << " &middot; hexsweep "
       << escape(r.tool_version.empty() ? "unknown version" : r.tool_version) << "</p></header><main>";
+  if (r.error)
+    out << "<section class=\"warnings\" id=\"run-error\"><h2>The run stopped: exit " << r.error->code << " ("
+        << escape(r.error->name) << ") during " << escape(r.error->stage) << "</h2><p>" << escape(r.error->message)
+        << "</p><p>The sections below hold what was computed before; the rest was not computed.</p></section>";
   headline(out, r);
   if (!r.warnings.empty()) list_section(out, "Warnings", r.warnings, false, "warnings");
   view3d_section(out, r, pictures, options, table_id);

@@ -129,17 +129,29 @@ nlohmann::json to_json(const RunReport& r) {
   j["resolution"] = r.resolution ? json(*r.resolution) : json(nullptr);
   j["degree"] = r.degree ? json(*r.degree) : json(nullptr);
 
-  if (r.input)
+  if (r.input) {
     j["input"] = {{"file", r.input->file},
                   {"vertices", r.input->vertices},
                   {"faces", r.input->faces},
                   {"genus", r.input->genus},
-                  {"bbox_diagonal", number(r.input->bbox_diagonal)}};
-  else
+                  {"bbox_diagonal", number(r.input->bbox_diagonal)},
+                  {"repairs", nullptr}};
+    if (const auto& rep = r.input->repairs) {
+      json counts = json::object();
+      for (const auto& [kind, n] : rep->counts) counts[kind] = n;
+      counts["self_intersections_removed"] = rep->self_intersections_removed;
+      counts["total"] = rep->total;
+      j["input"]["repairs"] = counts;
+    }
+  } else {
     j["input"] = nullptr;
+  }
 
   if (r.tet)
-    j["tet"] = {{"vertices", r.tet->vertices}, {"tets", r.tet->tets}};
+    j["tet"] = {{"vertices", r.tet->vertices},
+                {"tets", r.tet->tets},
+                {"mesher", r.tet->mesher.empty() ? json(nullptr) : json(r.tet->mesher)},
+                {"notes", r.tet->notes}};
   else
     j["tet"] = nullptr;
 
@@ -282,6 +294,11 @@ nlohmann::json to_json(const RunReport& r) {
   j["stage_resources"] = resources;
   j["warnings"] = r.warnings;
   j["output_files"] = r.output_files;
+  if (r.error)
+    j["error"] = {{"code", r.error->code}, {"name", r.error->name}, {"message", r.error->message},
+                  {"stage", r.error->stage}};
+  else
+    j["error"] = nullptr;
   return j;
 }
 
@@ -323,9 +340,37 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
     x.faces = rd.integer(*in, "input", "faces");
     x.genus = int(rd.integer(*in, "input", "genus"));
     x.bbox_diagonal = rd.real(*in, "input", "bbox_diagonal");
+    if (const json* rep = rd.maybe(*in, "repairs")) {
+      if (!rep->is_object()) rd.fail("input.repairs", "must be an object or null");
+      InputReport::Repairs x_r;
+      x_r.self_intersections_removed = rd.boolean(*rep, "input.repairs", "self_intersections_removed");
+      x_r.total = rd.integer(*rep, "input.repairs", "total");
+      for (const auto& [kind, n] : rep->items()) {
+        if (kind == "self_intersections_removed" || kind == "total") continue;
+        if (!n.is_number_integer() || n.get<long long>() < 0) rd.fail("input.repairs." + kind, "must be a non-negative integer");
+        x_r.counts.push_back({kind, n.get<long long>()});
+      }
+      x.repairs = x_r;
+    }
     r.input = x;
   }
-  if (const json* t = rd.maybe(j, "tet")) r.tet = TetReport{rd.integer(*t, "tet", "vertices"), rd.integer(*t, "tet", "tets")};
+  if (const json* t = rd.maybe(j, "tet")) {
+    TetReport x{rd.integer(*t, "tet", "vertices"), rd.integer(*t, "tet", "tets"), {}, {}};
+    if (const json* m = rd.maybe(*t, "mesher")) {  // absent in reports written before it existed
+      if (!m->is_string()) rd.fail("tet.mesher", "must be a string or null");
+      x.mesher = m->get<std::string>();
+    }
+    x.notes = rd.strings(*t, "tet", "notes");
+    r.tet = x;
+  }
+  if (const json* e = rd.maybe(j, "error")) {
+    ReportError x;
+    x.code = int(rd.integer(*e, "error", "code"));
+    x.name = rd.text(*e, "error", "name");
+    x.message = rd.text(*e, "error", "message");
+    x.stage = rd.text(*e, "error", "stage");
+    r.error = x;
+  }
   if (const json* s = rd.maybe(j, "slices")) {
     SlicesReport x;
     x.count = int(rd.integer(*s, "slices", "count"));

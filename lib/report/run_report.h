@@ -29,11 +29,25 @@ struct InputReport {
   long long faces = 0;
   int genus = 0;
   double bbox_diagonal = 0;   // model units
+  // What --repair changed (repair/repair_surface.h, RepairCounts): a count per
+  // kind (JSON keys are sorted, so read back in name order); empty when no
+  // repair was asked.
+  struct Repairs {
+    std::vector<std::pair<std::string, long long>> counts;  // e.g. {"merged_vertices", 12}
+    bool self_intersections_removed = false;
+    long long total = 0;  // changes made (RepairCounts::total)
+  };
+  std::optional<Repairs> repairs;
 };
 
 struct TetReport {
   long long vertices = 0;
   long long tets = 0;
+  // The mesher that made the tets (tetra/tetrahedralize.h): "TetGen", the
+  // TetGen retry with safer switches, or CGAL Mesh_3; empty in reports that
+  // predate it. `notes`: the tet stage's work-arounds (retries, simplified copy).
+  std::string mesher;
+  std::vector<std::string> notes;
 };
 
 // A critical point of the sweep field (a split or merge of the slices).
@@ -191,6 +205,15 @@ struct StageResources {
   std::optional<double> peak_memory_mb;  // empty where the kernel cannot reset the peak (no /proc/self/clear_refs)
 };
 
+// Why a run stopped before its outputs were written (exit 2, 3 or 4): the
+// report then holds only what was computed before (docs/report-schema.md).
+struct ReportError {
+  int code = 0;          // exit code (docs/exit-codes.md)
+  std::string name;      // "bad_input", "bad_config", "unsupported_topology", ...
+  std::string message;   // the one line printed on stderr, without the "hexsweep: " prefix
+  std::string stage;     // the stage that was running ("config", "read", "validate", "field", ...)
+};
+
 struct RunReport {
   // "run" (the pipeline) or "check" (hexsweep check of a file made by any tool).
   std::string command = "run";
@@ -213,6 +236,7 @@ struct RunReport {
   std::vector<StageResources> stage_resources;  // in execution order (empty in older reports)
   std::vector<std::string> warnings;
   std::vector<std::string> output_files;  // file names relative to the output folder
+  std::optional<ReportError> error;       // empty: the run got through every stage
 };
 
 // Number of per-patch entries whose status is "certified".

@@ -15,6 +15,7 @@ namespace hexsweep {
 struct TetStageInfo {
   std::string mesher;
   std::vector<std::string> notes;
+  long long vertices = 0, tets = 0;  // of the mesh made (reported even when a later stage fails)
 };
 
 struct TetrahedralizeConfig {

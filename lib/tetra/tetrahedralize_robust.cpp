@@ -78,7 +78,7 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
 
   auto finish = [&](TetMesh m, const std::string& mesher, bool relink) {
     if (relink || simplified) link_to_input_surface(m, surface);
-    const TetStageInfo done{mesher, notes};
+    const TetStageInfo done{mesher, notes, m.V.rows(), m.T.rows()};
     if (info) *info = done;
     if (config.on_done) config.on_done(done);
     return m;

@@ -201,8 +201,8 @@ inline RunReport sample_report(const HexMesh& mesh, int blocks, int singular_edg
   r.command_line = {"hexsweep", "run", "--resolution", "8,4,60", "--degree", "3", "-o", "out dir/<test>"};
   r.resolution = std::array<int, 3>{8, 4, 60};
   r.degree = 3;
-  r.input = InputReport{"models/u_tube & <friends>.off", 2178, 4352, 0, bounding_box_diagonal(mesh.V)};
-  r.tet = TetReport{10423, 51877};
+  r.input = InputReport{"models/u_tube & <friends>.off", 2178, 4352, 0, bounding_box_diagonal(mesh.V), std::nullopt};
+  r.tet = TetReport{10423, 51877, "TetGen", {}};
   r.slices = SlicesReport{60, {{0.4123, {{-1.2, 4.6, 0.0}}}}};
   HexReport h;
   h.elements = mesh.H.rows();

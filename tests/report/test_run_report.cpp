@@ -85,6 +85,50 @@ TEST(RunReport, CheckSectionsRoundTrip) {
   }
 }
 
+TEST(RunReport, RepairsMesherAndErrorRoundTrip) {
+  RunReport r = sample();
+  r.input->repairs = InputReport::Repairs{{{"merged_vertices", 12}, {"duplicate_faces", 1}, {"filled_holes", 0}}, true, 13};
+  r.tet->mesher = "CGAL Mesh_3";
+  r.tet->notes = {"TetGen failed (x); retried with -Y, radius-edge 2.0"};
+  r.error = ReportError{4, "unsupported_topology", "a.off: level set 3 has 2 components", "slices"};
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j["input"]["repairs"]["merged_vertices"], 12);
+  EXPECT_EQ(j["input"]["repairs"]["filled_holes"], 0);
+  EXPECT_EQ(j["input"]["repairs"]["total"], 13);
+  EXPECT_EQ(j["input"]["repairs"]["self_intersections_removed"], true);
+  EXPECT_EQ(j["tet"]["mesher"], "CGAL Mesh_3");
+  EXPECT_EQ(j["tet"]["notes"].size(), 1u);
+  EXPECT_EQ(j["error"]["code"], 4);
+  EXPECT_EQ(j["error"]["stage"], "slices");
+  const RunReport back = report_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(to_json(back), j);
+  ASSERT_TRUE(back.input->repairs && back.error);
+  EXPECT_EQ(back.input->repairs->total, 13);
+  EXPECT_EQ(back.input->repairs->counts.size(), 3u);
+  EXPECT_EQ(back.error->name, "unsupported_topology");
+  EXPECT_EQ(back.error->message, "a.off: level set 3 has 2 components");
+  // No repair asked, a mesher not recorded (older reports), no error: null.
+  const nlohmann::json plain = to_json(sample());
+  EXPECT_TRUE(plain["input"]["repairs"].is_null());
+  EXPECT_TRUE(plain["error"].is_null());
+  nlohmann::json old = plain;
+  old["tet"].erase("mesher");
+  old["tet"].erase("notes");
+  old.erase("error");
+  const RunReport o = report_from_json(old);
+  EXPECT_TRUE(o.tet->mesher.empty());
+  EXPECT_FALSE(o.error.has_value());
+  // A malformed count names its key.
+  nlohmann::json bad = j;
+  bad["input"]["repairs"]["merged_vertices"] = -1;
+  try {
+    report_from_json(bad);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("input.repairs.merged_vertices"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunReport, SchemaKeys) {
   const nlohmann::json j = to_json(sample());
   EXPECT_EQ(j["schema"], "hexsweep-report");

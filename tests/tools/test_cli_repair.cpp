@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_sandbox.h"
 #include "io/read_surface.h"
 #include "shapes/procedural.h"
@@ -35,7 +37,11 @@ TEST(CliRepair, OffByDefaultTheInputIsRefusedAsBefore) {
   const test::CliResult r = box.run("run dup.off -o out");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("dup.off: 3 non-manifold edges"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(box.dir / "out"));
+  // Only the failure report (test_cli_failure_report.cpp): no repair was asked.
+  const nlohmann::json rep = nlohmann::json::parse(test::slurp(box.dir / "out" / "report.json"));
+  EXPECT_EQ(rep["error"]["code"], 2);
+  EXPECT_TRUE(rep["input"].is_null());
+  EXPECT_FALSE(fs::exists(box.dir / "out" / "hex.vtu"));
   const test::CliResult alone = box.run("run dup.off --repaired-surface r.off -o out");
   EXPECT_EQ(alone.code, 3) << alone.err;
   EXPECT_NE(alone.err.find("--repaired-surface needs --repair"), std::string::npos) << alone.err;
@@ -54,6 +60,23 @@ TEST(CliRepair, ConfigKeyRepairsWritesTheSurfaceAndReportsIt) {
   EXPECT_NO_THROW(validate_surface(repaired, "r.off"));
   const std::string report = test::slurp(box.dir / "out" / "report.json");
   EXPECT_NE(report.find("repaired: 1 duplicate face removed"), std::string::npos);
+  // The same as structured fields: every kind counted, the one change made.
+  const nlohmann::json j = nlohmann::json::parse(report);
+  const nlohmann::json& repairs = j["input"]["repairs"];
+  ASSERT_TRUE(repairs.is_object()) << j["input"].dump();
+  EXPECT_EQ(repairs["duplicate_faces"], 1);
+  EXPECT_EQ(repairs["merged_vertices"], 0);
+  EXPECT_EQ(repairs["filled_holes"], 0);
+  EXPECT_EQ(repairs["total"], 1);
+  EXPECT_EQ(repairs["self_intersections_removed"], false);
+  EXPECT_EQ(j["input"]["faces"], repaired.F.rows());
+  EXPECT_EQ(j["tet"]["mesher"], "TetGen");
+  EXPECT_TRUE(j["error"].is_null());
+  // And on the page, checked against the embedded JSON by its script.
+  const std::string page = test::slurp(box.dir / "out" / "report.html");
+  EXPECT_NE(page.find("repairs (--repair)"), std::string::npos);
+  EXPECT_NE(page.find("data-key=\"input.repairs.duplicate_faces\""), std::string::npos);
+  EXPECT_NE(page.find("tets made by"), std::string::npos);
 }
 
 TEST(CliRepair, FieldCommandTakesTheFlag) {

@@ -93,7 +93,7 @@ TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
 TEST(CliRun, FailedRunKeepsEarlierResults) {
   test::CliSandbox box("run_fail");
   fs::create_directories(box.dir / "hexsweep-out");
-  box.write("hexsweep-out/report.json", "{\"earlier\": true}");
+  box.write("hexsweep-out/hex.mesh", "earlier");
   // Missing input: bad input, one line naming the file.
   test::CliResult r = box.run("run missing.off");
   EXPECT_EQ(r.code, 2);
@@ -106,7 +106,10 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
             R"( "max": [{"halfspace": {"normal": [0, 0, -1], "offset": -0.9}}], "slices": 40})");
   r = box.run("run torus.off -c flat.json --quiet");
   EXPECT_EQ(r.code, 4) << r.err;
-  EXPECT_EQ(test::slurp(box.dir / "hexsweep-out" / "report.json"), "{\"earlier\": true}");
+  // The earlier files stay; report.json now describes the failed run
+  // (tests/tools/test_cli_failure_report.cpp).
+  EXPECT_EQ(test::slurp(box.dir / "hexsweep-out" / "hex.mesh"), "earlier");
+  EXPECT_NE(test::slurp(box.dir / "hexsweep-out" / "report.json").find("\"unsupported_topology\""), std::string::npos);
   EXPECT_FALSE(fs::exists(box.dir / "hexsweep-out" / "hex.vtu"));
   // Bad config value: exit 3.
   r = box.run("run --resolution 3,x,1 --quiet");

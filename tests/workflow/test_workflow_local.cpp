@@ -143,9 +143,10 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
                               "notsurface,notes.txt,,\n" +                        // unknown extension
                               "badoption,cylinder.off,,--slices 1\n" +            // outside [2, 100000]
                               "badquote,cylinder.off,,\"--slices \"\"40\"\n");    // unbalanced quote
-  // An earlier run's report in a folder whose new run fails: kept (hexsweep
-  // never replaces files on failure) but not used for the summary.
+  // An earlier run's files in a folder whose new run fails: the failure
+  // report replaces report.json (it describes the latest run), the rest stays.
   box.write("out/missing/report.json", "{\"earlier\": true}");
+  box.write("out/missing/hex.mesh", "earlier");
   ASSERT_EQ(box.snakemake("--cores 2"), 0) << test::slurp(box.path("snakemake.log"));
   const std::map<std::string, int> expected = {{"good", 0},     {"missing", 2},    {"badconfig", 3},
                                                {"noconfig", 3}, {"notsurface", 2}, {"badoption", 1},
@@ -163,22 +164,31 @@ TEST(WorkflowLocal, BadRowsGetTheirExitCodeAndTheOthersStillRun) {
       test::expect_row_matches_report(row, box.json("out/good/report.json"));
       continue;
     }
-    // Failed before writing a report: the code and its one-line message, no figures.
-    EXPECT_TRUE(job["report"].is_null());
-    EXPECT_EQ(job["stale_report"], name == "missing");
-    if (name == "missing") {
-      EXPECT_EQ(test::slurp(box.path("out/missing/report.json")), "{\"earlier\": true}");
-      EXPECT_NE(test::slurp(box.path("out/summary.md")).find("- missing: an older report.json"),
-                std::string::npos);
-    } else {
-      EXPECT_FALSE(fs::exists(box.path("out/" + name + "/report.json")));
-    }
     const std::string message = job["message"].get<std::string>();
+    if (expected.at(name) == 1) {
+      // Refused by the command line (or the workflow): no report, only the code and its line.
+      EXPECT_TRUE(job["report"].is_null());
+      EXPECT_FALSE(fs::exists(box.path("out/" + name + "/report.json")));
+    } else {
+      // Exit 2 or 3 from hexsweep: a failure report with the error and what was computed.
+      EXPECT_EQ(job["report"], "report.json");
+      EXPECT_EQ(job["stale_report"], false);
+      const nlohmann::json rep = box.json("out/" + name + "/report.json");
+      EXPECT_EQ(rep["error"]["code"], expected.at(name));
+      EXPECT_EQ("hexsweep: " + rep["error"]["message"].get<std::string>(), message);
+      EXPECT_TRUE(rep["hex"].is_null());
+      EXPECT_EQ(row.at("report"), name + "/report.html");
+      if (name == "missing") {
+        EXPECT_EQ(test::slurp(box.path("out/missing/hex.mesh")), "earlier");
+      }
+    }
     EXPECT_EQ(row.at("message"), message);
     EXPECT_EQ(message.find('\n'), std::string::npos);
     EXPECT_EQ(row.at("hexes"), "");
     EXPECT_EQ(row.at("sj_min"), "");
-    EXPECT_EQ(row.at("report"), "");
+    if (expected.at(name) == 1) {
+      EXPECT_EQ(row.at("report"), "");
+    }
     if (name == "missing") {
       EXPECT_NE(message.find("nope.off"), std::string::npos) << message;
     }
