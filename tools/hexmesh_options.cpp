@@ -30,7 +30,7 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
       ->check(CLI::Range(0.0, 179.0));
   cmd->add_option("--search-budget", s.search_budget,
                   "Without a config: stop starting new automatic candidates once their screening has taken "
-                  "this many seconds (default 60; 0: try them all; docs/config.md)")
+                  "this many seconds (default 0: try them all; docs/config.md)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--ascii", s.ascii,
                 "Write .vtu/.vtp data arrays as ASCII text instead of zlib-compressed binary (larger, slower, "

@@ -35,7 +35,7 @@ struct HexmeshSettings {
   std::string repaired_surface;  // --repaired-surface: write the repaired, validated surface here
   std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
-  double search_budget = 60;  // seconds of automatic-candidate screening (automatic_budget_seconds); 0: none
+  double search_budget = 0;   // seconds of automatic-candidate screening (automatic_budget_seconds); 0: none
   bool ascii = false;         // .vtu/.vtp with ASCII data arrays instead of zlib-compressed binary
 };
 

@@ -61,8 +61,9 @@ struct HexmeshPipelineConfig {
   // candidates keep being started until one gave a hex mesh. The winner's
   // final run comes on top.
   // A budget makes the choice depend on the machine's speed (warnings say
-  // which candidates were skipped), so the library default is none; the CLI
-  // sets 60 s (--search-budget).
+  // which candidates were skipped) and can cost quality and even time (a
+  // good candidate late in the order is never tried), so it is opt-in
+  // (--search-budget).
   double automatic_budget_seconds = 0;
   // A hex mesh "fills the shape" when its volume error and input->hex
   // distance (hex_fidelity.h) are both within this fraction (of the input
