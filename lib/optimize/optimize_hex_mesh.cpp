@@ -60,6 +60,14 @@ struct Context {
   const VertexMotion& motion;
   bool free_singular_curves = true;
 
+  // Starting positions and mean edge lengths (OptimizeConfig::max_travel_edges).
+  Eigen::MatrixX3d start;
+  std::vector<double> start_edge;
+  double max_travel = 0;
+  bool within_reach(int v, const Vec3& p) const {
+    return !(max_travel > 0) || (p - start.row(v).transpose()).norm() <= max_travel * start_edge[size_t(v)];
+  }
+
   bool on_boundary(int v) const { return motion.on_boundary(v); }
   Vec3 constrain(int v, const Vec3& p) const { return motion.constrain(v, p); }
 
@@ -159,6 +167,7 @@ struct Context {
       };
       for (const Vec3& d : dirs) {
         const Vec3 p = mobility == VertexMobility::free ? Vec3(cur + h * d) : constrain(v, cur + h * d);
+        if (!within_reach(v, p)) continue;
         const std::pair<double, double> q = local_objective(v, p, cap);
         if (better(q, step_best)) {
           step_best = q;
@@ -253,7 +262,11 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     }
   }
   const VertexMotion motion(mesh, s, projector, features, snap.vertex_chain.empty() ? nullptr : &snap);
-  Context ctx{mesh, s, motion, config.free_singular_curves};
+  Context ctx{mesh, s, motion, config.free_singular_curves, {}, {}, 0};
+  ctx.start = mesh.V;
+  ctx.start_edge.resize(size_t(nv));
+  for (int v = 0; v < nv; ++v) ctx.start_edge[size_t(v)] = mean_edge_at(mesh, s, v);
+  ctx.max_travel = config.max_travel_edges;
 
   std::vector<int> movable;
   for (int v = 0; v < nv; ++v)
@@ -266,6 +279,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
         const int v = cls[size_t(i)];
         const Vec3 cur = mesh.V.row(v).transpose();
         const Vec3 p = ctx.constrain(v, cur + config.relaxation * (ctx.laplacian_target(v) - cur));
+        if (!ctx.within_reach(v, p)) return;
         if (config.smart) {
           const double before = ctx.local_quality(v, cur), after = ctx.local_quality(v, p);
           if (after < std::min(before, config.smart_floor)) return;

@@ -42,6 +42,12 @@ struct OptimizeConfig {
   // Let the optimisation (not the smoothing) move vertices of interior singular
   // curves in any direction; the curves keep their topology, only their shape changes.
   bool free_singular_curves = true;
+  // No smoothing or search move takes a vertex farther than this many of its
+  // starting mean edge lengths from where it started (0: unbounded). The
+  // scaled Jacobian is scale-invariant, so around a cluster of inverted hexes
+  // the search could otherwise raise it by stretching hexes far out of the
+  // shape (measured: vertices thrown ~1e6 model units on a bunny sweep).
+  double max_travel_edges = 3.0;
   // After the local search: the global barrier untangler (untangle_hex_mesh.h)
   // when inverted hexes remain, then the local search again.
   bool untangle = true;
