@@ -169,18 +169,20 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
 
 SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector* projector,
                           const AssembleConfig& config, std::array<bool, 2> open_end) {
+  // Ends carried onto the surface: asked for, and not continued by a junction.
+  const std::array<bool, 2> cap = {config.cap_min && !open_end[0], config.cap_max && !open_end[1]};
   double travel[2] = {0, 0};
   int misses = 0;
   if (projector && chain.size() >= 2) {
     // A cap that does not move (the chain already ends on the surface) adds nothing.
     const double tiny = 1e-9 * (1 + mean_layout_edge(chain.front()));
-    if (config.cap_min && !open_end[0]) {
+    if (cap[0]) {
       CapResult c = cap_layout(chain[0], chain[1], *projector);
       travel[0] = c.mean_travel;
       misses += c.ray_misses;
       if (c.max_travel > tiny) chain.insert(chain.begin(), std::move(c.layout));
     }
-    if (config.cap_max && !open_end[1]) {
+    if (cap[1]) {
       CapResult c = cap_layout(chain[chain.size() - 1], chain[chain.size() - 2], *projector);
       travel[1] = c.mean_travel;
       misses += c.ray_misses;
@@ -196,7 +198,7 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
     if (projector) {
       const LayoutTopology topo = layout_topology(layers.front().resolution);
       for (size_t l : {size_t(0), layers.size() - 1})
-        if ((l == 0 && config.cap_min && !open_end[0]) || (l + 1 == layers.size() && config.cap_max && !open_end[1]))
+        if ((l == 0 && cap[0]) || (l + 1 == layers.size() && cap[1]))
           for (int v = 0; v < topo.vertex_count; ++v)
             layers[l].V.row(v) = projector->closest(layers[l].V.row(v).transpose()).point.transpose();
     }
@@ -217,7 +219,7 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   std::array<std::string, 2> reason;
   for (int end = 0; end < 2; ++end) {
     rim[size_t(end)] = end_rim_angle(layers, end, scale);
-    const bool capped = projector && (end == 0 ? config.cap_min : config.cap_max);
+    const bool capped = projector && cap[size_t(end)];
     std::ostringstream why;
     why.precision(3);
     why << "rim angle " << rim[size_t(end)] << " deg at " << scale << " (two cells)";

@@ -81,7 +81,7 @@ struct EventPlan {
   int whole_turn = 0;
   std::vector<int> parts;
   std::vector<int> part_turn;
-  std::vector<std::array<Vec3, 4>> part_seed;  // split: per part (in `parts` order)
+  std::vector<std::array<Vec3, 4>> part_seed;  // split or backward merge: per part (in `parts` order)
   std::array<Vec3, 4> whole_seed;              // merge: W's first corners
 };
 
@@ -455,7 +455,6 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       spec.parts.push_back(std::move(part));
     }
     spec.layers = std::max(1, int(std::lround(gap / (h * std::max(1e-6, assemble.layer_scale)))));
-    const size_t before = H.size();
     try {
       out.summary.junctions.push_back(add_junction(spec, projector, V, H, patch));
     } catch (const InternalError& err) {
@@ -465,7 +464,6 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       throw TopologyError(msg.str());
     }
     layer.resize(H.size(), -1);
-    (void)before;
   }
   R.mesh.V.resize(Eigen::Index(V.size()), 3);
   for (size_t v = 0; v < V.size(); ++v) R.mesh.V.row(Eigen::Index(v)) = V[v].transpose();

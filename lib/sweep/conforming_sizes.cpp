@@ -51,10 +51,9 @@ std::vector<std::array<int, 2>> solve_conforming_sizes(const std::vector<SizeTar
   // Elimination: x_dep = D x_free, with unit pivots only.
   Eigen::MatrixXd A(Eigen::Index(rows.size()), nc);
   for (size_t r = 0; r < rows.size(); ++r) A.row(Eigen::Index(r)) = rows[r].transpose();
-  std::vector<int> pivot_of_row;
+  std::vector<int> pivot_of_row(static_cast<size_t>(A.rows()), -1);
   std::vector<char> is_pivot(size_t(nc), 0);
-  for (Eigen::Index r = 0, row = 0; r < A.rows(); ++r) {
-    (void)row;
+  for (Eigen::Index r = 0; r < A.rows(); ++r) {
     int pc = -1;
     for (int c = 0; c < nc && pc < 0; ++c)
       if (!is_pivot[size_t(c)] && std::abs(std::abs(A(r, c)) - 1) < 1e-9) pc = c;
@@ -66,10 +65,8 @@ std::vector<std::array<int, 2>> solve_conforming_sizes(const std::vector<SizeTar
     for (Eigen::Index o = 0; o < A.rows(); ++o)
       if (o != r && std::abs(A(o, pc)) > 1e-12) A.row(o) -= A(o, pc) * A.row(r);
     is_pivot[size_t(pc)] = 1;
-    pivot_of_row.resize(size_t(r) + 1, -1);
     pivot_of_row[size_t(r)] = pc;
   }
-  pivot_of_row.resize(size_t(A.rows()), -1);
   std::vector<int> free_vars;
   std::vector<int> free_index(size_t(nc), -1);
   for (int c = 0; c < nc; ++c)
