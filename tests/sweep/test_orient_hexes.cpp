@@ -4,29 +4,14 @@
 #include <random>
 
 #include "mesh/error.h"
+#include "quality/hex_test_meshes.h"
 #include "quality/scaled_jacobian.h"
 #include "sweep/orient_hexes.h"
 
 namespace hexsweep {
 namespace {
 
-HexMesh grid(int n) {
-  HexMesh m;
-  const int p = n + 1;
-  m.V.resize(p * p * p, 3);
-  auto id = [&](int i, int j, int k) { return i + p * (j + p * k); };
-  for (int k = 0; k < p; ++k)
-    for (int j = 0; j < p; ++j)
-      for (int i = 0; i < p; ++i) m.V.row(id(i, j, k)) << i, j + 0.1 * i, k;
-  m.H.resize(n * n * n, 8);
-  int h = 0;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        m.H.row(h++) << id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
-            id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1);
-  return m;
-}
+HexMesh grid(int n) { return test::structured_box(n, n, n); }
 
 void flip(HexMesh& m, int h) {
   const Eigen::Matrix<int, 1, 4> low = m.H.row(h).leftCols(4);
