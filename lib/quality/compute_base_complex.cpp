@@ -18,6 +18,7 @@
 #include <string>
 
 #include "mesh/error.h"
+#include "quality/block_conflicts.h"
 #include "quality/hex_faces.h"
 
 namespace hexsweep {
@@ -270,6 +271,29 @@ void singular_structure(const HexFaces& F, const std::vector<char>& singular, Ba
   bc.singular_curves = curves;
 }
 
+// The interior face of block `b` across direction d at the middle of the
+// block, in its first cell column; -1 if the mesh has no such face.
+int mid_face(const HexFaces& F, const BaseComplexBlock& b, int d) {
+  const int n = d == 0 ? b.a : (d == 1 ? b.b : b.c);
+  std::array<int, 4> want;
+  for (int q = 0; q < 4; ++q) {
+    std::array<int, 3> ijk{};
+    ijk[size_t(d)] = n / 2;
+    ijk[size_t((d + 1) % 3)] = q & 1;
+    ijk[size_t((d + 2) % 3)] = q >> 1;
+    want[size_t(q)] = b.vertex(ijk[0], ijk[1], ijk[2]);
+  }
+  std::sort(want.begin(), want.end());
+  for (int h : b.hexes)
+    for (int lf = 0; lf < 6; ++lf) {
+      const int f = F.hex_face(h, lf);
+      std::array<int, 4> have{F.faces(f, 0), F.faces(f, 1), F.faces(f, 2), F.faces(f, 3)};
+      std::sort(have.begin(), have.end());
+      if (have == want) return f;
+    }
+  return -1;
+}
+
 }  // namespace
 
 BaseComplex compute_base_complex(const HexMesh& mesh) {
@@ -346,6 +370,17 @@ BaseComplex compute_base_complex(const HexMesh& mesh) {
                             " hexes) is not a structured cuboid: " + results[size_t(b)].problem);
     bc.blocks.resize(size_t(nb));
     for (int b = 0; b < nb; ++b) bc.blocks[size_t(b)] = std::move(results[size_t(b)].block);
+    // Blocks that solvers cannot take as patches (block_conflicts.h) are cut
+    // across the middle by one more sheet, which runs on through the mesh.
+    if (const auto split = multipatch_conflict(bc.blocks)) {
+      const int f = mid_face(F, bc.blocks[size_t(split->block)], split->direction);
+      if (f < 0 || sheets.on_sheet[size_t(f)])
+        throw InternalError(std::string("base complex: cannot cut block ") + std::to_string(split->block) + " (" +
+                            split->reason + ")");
+      sheets.grow(std::deque<int>{f});
+      ++bc.seam_sheets;
+      continue;
+    }
     break;
   }
 

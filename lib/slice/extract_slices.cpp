@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -53,6 +54,63 @@ bool boundary_loops(const Eigen::MatrixX3i& F, int nv, std::vector<std::vector<i
   std::stable_sort(loops.begin(), loops.end(),
                    [](const auto& a, const auto& b) { return a.size() > b.size(); });
   return manifold;
+}
+
+// Makes the triangles of one slice component agree with their neighbours
+// (every interior edge used once in each direction). extract_one orients each
+// triangle by its own tet, which is sound in a tet of positive volume but
+// arbitrary in a flat one: TetGen keeps zero-volume tets where four surface
+// points are coplanar (the quads of a tessellated torus), and one wrongly
+// turned triangle there breaks the slice's boundary loop into pieces. So the
+// orientation is propagated across manifold edges, and each connected patch
+// keeps the orientation that most of its emitted area agrees with; flat tets
+// give zero-area triangles, which do not vote.
+void orient_consistently(const Eigen::MatrixX3d& V, Eigen::MatrixX3i& F) {
+  const int nf = int(F.rows());
+  std::unordered_map<long long, std::array<int, 2>> faces_of;  // undirected edge -> up to two faces (-2: more)
+  faces_of.reserve(size_t(nf) * 2);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] = faces_of.emplace(edge_key(F(f, k), F(f, (k + 1) % 3)), std::array<int, 2>{f, -1});
+      if (inserted) continue;
+      it->second[1] = it->second[1] == -1 ? f : -2;
+    }
+  // Does face f use the directed edge a -> b?
+  auto uses = [&](int f, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (F(f, k) == a && F(f, (k + 1) % 3) == b) return true;
+    return false;
+  };
+  std::vector<signed char> flip(size_t(nf), -1);
+  std::vector<int> patch, queue;
+  for (int seed = 0; seed < nf; ++seed) {
+    if (flip[size_t(seed)] >= 0) continue;
+    patch.clear();
+    queue.assign(1, seed);
+    flip[size_t(seed)] = 0;
+    double agree = 0;
+    while (!queue.empty()) {
+      const int f = queue.back();
+      queue.pop_back();
+      patch.push_back(f);
+      const Vec3 a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+      agree += (flip[size_t(f)] ? -1.0 : 1.0) * (b - a).cross(c - a).norm();
+      for (int k = 0; k < 3; ++k) {
+        const int i = F(f, k), j = F(f, (k + 1) % 3);
+        const auto& pair = faces_of[edge_key(i, j)];
+        if (pair[1] < 0) continue;  // boundary or non-manifold edge: no neighbour to agree with
+        const int g = pair[0] == f ? pair[1] : pair[0];
+        if (flip[size_t(g)] >= 0) continue;
+        // g agrees with f when it uses the edge the other way round.
+        flip[size_t(g)] = static_cast<signed char>(flip[size_t(f)] ^ (uses(g, i, j) ? 1 : 0));
+        queue.push_back(g);
+      }
+    }
+    if (agree < 0)
+      for (int f : patch) flip[size_t(f)] ^= 1;
+  }
+  for (int f = 0; f < nf; ++f)
+    if (flip[size_t(f)]) std::swap(F(f, 1), F(f, 2));
 }
 
 LevelSet extract_one(const TetMesh& tet, const Eigen::VectorXd& u, double c, int level,
@@ -167,6 +225,7 @@ LevelSet extract_one(const TetMesh& tet, const Eigen::VectorXd& u, double c, int
       for (int k = 0; k < 3; ++k) s.F(f, k) = local[tri[fs[f]](k)];
       s.tet(f) = tri_tet[fs[f]];
     }
+    orient_consistently(s.V, s.F);
     int nb = 0;
     const bool manifold = boundary_loops(s.F, int(vs.size()), s.boundary_loops, nb);
     s.is_disk = manifold && s.boundary_loops.size() == 1 && euler_characteristic(s) == 1;

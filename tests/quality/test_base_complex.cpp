@@ -10,6 +10,7 @@
 #include "hex_test_meshes.h"
 #include "mesh/error.h"
 #include "quality/base_complex_edges.h"
+#include "quality/block_conflicts.h"
 #include "quality/compute_base_complex.h"
 #include "quality/hex_faces.h"
 
@@ -223,23 +224,58 @@ TEST(BaseComplex, ConcaveBoundaryEdgeOfValence3CutsTheLShape) {
   expect_tiling(m, bc);
 }
 
-TEST(BaseComplex, RingWithoutSingularityIsCutByOneSeam) {
+TEST(BaseComplex, RingWithoutSingularityIsCutIntoPatchableCuboids) {
   const HexMesh m = test::square_ring(8, 2);
   for (int h = 0; h < m.H.rows(); ++h) ASSERT_GT(corner0_volume(m, h), 0.0);
   const BaseComplex bc = compute_base_complex(m);
   EXPECT_EQ(count(bc).interior_edges, 0);
-  EXPECT_EQ(bc.seam_sheets, 1);
-  ASSERT_EQ(bc.blocks.size(), 1u);
-  EXPECT_EQ(block_shapes(bc), (std::multiset<std::array<int, 3>>{{2, 2, 8}}));
-  EXPECT_EQ(bc.sheet_faces.rows(), 4);  // one 2 x 2 cross-section
+  // One seam makes the ring a cuboid glued to itself, which no solver takes as
+  // a patch (MFEM needs 8 distinct corners, and distinct edges with distinct
+  // end points), so it is cut until it is a valid multipatch: at least three
+  // blocks around the ring, every cut a 2 x 2 cross-section.
+  EXPECT_GE(bc.seam_sheets, 3);
+  EXPECT_EQ(bc.blocks.size(), size_t(bc.seam_sheets));
+  EXPECT_EQ(bc.sheet_faces.rows(), 4 * bc.seam_sheets);
+  int around = 0;
+  for (const BaseComplexBlock& b : bc.blocks) {
+    std::array<int, 3> d{b.a, b.b, b.c};
+    std::sort(d.begin(), d.end());
+    EXPECT_EQ(d[0], 2);  // a 2 x 2 cross-section (cuts 2, 3 or more cells long)
+    EXPECT_EQ(d[1], 2);
+    around += d[2];
+    std::set<int> corners;
+    for (int n = 0; n < 8; ++n) corners.insert(b.vertex(n & 1 ? b.a : 0, n & 2 ? b.b : 0, n & 4 ? b.c : 0));
+    EXPECT_EQ(corners.size(), 8u);
+  }
+  EXPECT_EQ(around, 8);
+  EXPECT_FALSE(multipatch_conflict(bc.blocks).has_value());
   expect_tiling(m, bc);
-  // The block is glued to itself across the seam: the grid's first and last
-  // layers along the ring are the same mesh vertices.
-  const BaseComplexBlock& b = bc.blocks[0];
-  int glued = 0;
-  std::set<int> seen;
-  for (int v : b.grid) glued += !seen.insert(v).second;
-  EXPECT_EQ(glued, 9);
+}
+
+TEST(BlockConflicts, FindsGluedCornersAndEdgesWithTheSameEnds) {
+  // A 1 x 1 x 2 block whose top layer is its bottom layer: glued to itself.
+  BaseComplexBlock glued;
+  glued.a = 1, glued.b = 1, glued.c = 2;
+  glued.grid.resize(12);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) glued.grid[size_t(i + 2 * (j + 2 * k))] = i + 2 * j + 4 * (k % 2);
+  const auto c = multipatch_conflict({glued});
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->block, 0);
+  EXPECT_EQ(c->direction, 2);
+  // Two blocks whose edges along z run between the same two vertices but
+  // through different middle vertices: cut along z.
+  BaseComplexBlock p, q;
+  p.a = q.a = 1, p.b = q.b = 1, p.c = q.c = 2;
+  p.grid = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  q.grid = {0, 1, 2, 3, 14, 15, 16, 17, 8, 9, 10, 11};
+  const auto d = multipatch_conflict({p, q});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->direction, 2);
+  // Sharing the face at z = 0 only is a valid multipatch.
+  q.grid = {0, 1, 2, 3, 14, 15, 16, 17, 18, 19, 20, 21};
+  EXPECT_FALSE(multipatch_conflict({p, q}).has_value());
 }
 
 TEST(BaseComplex, RejectsNonConformingMeshes) {
@@ -324,11 +360,11 @@ TEST(BaseComplex, TwistedRingIsCutIntoCuboids) {
   const HexMesh m = test::twisted_ring(8, 2);
   const BaseComplex bc = compute_base_complex(m);
   EXPECT_EQ(count(bc).interior_edges, 0);
-  // One cross-section seam suffices: the cut ring is a cuboid glued to itself
-  // with a quarter turn.
-  EXPECT_EQ(bc.seam_sheets, 1);
-  ASSERT_EQ(bc.blocks.size(), 1u);
-  EXPECT_EQ(block_shapes(bc), (std::multiset<std::array<int, 3>>{{2, 2, 8}}));
+  // Cross-section seams until the blocks are a valid multipatch (one seam
+  // would leave a cuboid glued to itself with a quarter turn).
+  EXPECT_GE(bc.seam_sheets, 2);
+  EXPECT_EQ(bc.blocks.size(), size_t(bc.seam_sheets));
+  EXPECT_FALSE(multipatch_conflict(bc.blocks).has_value());
   // Topology only (the twisted geometry is not a valid embedding): every hex in
   // exactly one block, and block cells are mesh hexes.
   size_t total = 0;

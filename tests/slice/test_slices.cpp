@@ -1,6 +1,9 @@
 // Level-set slices and their flattening on procedural shapes with known topology.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "field/constraints.h"
@@ -213,4 +216,36 @@ TEST(Flatten, TutteFallbackIsBijectiveAndLocateInverts) {
   Eigen::MatrixX2d bad = c.uv;
   bad.row(c.F(0, 0)).swap(bad.row(c.F(0, 1)));
   EXPECT_FALSE(is_bijective(bad, c.F, c.boundary_loops[0]));
+}
+
+// TetGen keeps zero-volume tets where four surface points are coplanar (the
+// quads of a tessellated torus). Their own geometry cannot orient the level-set
+// triangles in them; the slice must still come out as one consistently
+// oriented disk. Here two pyramids over one square, split along different
+// diagonals, are glued by the flat tet between the diagonals.
+TEST(Slices, AFlatTetLeavesTheSliceAnOrientedDisk) {
+  TetMesh tet;
+  tet.V.resize(6, 3);
+  tet.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, 1, 0.5, 0.5, -1;
+  tet.T.resize(5, 4);
+  tet.T << 0, 1, 2, 4, 0, 2, 3, 4, 0, 3, 1, 5, 1, 3, 2, 5, 0, 1, 2, 3;
+  for (const double sign : {1.0, -1.0}) {
+    Eigen::VectorXd u(6);
+    for (int v = 0; v < 6; ++v) u(v) = 0.5 + sign * (tet.V(v, 0) + 0.37 * tet.V(v, 1) + 0.01 * tet.V(v, 2) - 0.7);
+    const std::vector<LevelSet> levels = extract_level_sets(tet, u, std::vector<double>{0.5});
+    ASSERT_EQ(levels.size(), 1u);
+    ASSERT_EQ(levels[0].components.size(), 1u);
+    const SliceComponent& c = levels[0].components[0];
+    EXPECT_TRUE(c.is_disk) << c.boundary_loops.size() << " boundary loops";
+    std::map<std::pair<int, int>, int> used;
+    for (int f = 0; f < c.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) ++used[{c.F(f, k), c.F(f, (k + 1) % 3)}];
+    for (const auto& [e, n] : used) EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " used " << n << " times";
+    // The triangles that do have area face along grad u.
+    const Vec3 g = sign * Vec3(1, 0.37, 0.01);
+    for (int f = 0; f < c.F.rows(); ++f) {
+      const Vec3 p0 = c.V.row(c.F(f, 0)), p1 = c.V.row(c.F(f, 1)), p2 = c.V.row(c.F(f, 2));
+      EXPECT_GE((p1 - p0).cross(p2 - p0).dot(g), -1e-12);
+    }
+  }
 }

@@ -21,6 +21,7 @@
 #include "shapes/robust_shapes.h"
 #include "io/write_surface.h"
 #include "pipeline/run_pipeline.h"
+#include "quality/block_conflicts.h"
 #include "report/run_report.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -128,6 +129,23 @@ TEST(BranchingSweep, ThreeProngsSplitInOneEvent) {
   EXPECT_EQ(c.r.branching->structure.events[0].above.size(), 3u);
   EXPECT_EQ(c.r.branching->junctions.size(), 1u);
   expect_clean(c, 1e-3);  // the junction of three parts is the weakest spot so far (docs/bifurcations.md)
+}
+
+// A ring swept from its left end to its right: the level sets split into the
+// two arcs around the hole and merge again (a handle). The mesh closes around
+// the hole, and its blocks are a multipatch that MFEM takes: no two block edges
+// between the same two singular nodes along both arcs.
+TEST(BranchingSweep, RingSplitsAndMergesAroundItsHole) {
+  const Checked c = run("ring");
+  ASSERT_TRUE(c.r.branching);
+  const SweepStructure& s = c.r.branching->structure;
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.branches.size(), 4u);
+  int splits = 0;
+  for (const SweepEvent& e : s.events) splits += e.kind == SweepEvent::Kind::split;
+  EXPECT_EQ(splits, 1);
+  expect_clean(c, 0.3);
+  EXPECT_FALSE(multipatch_conflict(c.r.hex.base_complex.blocks).has_value());
 }
 
 // The whole `hexsweep run` on the Y split: certified patches and a report that
