@@ -43,7 +43,12 @@ struct FitConfig {
   double fairness = 1e-3;        // weight of the control-net second differences
   double boundary_weight = 10.0; // weight of samples on outer block faces
   bool remedies = true;          // try remedies for uncertified patches
-  int max_remedy_rounds = 6;
+  // Remedy rounds (one global refit each). A remedy changes shared edge
+  // classes, so it can undo a neighbour's certificate; that neighbour then
+  // resumes its own remedies in the next round. Five levels per patch, so
+  // three times that bounds the chains seen so far; rounds stop as soon as
+  // every patch is certified or trilinear.
+  int max_remedy_rounds = 15;
   int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
   int direct_solver_limit = 4000;  // up to this many unknowns SimplicialLDLT, above: CG + Jacobi
   CertifyConfig certify;

@@ -92,17 +92,34 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
       A[size_t(r)][0] = spec.whole.vertex[size_t(TW.ring_id(r, k_bottom))];
       A[size_t(r)][size_t(nv)] = spec.whole.vertex[size_t(TW.ring_id(r, k_top))];
     }
-    // Top row: where the sweep direction from the column leaves the volume.
-    std::vector<Vec3> origins, dirs;
+    // Top row: the separatrix across the saddle, where the surface turns from
+    // one part to the other. Column vertex i is joined to the surface vertex
+    // i of part c's crotch side and to vertex nv - i of part c + 1's, so its
+    // ray aims at their midpoint, in the gap between the parts, and stops at
+    // the first surface it meets (the web between them). Aiming along the
+    // sweep at W's end instead goes wrong where W's layouts slide along the
+    // slice from one level to the next (a short branch between two events):
+    // the rays then lean over and leave through a part's tip.
+    const LayoutTopology& TA = TP[size_t(c)];
+    const LayoutTopology& TB = TP[size_t(c) + 1];
+    std::vector<Vec3> origins, dirs, aims;
     for (int i = 1; i < nv; ++i) {
-      const int w = TW.inner_id(s, i);
-      const Vec3 o = wpos(w);
-      Vec3 d = o - V[size_t(spec.whole_inward[size_t(w)])];
-      if (!(d.norm() > 0)) d = (wpos(TW.inner_id(s, 0)) - V[size_t(spec.whole_inward[size_t(TW.inner_id(s, 0))])]);
+      const Vec3 o = wpos(TW.inner_id(s, i));
+      const int a = spec.parts[size_t(c)].vertex[size_t(TA.ring_id(nr, (TA.corner_offset[1] + i) % TA.loop_length()))];
+      const int b =
+          spec.parts[size_t(c) + 1].vertex[size_t(TB.ring_id(nr, (TB.corner_offset[3] + nv - i) % TB.loop_length()))];
+      const Vec3 aim = 0.5 * (V[size_t(a)] + V[size_t(b)]);
+      Vec3 d = aim - o;
+      if (!(d.norm() > 0)) d = o - V[size_t(spec.whole_inward[size_t(TW.inner_id(s, i))])];
       origins.push_back(o);
       dirs.push_back(d.normalized());
+      aims.push_back(aim);
     }
-    const std::vector<Vec3> top = first_exits(origins, dirs, projector, &stats.ray_misses);
+    std::vector<Vec3> top = first_exits(origins, dirs, projector, &stats.ray_misses);
+    // Where the parts touch there is no gap: a ray that runs far past its aim
+    // takes the surface point closest to the aim instead.
+    for (size_t q = 0; q < top.size(); ++q)
+      if ((top[q] - origins[q]).norm() > 2 * (aims[q] - origins[q]).norm()) top[q] = projector.closest(aims[q]).point;
     for (int i = 1; i < nv; ++i) A[size_t(nr)][size_t(i)] = new_vertex(top[size_t(i) - 1]);
     // Push the column back into W's branch (paper: P0P1 pushed down along -grad u).
     for (int i = 0; i <= nv; ++i) {
