@@ -77,7 +77,9 @@ void run_slices(const SlicesOptions& o, const GlobalOptions& global) {
   const bool allow_holes = o.allow_holes || s.config.allow_holes;
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  std::vector<LevelSet> levels = extract_level_sets(s.tet, s.field.u, n);
+  std::vector<double> saddles;  // the same levels as hexmesh and run
+  for (const CriticalPoint& p : s.critical.saddles) saddles.push_back(p.value);
+  std::vector<LevelSet> levels = extract_level_sets(s.tet, s.field.u, sweep_level_values(n, saddles));
   if (!allow_holes) require_disk_slices(levels);
   const auto t1 = clock::now();
   flatten_level_sets(levels);

@@ -40,6 +40,7 @@ SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(co
   s.tet = tetrahedralize_input(s.surface, tc, s.name);
   const auto t2 = clock::now();
   s.constraints = resolve_constraints(s.config, s.surface, s.tet, valid.input_vertex);
+  for (const auto& n : s.constraints.notes) say("warning: " + n);
   s.field = solve_harmonic(s.tet, s.constraints.min_vertices, s.constraints.max_vertices);
   std::vector<char> fixed(s.tet.V.rows(), 0);
   for (int v : s.constraints.min_vertices) fixed[v] = 1;

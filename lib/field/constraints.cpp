@@ -1,14 +1,14 @@
 #include "field/constraints.h"
 
-#include <sstream>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <sstream>
 
+#include "field/trim_regions.h"
 #include "mesh/error.h"
 
 namespace hexsweep {
@@ -202,6 +202,27 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
   }
   sort_unique(c.min_vertices);
   sort_unique(c.max_vertices);
+  if (config.trim_regions) {
+    // 1.5: a cap deeper than two thirds of a hemisphere; 1.1: a cap about a
+    // fifth of its sphere's radius deep, which a padded end fills cleanly.
+    constexpr double kTrigger = 1.5, kTarget = 1.1;
+    for (const bool is_min : {true, false}) {
+      std::vector<RegionTrim> trims;
+      std::vector<int>& set = is_min ? c.min_vertices : c.max_vertices;
+      set = trim_bulging_regions(tet, set, kTrigger, kTarget, &trims);
+      for (const RegionTrim& t : trims) {
+        std::ostringstream o;
+        o.precision(3);
+        o << (is_min ? "min" : "max") << " region at (" << t.centre.x() << ", " << t.centre.y() << ", "
+          << t.centre.z() << ") covers " << t.bulge_before
+          << "x the disk its rim spans (it takes in part of the wall, and the sweep would stop at the wall's foot): "
+             "trimmed to its outer cap ("
+          << t.bulge_after << "x, " << t.vertices_after << " of " << t.vertices_before
+          << " vertices); \"trim_regions\": false keeps it whole";
+        c.notes.push_back(o.str());
+      }
+    }
+  }
   std::vector<int> both;
   std::set_intersection(c.min_vertices.begin(), c.min_vertices.end(), c.max_vertices.begin(),
                         c.max_vertices.end(), std::back_inserter(both));

@@ -14,6 +14,8 @@ struct SweepConstraints {
   // diameter of each boundary component (else empty).
   std::vector<int> diameter_ends;
   std::string description;  // one line for logs/summary
+  // One line per min/max patch trimmed to its outer cap (trim_regions.h).
+  std::vector<std::string> notes;
 };
 
 // Selects tet-mesh vertices for one selector. Input-surface vertices are chosen
@@ -37,6 +39,9 @@ std::vector<int> select_tet_vertices(const Selector& selector, const SurfaceMesh
 // vertex b) give the geodesic diameter a-b; the minimum is the set of boundary
 // vertices within geodesic distance config.automatic_radius (default 2%) of the bounding-box diagonal of a (a
 // connected patch, always including a), the maximum likewise around b.
+// Then, with config.trim_regions, every min and max patch that bulges more
+// than 1.5 times the disk its rim spans is trimmed to its largest outer cap
+// within 1.1 times (field/trim_regions.h), and `notes` says so.
 // Throws ConfigError when a selector selects no vertex, when min and max share a
 // vertex, or when a connected component of the tet mesh lacks a min or a max
 // vertex (u would be constant or undefined there).

@@ -107,7 +107,7 @@ struct Parser {
 SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   Parser p{source_name};
   if (!j.is_object()) p.fail("", "the config must be a JSON object");
-  p.only_keys(j, "", {"min", "max", "slices", "allow_holes", "tet_size", "repair", "description", "model"});
+  p.only_keys(j, "", {"min", "max", "slices", "allow_holes", "tet_size", "repair", "trim_regions", "description", "model"});
   SweepConfig c;
   c.source = source_name;
   const bool has_min = j.contains("min"), has_max = j.contains("max");
@@ -128,6 +128,10 @@ SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   if (j.contains("allow_holes")) {
     if (!j["allow_holes"].is_boolean()) p.fail("allow_holes", "expected true or false");
     c.allow_holes = j["allow_holes"].get<bool>();
+  }
+  if (j.contains("trim_regions")) {
+    if (!j["trim_regions"].is_boolean()) p.fail("trim_regions", "expected true or false");
+    c.trim_regions = j["trim_regions"].get<bool>();
   }
   if (j.contains("repair")) {
     if (!j["repair"].is_boolean()) p.fail("repair", "expected true or false");

@@ -43,6 +43,9 @@ struct SweepConfig {
   double tet_size = 0;
   // Repair the input surface before validation (like --repair; validate/validate_surface.h).
   bool repair = false;
+  // Trim min/max regions that bulge far beyond the disk their rim spans to
+  // their outer caps (field/trim_regions.h); "trim_regions" in the JSON file.
+  bool trim_regions = true;
   std::string source = "<config>";  // file name used in error messages
   // Automatic default only: end-region radius relative to the bounding-box
   // diagonal (field/constraints.h). Not read from the JSON file.
@@ -54,7 +57,7 @@ struct SweepConfig {
 // on unknown keys, wrong types, non-finite numbers, negative indices, a
 // non-positive radius, a zero normal, slices outside [1, 100000], or only one of
 // "min"/"max" given. Allowed top-level keys: min, max, slices, allow_holes,
-// tet_size, repair, description, model.
+// tet_size, repair, trim_regions, description, model.
 SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
 
 // Reads and parses a JSON file; InputError-free: a missing or malformed file is a

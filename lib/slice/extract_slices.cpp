@@ -6,6 +6,7 @@
 #include <array>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 #include "mesh/error.h"
@@ -263,6 +264,40 @@ std::vector<double> uniform_level_values(int n) {
   std::vector<double> v(std::max(0, n));
   for (int k = 0; k < n; ++k) v[k] = (k + 0.5) / n;
   return v;
+}
+
+std::vector<double> level_values_clear_of(std::vector<double> values, const std::vector<double>& avoid,
+                                          double margin) {
+  if (!(margin > 0) || avoid.empty()) return values;
+  std::vector<double> a = avoid;
+  std::sort(a.begin(), a.end());
+  for (double& v : values) {
+    auto within = [&](double x) {  // the values to avoid closer than margin to x, as [lo, hi)
+      return std::make_pair(std::upper_bound(a.begin(), a.end(), x - margin),
+                            std::lower_bound(a.begin(), a.end(), x + margin));
+    };
+    auto [lo, hi] = within(v);
+    if (lo == hi) continue;
+    // Off the nearest one, on v's side of it, and on in that direction past
+    // any others it lands next to (monotone, so it ends).
+    const double nearest = *std::min_element(lo, hi, [&](double p, double q) { return std::abs(p - v) < std::abs(q - v); });
+    const bool up = v >= nearest;
+    // A hair more than the margin, so rounding cannot leave v inside it.
+    const double step = margin * (1 + 1e-9);
+    for (size_t guard = 0; lo != hi && guard <= a.size(); ++guard) {
+      v = up ? *(hi - 1) + step : *lo - step;
+      std::tie(lo, hi) = within(v);
+    }
+  }
+  std::sort(values.begin(), values.end());
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0 && v < 1); }),
+               values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
+std::vector<double> sweep_level_values(int n, const std::vector<double>& saddle_values) {
+  return level_values_clear_of(uniform_level_values(n), saddle_values, n > 0 ? 1.0 / (3.0 * n) : 0.0);
 }
 
 std::vector<LevelSet> extract_level_sets(const TetMesh& tet, const Eigen::VectorXd& u, int n) {

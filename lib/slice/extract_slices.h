@@ -13,6 +13,19 @@ namespace hexsweep {
 // inside (0, 1), so no level passes through a Dirichlet vertex (u = 0 or 1).
 std::vector<double> uniform_level_values(int n);
 
+// `values` (sorted) with every value closer than `margin` to one of `avoid`
+// moved to that value +- margin, on the side it was on: a slice that passes
+// just above or below a saddle cuts the tets around the saddle, which still
+// join the disks that separate there, so the sweep graph would see them as
+// joined across the slab next to it. Values stay sorted; a value pushed
+// into another's neighbourhood is pushed on until it is clear or passes 1.
+std::vector<double> level_values_clear_of(std::vector<double> values, const std::vector<double>& avoid,
+                                          double margin);
+
+// The levels a sweep uses: the n uniform values kept a third of their spacing
+// clear of every saddle value (level_values_clear_of).
+std::vector<double> sweep_level_values(int n, const std::vector<double>& saddle_values);
+
 // Extracts the level sets u = values[k] (values sorted ascending), in parallel
 // over levels (TBB). A level that lies within 1e-6 of some vertex value is moved
 // by a multiple of 2.5e-6 (at most 5e-5) to the nearest tie-free value, so no

@@ -88,6 +88,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     starting("field");
     // Config vertex indices are rows of the input file; validation may renumber.
     r.constraints = resolve_constraints(sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
+    r.warnings.insert(r.warnings.end(), r.constraints.notes.begin(), r.constraints.notes.end());
     r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
     {
       std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
@@ -98,7 +99,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     lap("field");
 
     starting("slices");
-    r.levels = extract_level_sets(r.tets, r.field.u, sweep.slices);
+    {
+      std::vector<double> saddles;
+      for (const CriticalPoint& p : r.critical.saddles) saddles.push_back(p.value);
+      r.levels = extract_level_sets(r.tets, r.field.u, sweep_level_values(sweep.slices, saddles));
+    }
     bool branching = false;
     for (const LevelSet& ls : r.levels) branching = branching || ls.components.size() != 1;
     require_disk_slices(r.levels);

@@ -75,10 +75,24 @@ SweepStructure sweep_structure(const std::vector<LevelSet>& levels, const TetMes
       if (hi[t] >= a) band.push_back(t);
     }
     for (int t : band) in_band[size_t(t)] = 1;
+    // Two band tets are joined within the slab a <= u <= b only if the face
+    // they share meets the slab too: tets on either side of a saddle just
+    // below a (or above b) both reach into the slab, but only at vertices the
+    // saddle keeps apart, and joining them would merge disks that split there.
+    auto face_meets_slab = [&](int t, int o) {
+      double flo = 1e300, fhi = -1e300;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          if (tets.T(t, i) == tets.T(o, j)) {
+            flo = std::min(flo, u[tets.T(t, i)]);
+            fhi = std::max(fhi, u[tets.T(t, i)]);
+          }
+      return fhi >= a && flo <= b;
+    };
     for (int t : band)
       for (int k = 0; k < 4; ++k) {
         const int o = nb(t, k);
-        if (o >= 0 && in_band[size_t(o)]) uf.unite(t, o);
+        if (o > t && in_band[size_t(o)] && face_meets_slab(t, o)) uf.unite(t, o);
       }
     std::map<int, std::vector<int>> below, above;  // band root -> nodes
     for (int side = 0; side < 2; ++side) {

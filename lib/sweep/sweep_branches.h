@@ -7,8 +7,9 @@
 //   SweepStructure sweep_structure(levels, tets, u)
 //     levels: the level sets of u in increasing value (extract_level_sets);
 //     Two components of levels l and l + 1 are joined when one connected set of
-//     tets whose u-range meets [u_l, u_l+1] (face-adjacent) holds triangles of
-//     both: the volume between the two slices connects them.
+//     tets whose u-range meets [u_l, u_l+1] (adjacent through faces whose
+//     u-range meets it too) holds triangles of both: the volume between the
+//     two slices connects them.
 //     Events: where the edges between two consecutive levels are not one-to-one,
 //     each connected group of that bipartite graph with one disk below and
 //     several above is a split, several below and one above a merge (n-way
