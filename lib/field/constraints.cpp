@@ -146,7 +146,7 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
 }
 
 SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface, const TetMesh& tet,
-                                     const Eigen::VectorXi& file_vertex) {
+                                     const Eigen::VectorXi& file_vertex, const std::vector<CutSide>& cuts) {
   SweepConstraints c;
   const std::string& src = config.source;
   if (config.automatic()) {
@@ -199,6 +199,11 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
     collect(config.min, c.min_vertices);
     collect(config.max, c.max_vertices);
     c.description = "config " + src;
+    for (const CutSide& cut : cuts) {
+      c.min_vertices.insert(c.min_vertices.end(), cut.low.begin(), cut.low.end());
+      c.max_vertices.insert(c.max_vertices.end(), cut.high.begin(), cut.high.end());
+    }
+    if (!cuts.empty()) c.description += " (" + std::to_string(cuts.size()) + " cut" + (cuts.size() > 1 ? "s" : "") + ")";
   }
   sort_unique(c.min_vertices);
   sort_unique(c.max_vertices);
@@ -220,6 +225,14 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
     if (comp[v] >= 0) has_max[comp[v]] = 1;
   for (int k = 0; k < ncomp; ++k)
     if (!has_min[k] || !has_max[k]) {
+      for (const CutSide& cut : cuts) {
+        const bool low_here = std::any_of(cut.low.begin(), cut.low.end(), [&](int v) { return comp[v] == k; });
+        const bool high_here = std::any_of(cut.high.begin(), cut.high.end(), [&](int v) { return comp[v] == k; });
+        if (low_here != high_here)
+          throw ConfigError(src + ": " + cut.where + ": the cut does not separate a handle: it cuts the shape in two, and the part on the side its normal points " +
+                            (low_here ? "away from" : "to") + " has no " + (has_min[k] ? "u = 1 (max)" : "u = 0 (min)") +
+                            " region (cut through a handle, or add min/max regions)");
+      }
       int v0 = int(std::find(comp.begin(), comp.end(), k) - comp.begin());
       const Vec3 p = tet.V.row(v0);
       throw ConfigError(src + ": the volume component containing the point " + std::to_string(p.x()) + " " +

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "field/cut_tets.h"
 #include "field/sweep_config.h"
 #include "mesh/meshes.h"
 
@@ -40,8 +41,12 @@ std::vector<int> select_tet_vertices(const Selector& selector, const SurfaceMesh
 // Throws ConfigError when a selector selects no vertex, when min and max share a
 // vertex, or when a connected component of the tet mesh lacks a min or a max
 // vertex (u would be constant or undefined there).
+// `cuts` (cut_tets.h, on this `tet`): each cut's low side joins the minimum and
+// its high side the maximum; a volume component that then lacks one of them
+// is reported as a cut that does not separate a handle when a cut touches it.
 SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface,
-                                     const TetMesh& tet, const Eigen::VectorXi& file_vertex = Eigen::VectorXi());
+                                     const TetMesh& tet, const Eigen::VectorXi& file_vertex = Eigen::VectorXi(),
+                                     const std::vector<CutSide>& cuts = {});
 
 // Geodesic distances along the edges of `surface` from `sources` (Dijkstra);
 // unreachable vertices get +infinity.

@@ -94,6 +94,20 @@ struct Parser {
     return s;
   }
 
+  Cut cut(const json& j, const std::string& where) const {
+    if (!j.is_object()) fail(where, "expected {\"point\": [x, y, z], \"normal\": [nx, ny, nz], \"radius\": r}");
+    only_keys(j, where, {"point", "normal", "radius"});
+    Cut c;
+    c.where = where;
+    c.point = point(member(j, "point", where), where + ".point");
+    const Vec3 n = point(member(j, "normal", where), where + ".normal");
+    if (!(n.norm() > 0)) fail(where + ".normal", "the normal must not be zero");
+    c.normal = n.normalized();
+    c.radius = number(member(j, "radius", where), where + ".radius");
+    if (!(c.radius > 0)) fail(where + ".radius", "the radius must be positive");
+    return c;
+  }
+
   std::vector<Selector> selectors(const json& j, const std::string& where) const {
     if (!j.is_array() || j.empty()) fail(where, "expected a non-empty array of selectors");
     std::vector<Selector> out;
@@ -107,17 +121,21 @@ struct Parser {
 SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   Parser p{source_name};
   if (!j.is_object()) p.fail("", "the config must be a JSON object");
-  p.only_keys(j, "", {"min", "max", "slices", "allow_holes", "tet_size", "repair", "description", "model"});
+  p.only_keys(j, "", {"min", "max", "cuts", "slices", "allow_holes", "tet_size", "repair", "description", "model"});
   SweepConfig c;
   c.source = source_name;
   const bool has_min = j.contains("min"), has_max = j.contains("max");
-  if (has_min != has_max)
+  if (j.contains("cuts")) {
+    const json& cuts = j["cuts"];
+    if (!cuts.is_array() || cuts.empty()) p.fail("cuts", "expected a non-empty array of cuts");
+    for (size_t i = 0; i < cuts.size(); ++i) c.cuts.push_back(p.cut(cuts[i], "cuts[" + std::to_string(i) + "]"));
+  }
+  // A cut gives both u = 0 and u = 1, so with cuts either region may be left out.
+  if (has_min != has_max && c.cuts.empty())
     p.fail("", std::string("\"") + (has_min ? "max" : "min") +
                    "\" is missing: give both \"min\" and \"max\", or neither for the automatic default");
-  if (has_min) {
-    c.min = p.selectors(j["min"], "min");
-    c.max = p.selectors(j["max"], "max");
-  }
+  if (has_min) c.min = p.selectors(j["min"], "min");
+  if (has_max) c.max = p.selectors(j["max"], "max");
   if (j.contains("slices")) {
     const json& s = j["slices"];
     if (!s.is_number_integer()) p.fail("slices", "expected an integer");

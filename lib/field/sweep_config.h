@@ -34,9 +34,23 @@ struct Selector {
   std::string where;  // JSON path for messages, e.g. "max[1].all[0]"
 };
 
+// A cut (docs/config.md, "cuts"): the part of the plane through `point` with
+// unit normal `normal` that lies inside the shape within distance `radius` of
+// `point`. The tet mesh is split along it (field/cut_tets.h); u = 0 on the side
+// the normal points away from, u = 1 on the side it points to.
+struct Cut {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();  // normalised
+  double radius = 0;
+  std::string where;  // JSON path for messages, e.g. "cuts[0]"
+};
+
 struct SweepConfig {
   // Both empty: the automatic default (geodesic diameter, field/constraints.h).
   std::vector<Selector> min, max;
+  // Cut surfaces through handles (a periodic sweep around each loop); with
+  // cuts, min and max may be left out.
+  std::vector<Cut> cuts;
   int slices = 200;          // number of level sets
   bool allow_holes = false;  // keep non-disk slices instead of failing
   // Optional tet size for the tetrahedralization stage (0: its default).
@@ -47,14 +61,15 @@ struct SweepConfig {
   // Automatic default only: end-region radius relative to the bounding-box
   // diagonal (field/constraints.h). Not read from the JSON file.
   double automatic_radius = 0.02;
-  bool automatic() const { return min.empty() && max.empty(); }
+  bool automatic() const { return min.empty() && max.empty() && cuts.empty(); }
 };
 
 // Parses a sweep config. Throws ConfigError "<source_name>: <path>: <problem>"
 // on unknown keys, wrong types, non-finite numbers, negative indices, a
 // non-positive radius, a zero normal, slices outside [1, 100000], or only one of
-// "min"/"max" given. Allowed top-level keys: min, max, slices, allow_holes,
-// tet_size, repair, description, model.
+// "min"/"max" given without "cuts". Allowed top-level keys: min, max, cuts,
+// slices, allow_holes, tet_size, repair, description, model. A cut is
+// {"point": [x, y, z], "normal": [nx, ny, nz], "radius": r}, all three required.
 SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
 
 // Reads and parses a JSON file; InputError-free: a missing or malformed file is a

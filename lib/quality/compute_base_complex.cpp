@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <map>
 #include <string>
 
 #include "mesh/error.h"
@@ -296,7 +297,9 @@ int mid_face(const HexFaces& F, const BaseComplexBlock& b, int d) {
 
 }  // namespace
 
-BaseComplex compute_base_complex(const HexMesh& mesh) {
+BaseComplex compute_base_complex(const HexMesh& mesh) { return compute_base_complex(mesh, Eigen::MatrixX4i()); }
+
+BaseComplex compute_base_complex(const HexMesh& mesh, const Eigen::MatrixX4i& seam_faces) {
   const HexFaces F = hex_faces(mesh);
   const RowMatrixX8i H = mesh.H;
   const int nh = int(mesh.H.rows()), nf = int(F.faces.rows()), ne = int(F.edges.rows());
@@ -317,6 +320,31 @@ BaseComplex compute_base_complex(const HexMesh& mesh) {
     }
   }
   sheets.grow(seeds);
+  if (seam_faces.rows() > 0) {
+    // Faces of the mesh whose corners are all seam corners, by sorted corners.
+    std::vector<char> on_seam(size_t(mesh.V.rows()), 0);
+    for (Eigen::Index q = 0; q < seam_faces.rows(); ++q)
+      for (int k = 0; k < 4; ++k)
+        if (seam_faces(q, k) >= 0 && seam_faces(q, k) < mesh.V.rows()) on_seam[size_t(seam_faces(q, k))] = 1;
+    std::map<std::array<int, 4>, int> by_corners;
+    for (int f = 0; f < nf; ++f) {
+      std::array<int, 4> key{F.faces(f, 0), F.faces(f, 1), F.faces(f, 2), F.faces(f, 3)};
+      if (!on_seam[size_t(key[0])] || !on_seam[size_t(key[1])] || !on_seam[size_t(key[2])] || !on_seam[size_t(key[3])])
+        continue;
+      std::sort(key.begin(), key.end());
+      by_corners.emplace(key, f);
+    }
+    std::deque<int> forced;
+    for (Eigen::Index q = 0; q < seam_faces.rows(); ++q) {
+      std::array<int, 4> key{seam_faces(q, 0), seam_faces(q, 1), seam_faces(q, 2), seam_faces(q, 3)};
+      std::sort(key.begin(), key.end());
+      auto it = by_corners.find(key);
+      if (it == by_corners.end() || F.is_boundary_face(it->second) || sheets.on_sheet[size_t(it->second)]) continue;
+      // One sheet per connected seam: a face the growth already reached is skipped above.
+      sheets.grow(std::deque<int>{it->second});
+      ++bc.seam_sheets;
+    }
+  }
 
   std::vector<Frame> frame(static_cast<size_t>(nh));
   std::vector<char> seen(static_cast<size_t>(nh));

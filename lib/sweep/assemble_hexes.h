@@ -52,6 +52,12 @@ struct SweepHexes {
   double cap_travel[2] = {0, 0};  // mean distance the end layouts were carried (min, max)
   int cap_ray_misses = 0;
   bool flipped = false;           // true if the layouts were clockwise (node order was fixed)
+  // Closed sweeps around a cut (closed_sweep.h): the quads of layer 0, where
+  // the last layer was merged into the first (a block boundary), and the
+  // quarter turns by which the first layout was renumbered to meet the last.
+  bool closed = false;
+  Eigen::MatrixX4i seam_faces;
+  int seam_rotation = 0;
 };
 
 // Joins consecutive layouts of one numbering into hexes. If the stack is

@@ -84,7 +84,7 @@ HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const
   auto t2 = Clock::now();
   r.scaled_jacobian = scaled_jacobians(r.mesh);
   r.quality = summarize_quality(r.scaled_jacobian);
-  r.base_complex = compute_base_complex(r.mesh);
+  r.base_complex = compute_base_complex(r.mesh, r.sweep.seam_faces);
   r.fidelity = measure_fidelity(r.mesh, surface, projector);
   r.aspect = summarize_aspect(r.mesh);
   r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);

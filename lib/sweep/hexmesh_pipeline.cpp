@@ -12,6 +12,7 @@
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
 #include "sweep/automatic_candidates.h"
+#include "sweep/closed_sweep.h"
 
 namespace hexsweep {
 
@@ -73,6 +74,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   starting("tetrahedralize");
   r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
   lap("tetrahedralize");
+  if (!config.sweep.cuts.empty()) {
+    CutTets cut = cut_tets(r.tets, config.sweep.cuts, config.sweep.source);
+    r.tets = std::move(cut.tets);
+    r.cuts = std::move(cut.cuts);
+    lap("cut");
+  }
 
   // Stages 3-6 for one set of sweep constraints.
   auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
@@ -87,7 +94,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     };
     starting("field");
     // Config vertex indices are rows of the input file; validation may renumber.
-    r.constraints = resolve_constraints(sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
+    r.constraints = resolve_constraints(sweep, r.surface.mesh, r.tets, r.surface.input_vertex, r.cuts);
     r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
     {
       std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
@@ -112,7 +119,37 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     HexStageConfig hc = config.hex;
     if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
     const SurfaceProjector projector(r.surface.mesh);
-    if (branching) {
+    if (branching && !r.cuts.empty())
+      throw TopologyError(sweep.source + ": with cuts, every level set must be one disk, but the level sets split or merge "
+                          "(a cut combined with min/max regions or with other cuts so that the sweep branches is not supported yet)");
+    if (!r.cuts.empty()) {
+      // A ring around the cut: the first and last layouts meet across it.
+      LayoutConfig ring = lc;
+      r.layouts = build_layouts(r.sweep_slices, ring, &r.layout_stats);
+      lap("layouts");
+      starting("hexes");
+      // Assembly time includes a rebuild of the layouts if the ring needs one.
+      const auto t_assemble = Clock::now();
+      SweepHexes hexes;
+      try {
+        hexes = assemble_closed_chain(r.layouts, hc.assemble);
+      } catch (const TopologyError&) {
+        // The corners came back turned by a quarter: square inner quads.
+        const LayoutResolution got = r.layouts.front().resolution;
+        const int n = (got.n_u + got.n_v + 1) / 2;
+        ring.resolution = LayoutResolution{n, n, got.n_ring};
+        r.warnings.push_back("the layout comes back around the loop turned by a quarter: layouts rebuilt with " +
+                             std::to_string(n) + " x " + std::to_string(n) + " inner cells (were " +
+                             std::to_string(got.n_u) + " x " + std::to_string(got.n_v) + ")");
+        r.layouts = build_layouts(r.sweep_slices, ring, &r.layout_stats);
+        hexes = assemble_closed_chain(r.layouts, hc.assemble);
+      }
+      for (const DroppedSlice& d : r.layout_stats.dropped)
+        r.warnings.push_back("slice " + std::to_string(d.level) + " left out of the sweep: its layout failed (" +
+                             d.reason + ")");
+      const double seconds_assemble = std::chrono::duration<double>(Clock::now() - t_assemble).count();
+      r.hex = finish_hex_stage(std::move(hexes), seconds_assemble, r.surface.mesh, projector, hc);
+    } else if (branching) {
       // Splits and merges (paper §5): branches, junctions, one mesh.
       BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, hc.assemble);
       r.layouts.clear();

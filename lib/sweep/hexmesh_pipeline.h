@@ -88,7 +88,8 @@ struct StageTime {
 struct HexmeshPipelineResult {
   std::string name;
   ValidatedSurface surface;
-  TetMesh tets;
+  TetMesh tets;                 // with cuts: the cut-open mesh (field/cut_tets.h)
+  std::vector<CutSide> cuts;    // per config cut: its disk's two sides in `tets`
   SweepConstraints constraints;
   SweepField field;
   CriticalPoints critical;
@@ -115,6 +116,12 @@ bool fills_shape(const HexFidelity& fidelity, double limit);
 // cells_across, overridden by resolution_u / resolution_v) when none is set.
 LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, const HexmeshPipelineConfig& config);
 
+// With cuts (config.sweep.cuts) the tets are split along each cut disk after
+// tetrahedralisation (stage "cut"), the cuts' sides join min and max, and a
+// sweep whose level sets are one disk each is closed into a ring around its
+// cut (sweep/closed_sweep.h; the layouts are rebuilt with n_u = n_v when the
+// corners come back turned by a quarter). Level sets that split or merge in a
+// sweep with cuts are a TopologyError (not supported yet).
 // `name` is used in messages (the input file name). Throws the lib/mesh/error.h
 // classes: InputError for invalid surfaces, ConfigError for bad selectors or
 // resolutions, TopologyError for non-disk or branching level sets.

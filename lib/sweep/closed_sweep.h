@@ -1,0 +1,38 @@
+#pragma once
+// A sweep that closes on itself around a cut (docs/config.md, "cuts"): the
+// slices run from one side of the cut disk around the handle to its other
+// side, so the last layout and the first lie on either side of one disk.
+//
+//   int closing_rotation(first, last)
+//     The quarter turn q (0..3) for which rotate_layout(first, q) best meets
+//     `last` corner for corner: the smallest sum of distances between the
+//     boundary corners p_c of `last` and p_(c+q) of `first`. The corners are
+//     carried slice by slice around the loop, so they may come back turned.
+//   SweepHexes assemble_closed_chain(chain, config)
+//     The hexes of the chain closed into a ring: the first layout, renumbered
+//     by closing_rotation, is appended after the last, the chain is resampled
+//     and joined as an open chain (assemble_chain with both ends open: no
+//     caps, no padding), and the last layer's vertices are merged into the
+//     first layer's (positions averaged; they coincide up to the in-slice
+//     smoothing), so the result is one conforming mesh without a seam.
+//     seam_faces are the quads of the merged layer (the cut) and of the layer
+//     halfway round, block boundaries for compute_base_complex: a block closed
+//     on itself would have its first and last grid layers on the same vertices,
+//     which multipatch interfaces (faces identified by their corners) cannot
+//     express, so each ring of the layout is two cuboid blocks.
+//     seam_rotation is the quarter turns. Needs n_w >= 4 (else ConfigError).
+//   Throws TopologyError when the rotation swaps n_u and n_v of a layout with
+//   n_u != n_v (the caller rebuilds the layouts with n_u = n_v), or for a chain
+//   of fewer than two layouts.
+#include <vector>
+
+#include "skeleton2d/slice_layout.h"
+#include "sweep/assemble_hexes.h"
+
+namespace hexsweep {
+
+int closing_rotation(const SliceLayout& first, const SliceLayout& last);
+
+SweepHexes assemble_closed_chain(std::vector<SliceLayout> chain, const AssembleConfig& config = {});
+
+}  // namespace hexsweep
