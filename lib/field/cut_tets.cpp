@@ -163,6 +163,19 @@ CutSide apply_cut(TetMesh& m, const Cut& cut, const std::string& where, std::vec
         hi = std::max(hi, d);
       }
     if (lo > cut.radius) continue;
+    // A piece through an earlier cut's disk (which the earlier split opened,
+    // so the piece may come in two).
+    for (int q : list)
+      for (int id : polys[size_t(q)]) {
+        int other = -1;
+        if (id < nv) {
+          other = on_cut[size_t(id)];
+        } else {
+          const auto& e = edges[size_t(id - nv)];
+          if (on_cut[size_t(e[0])] >= 0 && on_cut[size_t(e[1])] >= 0) other = on_cut[size_t(e[0])];
+        }
+        if (other >= 0) fail("the cut crosses " + earlier[size_t(other)] + " (cuts must not meet)");
+      }
     ++near_pieces;
     chosen = list;
     farthest = std::max(farthest, hi);
@@ -219,15 +232,6 @@ CutSide apply_cut(TetMesh& m, const Cut& cut, const std::string& where, std::vec
     fail("the section is not one disk: within radius " + fmt(cut.radius) + " it has " + std::to_string(loops) +
          " boundary loop" + (loops == 1 ? "" : "s") + " and Euler characteristic " + std::to_string(euler) +
          (manifold ? "" : ", and is not a manifold") + " (a disk has 1 and 1)");
-  for (int id : points) {
-    int other = -1;
-    if (id < nv) other = on_cut[size_t(id)];
-    else {
-      const auto& e = edges[size_t(id - nv)];
-      if (on_cut[size_t(e[0])] >= 0 && on_cut[size_t(e[1])] >= 0) other = on_cut[size_t(e[0])];
-    }
-    if (other >= 0) fail("the cut crosses " + earlier[size_t(other)] + " (cuts must not meet)");
-  }
 
   // 3. Split. New vertices: a second copy of each disk vertex, two per crossing edge.
   std::vector<int> high_copy(size_t(nv), -1);  // disk vertex -> its u = 1 copy

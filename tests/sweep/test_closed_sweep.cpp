@@ -1,0 +1,156 @@
+// A sweep around a cut handle (issue 15): the procedural torus cut once gives
+// one closed conforming hex mesh (no duplicate vertices on the cut, every
+// interior face shared by two hexes, no boundary inside the shape), blocks as
+// derived by hand, volume within 1 %, patches certified with C0 interfaces at
+// machine precision; a cut through a genus-0 shape is a config error.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+
+#include "mesh/error.h"
+#include "quality/hex_faces.h"
+#include "shapes/procedural.h"
+#include "iga_export/gismo_xml.h"
+#include "iga_export/mfem_nurbs.h"
+#include "iga_export/patch_topology.h"
+#include "spline/fit_multipatch.h"
+#include "sweep/hexmesh_pipeline.h"
+
+namespace hexsweep {
+namespace {
+
+Cut cut_at(const Vec3& point, const Vec3& normal, double radius) {
+  Cut c;
+  c.point = point;
+  c.normal = normal.normalized();
+  c.radius = radius;
+  c.where = "cuts[0]";
+  return c;
+}
+
+HexmeshPipelineConfig torus_config() {
+  HexmeshPipelineConfig config;
+  config.sweep.source = "torus_cut.json";
+  config.sweep.cuts = {cut_at({3, 0, 0}, {0, 1, 0}, 1.5)};
+  config.sweep.slices = 200;
+  config.tetra.tet_size = 0.06;  // keeps the suite fast
+  return config;
+}
+
+TEST(ClosedSweep, TorusWithOneCut) {
+  const SurfaceMesh torus = shapes::torus(3.0, 1.0, 32);
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(torus, "torus", torus_config());
+  const HexStageResult& h = r.hex;
+  const HexMesh& m = h.mesh;
+  std::cout << "torus: " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
+            << r.layout_stats.resolution.n_v << "+" << r.layout_stats.resolution.n_ring << ", n_w " << h.sweep.n_w
+            << ", rotation " << h.sweep.seam_rotation << ", SJ min " << h.quality.min << " mean " << h.quality.mean
+            << ", blocks " << h.base_complex.blocks.size() << ", volume error " << h.fidelity.volume_error;
+  Eigen::Index worst = 0;
+  h.scaled_jacobian.minCoeff(&worst);
+  std::cout << ", worst hex in layer " << h.sweep.hex_layer[worst] << " patch " << h.sweep.hex_patch[worst] << "\n";
+  ASSERT_TRUE(h.sweep.closed);
+  EXPECT_EQ(h.quality.inverted, 0);
+  EXPECT_GE(h.quality.min, 0.6);
+  EXPECT_LE(h.fidelity.volume_error, 0.01);
+
+  // No two vertices at one place (the cut's copies were merged).
+  const double diag = bounding_box_diagonal(m.V);
+  std::map<std::array<long long, 3>, int> cells;
+  int coincident = 0;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    std::array<long long, 3> key;
+    for (int k = 0; k < 3; ++k) key[size_t(k)] = (long long)std::llround(m.V(v, k) / (1e-7 * diag));
+    coincident += cells[key]++ > 0;
+  }
+  EXPECT_EQ(coincident, 0);
+
+  // Conforming and closed: faces shared by at most two hexes, the boundary
+  // quads are the torus' surface only (none inside the tube, e.g. on the cut).
+  const HexFaces F = hex_faces(m);
+  int boundary = 0, inside = 0;
+  for (Eigen::Index f = 0; f < F.faces.rows(); ++f) {
+    if (!F.is_boundary_face(int(f))) continue;
+    ++boundary;
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) c += m.V.row(F.faces(f, k)).transpose();
+    c /= 4;
+    const double to_core = std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z());
+    inside += to_core < 0.8;
+  }
+  EXPECT_GT(boundary, 0);
+  EXPECT_EQ(inside, 0);
+  const HexBoundary b = hex_boundary(F);
+  std::map<std::pair<int, int>, int> boundary_edges;
+  for (Eigen::Index q = 0; q < b.quads.rows(); ++q)
+    for (int k = 0; k < 4; ++k) {
+      int a = b.quads(q, k), c = b.quads(q, (k + 1) % 4);
+      ++boundary_edges[{std::min(a, c), std::max(a, c)}];
+    }
+  for (const auto& [e, n] : boundary_edges) ASSERT_EQ(n, 2) << "boundary edge " << e.first << "-" << e.second;
+
+  // Blocks by hand: the five-patch layout's four singular curves close into
+  // loops, so without the seams its five patches would be five rings; the cut
+  // and the layers a third and two thirds round make each ring three cuboids:
+  // 15 blocks.
+  EXPECT_EQ(h.base_complex.singular_curves, 4);
+  EXPECT_EQ(h.base_complex.seam_sheets, 3);
+  EXPECT_EQ(h.base_complex.blocks.size(), 15u);
+
+  // Fitting: one patch per block, all certified, C0 across the cut.
+  FitConfig fit;
+  FitReport report;
+  const Multipatch mp = fit_multipatch(m, h.base_complex, fit, &r.surface.mesh, &report);
+  EXPECT_EQ(report.certified, int(h.base_complex.blocks.size()));
+  EXPECT_LE(report.interface_gap, 1e-12 * diag);
+  EXPECT_EQ(mp.patches.size(), h.base_complex.blocks.size());
+
+  // Export rules. MFEM identifies patch edges by their two end corners: no two
+  // block edges may join the same corners along different grid lines.
+  std::map<std::pair<int, int>, int> edge_middle;
+  for (const BaseComplexBlock& bl : h.base_complex.blocks) {
+    const int n[3] = {bl.a, bl.b, bl.c};
+    for (int d = 0; d < 3; ++d)
+      for (int f = 0; f < 4; ++f) {
+        // The grid vertex next to the edge's lower-numbered end tells edges apart.
+        int lo[3], hi[3], next_lo[3], next_hi[3];
+        const int o1 = (d + 1) % 3, o2 = (d + 2) % 3;
+        lo[d] = 0, hi[d] = n[d], next_lo[d] = 1, next_hi[d] = n[d] - 1;
+        lo[o1] = hi[o1] = next_lo[o1] = next_hi[o1] = (f & 1) ? n[o1] : 0;
+        lo[o2] = hi[o2] = next_lo[o2] = next_hi[o2] = (f & 2) ? n[o2] : 0;
+        const int a = bl.vertex(lo[0], lo[1], lo[2]), c = bl.vertex(hi[0], hi[1], hi[2]);
+        const int m = a < c ? bl.vertex(next_lo[0], next_lo[1], next_lo[2]) : bl.vertex(next_hi[0], next_hi[1], next_hi[2]);
+        ASSERT_NE(a, c);
+        auto [it, fresh] = edge_middle.insert({{std::min(a, c), std::max(a, c)}, m});
+        if (!fresh) {
+          EXPECT_EQ(it->second, m) << "two block edges join vertices " << a << " and " << c;
+        }
+      }
+  }
+  EXPECT_NO_THROW(mfem_nurbs_string(mp));
+  EXPECT_EQ(read_mfem_nurbs(mfem_nurbs_string(mp), "torus.mfem").patches.size(), mp.patches.size());
+  EXPECT_NO_THROW(gismo_xml_string(mp));
+  // The interfaces the corners induce (MFEM, GeoPDEs) are the fitter's.
+  std::vector<PatchInterface> interfaces;
+  std::vector<PatchBoundary> sides;
+  ASSERT_TRUE(iga::topology_from_corner_ids(iga::corner_ids_from_interfaces(mp), interfaces, sides));
+  EXPECT_EQ(interfaces.size(), mp.interfaces.size());
+  for (const PatchInterface& f : mp.interfaces) EXPECT_LE(iga::interface_mismatch(mp, f), 1e-9 * diag);
+}
+
+TEST(ClosedSweep, CutThroughACylinderDoesNotSeparateAHandle) {
+  HexmeshPipelineConfig config = torus_config();
+  config.sweep.cuts = {cut_at({0, 0, 2}, {0, 0, 1}, 1.5)};
+  try {
+    run_hexmesh_pipeline(shapes::cylinder(1.0, 4.0, 24), "cylinder", config);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("torus_cut.json: cuts[0]: the cut does not separate a handle"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hexsweep
