@@ -334,7 +334,6 @@ BaseComplex compute_base_complex(const HexMesh& mesh, const Eigen::MatrixX4i& se
       std::sort(key.begin(), key.end());
       by_corners.emplace(key, f);
     }
-    std::deque<int> forced;
     for (Eigen::Index q = 0; q < seam_faces.rows(); ++q) {
       std::array<int, 4> key{seam_faces(q, 0), seam_faces(q, 1), seam_faces(q, 2), seam_faces(q, 3)};
       std::sort(key.begin(), key.end());

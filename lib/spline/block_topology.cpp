@@ -181,19 +181,16 @@ BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& cx) {
     cp.back() = 1.0;
   }
 
-  // Interfaces: block faces with the same vertices, verified on the full grid.
-  // All of the face's vertices, not just its corners: around a closed sweep
-  // (sweep/closed_sweep.h) two blocks between the same two seams have side
-  // faces with the same four corners on opposite halves of the loop.
-  std::map<std::vector<int>, std::vector<std::array<int, 2>>> faces;
+  // Interfaces: block faces with the same corner vertices, verified on the full grid.
+  std::map<std::array<int, 4>, std::vector<std::array<int, 2>>> faces;
   for (int b = 0; b < nb; ++b)
     for (int s = 0; s < 6; ++s) {
       const auto& bl = cx.blocks[size_t(b)];
       const auto t = others(s / 2);
-      std::vector<int> key;
-      key.reserve(size_t((dims(bl, t[0]) + 1) * (dims(bl, t[1]) + 1)));
-      for (int y = 0; y <= dims(bl, t[1]); ++y)
-        for (int x = 0; x <= dims(bl, t[0]); ++x) key.push_back(grid_vertex(bl, face_index(bl, s, x, y)));
+      std::array<int, 4> key;
+      int q = 0;
+      for (int y : {0, dims(bl, t[1])})
+        for (int x : {0, dims(bl, t[0])}) key[size_t(q++)] = grid_vertex(bl, face_index(bl, s, x, y));
       std::sort(key.begin(), key.end());
       faces[key].push_back({b, s});
     }
