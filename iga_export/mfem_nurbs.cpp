@@ -78,7 +78,11 @@ std::string mfem_nurbs_string(const Multipatch& mp, const std::string& path) {
           cls[size_t(y)] = nk, orient[size_t(y)] = want;
           queue.push_back(y);
         } else if (orient[size_t(y)] != want) {
-          throw OutputError(path, "patch directions around a shared edge cannot be oriented consistently for MFEM");
+          // E.g. a closed sweep whose layout comes back turned (sweep/closed_sweep.h):
+          // a patch's four parallel edges would need two directions.
+          throw OutputError(path, "patch directions around a shared edge cannot be oriented consistently for MFEM "
+                                  "(a knot-vector class meets itself reversed, as around a closed sweep whose layout "
+                                  "comes back turned)");
         }
       }
     }

@@ -1,5 +1,6 @@
 #include "pipeline/run_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "io/vtk_writer.h"
 #include "mesh/error.h"
 #include "iga_export/multipatch_io.h"
+#include "iga_export/mfem_nurbs.h"
 #include "pipeline/base_complex_polydata.h"
 #include "pipeline/builtin_example.h"
 #include "pipeline/stage_meter.h"
@@ -366,6 +368,21 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
 
   progress("export");
   auto t0 = Clock::now();
+  // A closed sweep whose layout comes back turned has a knot-vector class
+  // that meets itself reversed: G+Smo, GeoPDEs, VTK and HDF5 hold it, MFEM's
+  // NURBS format (one direction for a patch's four parallel edges) cannot, so
+  // that file is left out with a warning rather than failing the run.
+  bool mfem_skipped = false;
+  if (h.sweep.closed) {
+    try {
+      (void)mfem_nurbs_string(mp, "patches.mfem");
+    } catch (const OutputError& e) {
+      mfem_skipped = true;
+      const std::string w = std::string("patches.mfem left out: ") + e.what();
+      say("warning: " + w);
+      rep.warnings.push_back(w);
+    }
+  }
   {
     const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
     Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
@@ -381,7 +398,8 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     writers.run([&] { write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data); });
     writers.run([&] { write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding); });
     for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
-      writers.run([&, file] { write_multipatch(out.path(file), mp, encoding); });
+      if (!(mfem_skipped && std::string(file) == "patches.mfem"))
+        writers.run([&, file] { write_multipatch(out.path(file), mp, encoding); });
     writers.wait();
   }
   rep.timings_s.push_back({"export", seconds_since(t0)});
@@ -389,6 +407,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   progress("report");
   rep.output_files = {"hex.vtu",      "hex.mesh",           "base_complex.vtp", "patches.xml", "patches.mfem",
                       "patches_geopdes.txt", "patches.vtu", "patches.h5",       "report.json", "report.html"};
+  if (mfem_skipped) rep.output_files.erase(std::find(rep.output_files.begin(), rep.output_files.end(), "patches.mfem"));
   // Quality verdict: every hex checked (scaled Jacobian of all elements),
   // every patch certified by its Bernstein bound, and the hex mesh fills the
   // input (volume error and input->hex distance within fidelity_limit).

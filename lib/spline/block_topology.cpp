@@ -84,6 +84,7 @@ BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& cx) {
   }
   BlockTopology topo;
   ParityUnionFind uf(3 * nb);
+  std::vector<char> reversed(size_t(3 * nb), 0);
 
   // Shared block edges, keyed by their vertex sequence (canonical orientation).
   std::map<std::array<int, 3>, std::vector<std::array<int, 3>>> edges;
@@ -104,8 +105,9 @@ BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& cx) {
       if (dims(cx.blocks[size_t(g[0])], g[1] / 4) != nf)
         throw TopologyError("blocks " + std::to_string(f[0]) + " and " + std::to_string(g[0]) +
                             " share an edge with different cell counts (non-conforming base complex)");
-      if (!uf.unite(3 * f[0] + f[1] / 4, 3 * g[0] + g[1] / 4, f[2] ^ g[2]))
-        throw TopologyError("block edge directions cannot be oriented consistently (non-orientable edge class)");
+      // A contradiction: the class comes back reversed around a loop (a
+      // closed sweep whose layout returns turned, sweep/closed_sweep.h).
+      if (!uf.unite(3 * f[0] + f[1] / 4, 3 * g[0] + g[1] / 4, f[2] ^ g[2])) reversed[size_t(3 * f[0] + f[1] / 4)] = 1;
     }
     if (list.size() > 1) {
       std::vector<std::array<int, 3>> shared;
@@ -131,8 +133,13 @@ BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& cx) {
       topo.class_forward[size_t(b)][size_t(d)] = par == 0;
     }
 
-  // Class parameters: cumulative chord length averaged over all grid lines.
   const int nc = int(topo.class_cells.size());
+  topo.class_symmetric.assign(size_t(nc), 0);
+  for (int b = 0; b < nb; ++b)
+    for (int d = 0; d < 3; ++d)
+      if (reversed[size_t(3 * b + d)]) topo.class_symmetric[size_t(topo.edge_class[size_t(b)][size_t(d)])] = 1;
+
+  // Class parameters: cumulative chord length averaged over all grid lines.
   topo.class_params.assign(size_t(nc), {});
   std::vector<int> class_lines(size_t(nc), 0);
   for (int c = 0; c < nc; ++c) topo.class_params[size_t(c)].assign(size_t(topo.class_cells[size_t(c)] + 1), 0.0);
@@ -179,6 +186,13 @@ BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& cx) {
     for (double& v : cp) v /= class_lines[size_t(c)];
     cp.front() = 0.0;
     cp.back() = 1.0;
+    if (topo.class_symmetric[size_t(c)]) {
+      // Used both ways round: parameters (and so knots) symmetric under t -> 1 - t.
+      const std::vector<double> p = cp;
+      const size_t n = p.size();
+      for (size_t i = 0; i < n; ++i) cp[i] = 0.5 * (p[i] + 1.0 - p[n - 1 - i]);
+      for (size_t i = 0; i < n / 2; ++i) cp[n - 1 - i] = 1.0 - cp[i];
+    }
   }
 
   // Interfaces: block faces with the same corner vertices, verified on the full grid.

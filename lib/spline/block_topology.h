@@ -24,6 +24,11 @@ struct BlockTopology {
   std::vector<std::array<int, 3>> edge_class;      // class per (block, direction)
   std::vector<std::array<bool, 3>> class_forward;  // direction runs like the class reference
   std::vector<int> class_cells;                    // hex cells along each class
+  // Classes whose blocks use them both ways round (a closed sweep whose layout
+  // comes back turned: the class meets itself reversed around the loop): their
+  // parameters, and so their knot vectors, are symmetric under t -> 1 - t, so
+  // either orientation gives the same vector.
+  std::vector<char> class_symmetric;
   // Chord-length parameters per class (cells + 1 values, 0 .. 1), averaged over
   // every grid line of every block in the class, in the class reference direction.
   std::vector<std::vector<double>> class_params;
@@ -44,7 +49,8 @@ inline int block_edge_direction(int e) { return e / 4; }
 
 // Preconditions: every block has a, b, c >= 1 and a full grid of mesh vertex ids
 // into mesh.V. Throws TopologyError when the blocks are not conforming (shared
-// edges with different cell counts, non-orientable edge classes).
+// edges with different cell counts). A class that cannot be oriented
+// consistently is made symmetric (class_symmetric).
 BlockTopology block_topology(const HexMesh& mesh, const BaseComplex& complex);
 
 // Reversal-aware parameters of block b along direction d (class params, reversed

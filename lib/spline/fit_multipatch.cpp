@@ -99,7 +99,18 @@ struct Problem {
 std::vector<SplineVolume> make_volumes(const Problem& pb, const std::vector<ClassSetting>& cls) {
   const int nb = int(pb.cx->blocks.size());
   std::vector<KnotVector> ckv(cls.size());
-  for (size_t c = 0; c < cls.size(); ++c) ckv[c] = class_knots(cls[c], pb.topo->class_params[c]);
+  for (size_t c = 0; c < cls.size(); ++c) {
+    ckv[c] = class_knots(cls[c], pb.topo->class_params[c]);
+    // A class used both ways round (block_topology.h) needs knots that read
+    // the same reversed; the averaging rule is not exactly symmetric.
+    if (c < pb.topo->class_symmetric.size() && pb.topo->class_symmetric[c]) {
+      std::vector<double>& k = ckv[c].knots;
+      const size_t n = k.size();
+      const std::vector<double> o = k;
+      for (size_t i = 0; i < n; ++i) k[i] = 0.5 * (o[i] + 1.0 - o[n - 1 - i]);
+      for (size_t i = 0; i < n / 2; ++i) k[n - 1 - i] = 1.0 - k[i];
+    }
+  }
   std::vector<SplineVolume> vols(static_cast<size_t>(nb));
   for (int b = 0; b < nb; ++b)
     for (int d = 0; d < 3; ++d) {

@@ -5,11 +5,14 @@
 // machine precision; a cut through a genus-0 shape is a config error.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <iostream>
 #include <map>
+#include <numeric>
 
 #include "mesh/error.h"
 #include "quality/hex_faces.h"
+#include "shapes/closed_tube.h"
 #include "shapes/procedural.h"
 #include "iga_export/gismo_xml.h"
 #include "iga_export/mfem_nurbs.h"
@@ -38,12 +41,12 @@ HexmeshPipelineConfig torus_config() {
   return config;
 }
 
-TEST(ClosedSweep, TorusWithOneCut) {
-  const SurfaceMesh torus = shapes::torus(3.0, 1.0, 32);
-  const HexmeshPipelineResult r = run_hexmesh_pipeline(torus, "torus", torus_config());
+// The closed-mesh, block and export checks every closed sweep must pass.
+// `inside(c)`: true for a point well inside the shape (no boundary face there).
+void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const std::function<bool(const Vec3&)>& inside) {
   const HexStageResult& h = r.hex;
   const HexMesh& m = h.mesh;
-  std::cout << "torus: " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
+  std::cout << name << ": " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
             << r.layout_stats.resolution.n_v << "+" << r.layout_stats.resolution.n_ring << ", n_w " << h.sweep.n_w
             << ", rotation " << h.sweep.seam_rotation << ", SJ min " << h.quality.min << " mean " << h.quality.mean
             << ", blocks " << h.base_complex.blocks.size() << ", volume error " << h.fidelity.volume_error;
@@ -52,7 +55,6 @@ TEST(ClosedSweep, TorusWithOneCut) {
   std::cout << ", worst hex in layer " << h.sweep.hex_layer[worst] << " patch " << h.sweep.hex_patch[worst] << "\n";
   ASSERT_TRUE(h.sweep.closed);
   EXPECT_EQ(h.quality.inverted, 0);
-  EXPECT_GE(h.quality.min, 0.6);
   EXPECT_LE(h.fidelity.volume_error, 0.01);
 
   // No two vertices at one place (the cut's copies were merged).
@@ -69,18 +71,17 @@ TEST(ClosedSweep, TorusWithOneCut) {
   // Conforming and closed: faces shared by at most two hexes, the boundary
   // quads are the torus' surface only (none inside the tube, e.g. on the cut).
   const HexFaces F = hex_faces(m);
-  int boundary = 0, inside = 0;
+  int boundary = 0, inside_faces = 0;
   for (Eigen::Index f = 0; f < F.faces.rows(); ++f) {
     if (!F.is_boundary_face(int(f))) continue;
     ++boundary;
     Vec3 c = Vec3::Zero();
     for (int k = 0; k < 4; ++k) c += m.V.row(F.faces(f, k)).transpose();
     c /= 4;
-    const double to_core = std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z());
-    inside += to_core < 0.8;
+    inside_faces += inside(c);
   }
   EXPECT_GT(boundary, 0);
-  EXPECT_EQ(inside, 0);
+  EXPECT_EQ(inside_faces, 0);
   const HexBoundary b = hex_boundary(F);
   std::map<std::pair<int, int>, int> boundary_edges;
   for (Eigen::Index q = 0; q < b.quads.rows(); ++q)
@@ -91,10 +92,11 @@ TEST(ClosedSweep, TorusWithOneCut) {
   for (const auto& [e, n] : boundary_edges) ASSERT_EQ(n, 2) << "boundary edge " << e.first << "-" << e.second;
 
   // Blocks by hand: the five-patch layout's four singular curves close into
-  // loops, so without the seams its five patches would be five rings; the cut
-  // and the layers a third and two thirds round make each ring three cuboids:
-  // 15 blocks.
-  EXPECT_EQ(h.base_complex.singular_curves, 4);
+  // loops (gcd(q, 4) of them when the layout comes back turned by q quarters:
+  // each loop runs 4 / gcd round), so without the seams its five patches
+  // would be rings; the cut and the layers a third and two thirds round make
+  // each ring three cuboids: 15 blocks.
+  EXPECT_EQ(h.base_complex.singular_curves, std::gcd(h.sweep.seam_rotation, 4));
   EXPECT_EQ(h.base_complex.seam_sheets, 3);
   EXPECT_EQ(h.base_complex.blocks.size(), 15u);
 
@@ -128,8 +130,14 @@ TEST(ClosedSweep, TorusWithOneCut) {
         }
       }
   }
-  EXPECT_NO_THROW(mfem_nurbs_string(mp));
-  EXPECT_EQ(read_mfem_nurbs(mfem_nurbs_string(mp), "torus.mfem").patches.size(), mp.patches.size());
+  // A layout that comes back turned makes a knot-vector class meet itself
+  // reversed: MFEM cannot hold that (run_pipeline leaves patches.mfem out).
+  if (h.sweep.seam_rotation == 0) {
+    EXPECT_NO_THROW(mfem_nurbs_string(mp));
+    EXPECT_EQ(read_mfem_nurbs(mfem_nurbs_string(mp), "ring.mfem").patches.size(), mp.patches.size());
+  } else {
+    EXPECT_THROW(mfem_nurbs_string(mp), OutputError);
+  }
   EXPECT_NO_THROW(gismo_xml_string(mp));
   // The interfaces the corners induce (MFEM, GeoPDEs) are the fitter's.
   std::vector<PatchInterface> interfaces;
@@ -137,6 +145,24 @@ TEST(ClosedSweep, TorusWithOneCut) {
   ASSERT_TRUE(iga::topology_from_corner_ids(iga::corner_ids_from_interfaces(mp), interfaces, sides));
   EXPECT_EQ(interfaces.size(), mp.interfaces.size());
   for (const PatchInterface& f : mp.interfaces) EXPECT_LE(iga::interface_mismatch(mp, f), 1e-9 * diag);
+}
+
+TEST(ClosedSweep, TorusWithOneCut) {
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(shapes::torus(3.0, 1.0, 32), "torus", torus_config());
+  expect_closed_ring("torus", r, [](const Vec3& c) { return std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z()) < 0.8; });
+  EXPECT_GE(r.hex.quality.min, 0.6);
+}
+
+TEST(ClosedSweep, TwistedEllipticRing) {
+  // The ellipse turns by half a turn around the ring, so the layout's corners
+  // come back turned by two quarters: the first layout is renumbered by 2.
+  HexmeshPipelineConfig config = torus_config();
+  const HexmeshPipelineResult r =
+      run_hexmesh_pipeline(shapes::twisted_elliptic_ring(3.0, 1.0, 0.6, 32), "twisted ring", config);
+  expect_closed_ring("twisted ring", r,
+                     [](const Vec3& c) { return std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z()) < 0.5; });
+  EXPECT_EQ(r.hex.sweep.seam_rotation, 2);
+  EXPECT_GE(r.hex.quality.min, 0.5);
 }
 
 TEST(ClosedSweep, CutThroughACylinderDoesNotSeparateAHandle) {
