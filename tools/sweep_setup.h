@@ -1,6 +1,7 @@
 #pragma once
 // Shared front half of `hexsweep field` and `hexsweep slices`: read + validate
-// the surface (or the built-in example), tetrahedralize, resolve the sweep
+// the surface (or the built-in example), tetrahedralize (and split along the
+// config's cuts: `tet` is then the cut-open mesh), resolve the sweep
 // constraints, solve the harmonic field, classify critical points.
 #include <CLI/CLI.hpp>
 #include <functional>
