@@ -43,7 +43,8 @@ HexmeshPipelineConfig torus_config() {
 
 // The closed-mesh, block and export checks every closed sweep must pass.
 // `inside(c)`: true for a point well inside the shape (no boundary face there).
-void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const std::function<bool(const Vec3&)>& inside) {
+void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const std::function<bool(const Vec3&)>& inside,
+                        double volume_limit = 0.01) {
   const HexStageResult& h = r.hex;
   const HexMesh& m = h.mesh;
   std::cout << name << ": " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
@@ -55,7 +56,7 @@ void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const 
   std::cout << ", worst hex in layer " << h.sweep.hex_layer[worst] << " patch " << h.sweep.hex_patch[worst] << "\n";
   ASSERT_TRUE(h.sweep.closed);
   EXPECT_EQ(h.quality.inverted, 0);
-  EXPECT_LE(h.fidelity.volume_error, 0.01);
+  EXPECT_LE(h.fidelity.volume_error, volume_limit);
 
   // No two vertices at one place (the cut's copies were merged).
   const double diag = bounding_box_diagonal(m.V);
@@ -176,6 +177,29 @@ TEST(ClosedSweep, CutThroughACylinderDoesNotSeparateAHandle) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace hexsweep
+
+namespace hexsweep {
+namespace {
+
+TEST(ClosedSweep, TrefoilKnot) {
+  // A knotted ring: the tube around the trefoil, cut across at t = 0 (centre
+  // (0, -1, 0), tangent (5, 0, -3)).
+  HexmeshPipelineConfig config = torus_config();
+  config.sweep.cuts = {cut_at({0, -1, 0}, {5, 0, -3}, 0.7)};
+  config.tetra.tet_size = 0.04;  // the tube is thin for its bounding box
+  config.sweep.slices = 150;
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(shapes::trefoil_knot(0.45, 20), "trefoil", config);
+  // The tube bends with a radius about twice its own, so the flat hex faces
+  // along it lose more volume than on the torus: 2 % measured.
+  expect_closed_ring("trefoil", r, [](const Vec3&) { return false; }, 0.03);
+  // An odd quarter turn on return: the layouts were rebuilt square.
+  EXPECT_EQ(r.hex.sweep.seam_rotation % 2, 1);
+  EXPECT_EQ(r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v);
+  EXPECT_GE(r.hex.quality.min, 0.5);
 }
 
 }  // namespace
