@@ -146,7 +146,7 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
 }
 
 SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMesh& surface, const TetMesh& tet,
-                                     const Eigen::VectorXi& file_vertex) {
+                                     const Eigen::VectorXi& file_vertex, const std::vector<CutSide>& cuts) {
   SweepConstraints c;
   const std::string& src = config.source;
   if (config.automatic()) {
@@ -199,9 +199,25 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
     collect(config.min, c.min_vertices);
     collect(config.max, c.max_vertices);
     c.description = "config " + src;
+    for (const CutSide& cut : cuts) {
+      c.min_vertices.insert(c.min_vertices.end(), cut.low.begin(), cut.low.end());
+      c.max_vertices.insert(c.max_vertices.end(), cut.high.begin(), cut.high.end());
+    }
+    if (!cuts.empty()) c.description += " (" + std::to_string(cuts.size()) + " cut" + (cuts.size() > 1 ? "s" : "") + ")";
   }
   sort_unique(c.min_vertices);
   sort_unique(c.max_vertices);
+  std::vector<int> both;
+  std::set_intersection(c.min_vertices.begin(), c.min_vertices.end(), c.max_vertices.begin(),
+                        c.max_vertices.end(), std::back_inserter(both));
+  if (!both.empty()) {
+    const Vec3 p = tet.V.row(both[0]);
+    throw ConfigError(src + ": min and max overlap in " + std::to_string(both.size()) +
+                      " vertices (e.g. at " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+                      std::to_string(p.z()) + "); make the regions disjoint");
+  }
+  // Trimmed after the overlap check: selections that contradict each other
+  // are the user's to fix, even where trimming would part them.
   if (config.trim_regions) {
     // 1.5: a cap deeper than two thirds of a hemisphere; 1.1: a cap about a
     // fifth of its sphere's radius deep, which a padded end fills cleanly.
@@ -223,15 +239,6 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
       }
     }
   }
-  std::vector<int> both;
-  std::set_intersection(c.min_vertices.begin(), c.min_vertices.end(), c.max_vertices.begin(),
-                        c.max_vertices.end(), std::back_inserter(both));
-  if (!both.empty()) {
-    const Vec3 p = tet.V.row(both[0]);
-    throw ConfigError(src + ": min and max overlap in " + std::to_string(both.size()) +
-                      " vertices (e.g. at " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
-                      std::to_string(p.z()) + "); make the regions disjoint");
-  }
   int ncomp = 0;
   const std::vector<int> comp = volume_components(tet, ncomp);
   std::vector<char> has_min(ncomp, 0), has_max(ncomp, 0);
@@ -241,6 +248,14 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
     if (comp[v] >= 0) has_max[comp[v]] = 1;
   for (int k = 0; k < ncomp; ++k)
     if (!has_min[k] || !has_max[k]) {
+      for (const CutSide& cut : cuts) {
+        const bool low_here = std::any_of(cut.low.begin(), cut.low.end(), [&](int v) { return comp[v] == k; });
+        const bool high_here = std::any_of(cut.high.begin(), cut.high.end(), [&](int v) { return comp[v] == k; });
+        if (low_here != high_here)
+          throw ConfigError(src + ": " + cut.where + ": the cut does not separate a handle: it cuts the shape in two, and the part on the side its normal points " +
+                            (low_here ? "away from" : "to") + " has no " + (has_min[k] ? "u = 1 (max)" : "u = 0 (min)") +
+                            " region (cut through a handle, or add min/max regions)");
+      }
       int v0 = int(std::find(comp.begin(), comp.end(), k) - comp.begin());
       const Vec3 p = tet.V.row(v0);
       throw ConfigError(src + ": the volume component containing the point " + std::to_string(p.x()) + " " +

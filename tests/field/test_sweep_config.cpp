@@ -40,6 +40,8 @@ TEST(SweepConfig, ParsesAllSelectors) {
   EXPECT_EQ(c.max[0].children[1].where, "max[0].all[1]");
   EXPECT_EQ(c.slices, 42);
   EXPECT_TRUE(c.allow_holes);
+  EXPECT_TRUE(c.trim_regions);  // the default
+  EXPECT_FALSE(parse_sweep_config(nlohmann::json::parse(R"({"trim_regions": false})"), "x").trim_regions);
   EXPECT_FALSE(c.automatic());
   EXPECT_TRUE(parse_sweep_config(nlohmann::json::parse("{}"), "x").automatic());
 }
@@ -69,6 +71,7 @@ TEST(SweepConfig, SyntaxErrorsAreClear) {
       {R"({"slices": 0})", "slices: must be between 1 and 100000"},
       {R"({"slices": "many"})", "slices: expected an integer"},
       {R"({"allow_holes": 1})", "allow_holes: expected true or false"},
+      {R"({"trim_regions": "yes"})", "trim_regions: expected true or false"},
       {R"([1, 2])", "must be a JSON object"},
   };
   for (const Case& c : cases) {
