@@ -6,6 +6,16 @@
 #include <vector>
 
 namespace hexsweep::shapes {
+
+SurfaceMesh outward_surface(const std::vector<Vec3>& V, const std::vector<Eigen::Vector3i>& F) {
+  SurfaceMesh m;
+  m.V.resize(Eigen::Index(V.size()), 3);
+  m.F.resize(Eigen::Index(F.size()), 3);
+  for (size_t i = 0; i < V.size(); ++i) m.V.row(Eigen::Index(i)) = V[i];
+  for (size_t i = 0; i < F.size(); ++i) m.F.row(Eigen::Index(i)) = F[i];
+  if (enclosed_volume(m) < 0) m.F.col(1).swap(m.F.col(2));
+  return m;
+}
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -28,15 +38,7 @@ struct Builder {
       tri(b, c, d);
     }
   }
-  SurfaceMesh finish() {
-    SurfaceMesh m;
-    m.V.resize(Eigen::Index(V.size()), 3);
-    m.F.resize(Eigen::Index(F.size()), 3);
-    for (size_t i = 0; i < V.size(); ++i) m.V.row(Eigen::Index(i)) = V[i];
-    for (size_t i = 0; i < F.size(); ++i) m.F.row(Eigen::Index(i)) = F[i];
-    if (enclosed_volume(m) < 0) m.F.col(1).swap(m.F.col(2));
-    return m;
-  }
+  SurfaceMesh finish() const { return outward_surface(V, F); }
 };
 
 // Fills a planar ring of vertices (ordered) with concentric rings towards its

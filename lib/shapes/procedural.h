@@ -12,6 +12,10 @@
 
 namespace hexsweep::shapes {
 
+// The closed surface of vertices V and triangles F, turned over if it
+// encloses negative volume (so every procedural shape is outward oriented).
+SurfaceMesh outward_surface(const std::vector<Vec3>& V, const std::vector<Eigen::Vector3i>& F);
+
 // Axis-aligned box [lo, hi], each face split into n x n quads (2 triangles each).
 SurfaceMesh box(const Vec3& lo, const Vec3& hi, int n = 4);
 
