@@ -131,6 +131,27 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
       out.push_back(tet.input_vertex(best));
       break;
     }
+    case Selector::Kind::geodesic: {
+      // On the tet mesh's boundary surface, with the same edge graph and
+      // Dijkstra as the automatic default, so the automatic end regions
+      // written as geodesic selectors (sweep.json) select the same vertices.
+      SurfaceMesh boundary;
+      boundary.V = tet.V;
+      boundary.F = tet.boundary_faces;
+      const auto g = edge_graph(boundary);
+      int start = -1;
+      double bd = std::numeric_limits<double>::infinity();
+      for (int v = 0; v < int(boundary.V.rows()); ++v) {
+        if (g[size_t(v)].empty()) continue;
+        const double d = (Vec3(boundary.V.row(v)) - s.center).squaredNorm();
+        if (d < bd) bd = d, start = v;  // ties: lowest index
+      }
+      if (start < 0) break;
+      const std::vector<double> d = dijkstra(g, {start});
+      for (int v = 0; v < int(d.size()); ++v)
+        if (d[size_t(v)] <= s.radius) out.push_back(v);
+      break;
+    }
     case Selector::Kind::all: {
       out = select_tet_vertices(s.children[0], surface, tet, source, file_vertex);
       for (size_t c = 1; c < s.children.size(); ++c) {

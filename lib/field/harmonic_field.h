@@ -2,6 +2,7 @@
 // The sweep field: u harmonic in the volume (linear FEM on tets), u = 0 on the
 // minimum set and u = 1 on the maximum set, natural (zero-flux) boundary
 // elsewhere (paper §3.1).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,12 +42,34 @@ struct SweepField {
 // containing i and j of vol * grad(phi_i) . grad(phi_j). Symmetric, rows sum to 0.
 Eigen::SparseMatrix<double> tet_stiffness(const TetMesh& tet);
 
-// Solves the Dirichlet problem. Preconditions: min_vertices and max_vertices
+// Solves the Dirichlet problem (with `cache`: reusing what it holds, see
+// HarmonicCache). Preconditions: min_vertices and max_vertices
 // disjoint, non-empty, every connected component of the tet mesh touches both
 // (resolve_constraints checks this). Vertices in no tet get u = 0.
 // Throws InternalError if the factorisation fails.
+// What solve_harmonic can reuse across solves on one tet mesh (the automatic
+// search's candidates): the stiffness matrix, and the factorisation of the
+// last Dirichlet system. Only the constrained vertex set (min and max
+// together) decides the system matrix; the values (which of them are 0, which
+// 1) only change the right-hand side. So the extremity designs (min on one
+// extremity, max on the others: the same set each time) need one Cholesky
+// factorisation between them. A reused solve gives bit for bit the field a
+// fresh one gives (same matrix, same factor, same right-hand side).
+// Not thread-safe; one per tet mesh (it keeps a reference to nothing, but the
+// caller must not pass another mesh).
+struct HarmonicCache {
+  HarmonicCache();
+  ~HarmonicCache();
+  HarmonicCache(const HarmonicCache&) = delete;
+  HarmonicCache& operator=(const HarmonicCache&) = delete;
+  int factorisations = 0;  // how many solves factorised
+  int reused = 0;          // how many solves reused the previous factorisation
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 SweepField solve_harmonic(const TetMesh& tet, const std::vector<int>& min_vertices,
                           const std::vector<int>& max_vertices,
-                          SparseSolver solver = SparseSolver::cholmod_supernodal);
+                          SparseSolver solver = SparseSolver::cholmod_supernodal, HarmonicCache* cache = nullptr);
 
 }  // namespace hexsweep

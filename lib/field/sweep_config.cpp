@@ -49,8 +49,8 @@ struct Parser {
   Selector selector(const json& j, const std::string& where) const {
     if (!j.is_object() || j.size() != 1)
       fail(where,
-           "a selector is an object with exactly one key: vertices, ball, halfspace, nearest or all");
-    only_keys(j, where, {"vertices", "ball", "halfspace", "nearest", "all"});
+           "a selector is an object with exactly one key: vertices, ball, halfspace, nearest, geodesic or all");
+    only_keys(j, where, {"vertices", "ball", "halfspace", "nearest", "all", "geodesic"});
     Selector s;
     s.where = where;
     const std::string key = j.begin().key();
@@ -66,8 +66,8 @@ struct Parser {
         if (id < 0 || id > 2147483647LL) fail(wi, "vertex index " + std::to_string(id) + " is out of range");
         s.vertices.push_back(int(id));
       }
-    } else if (key == "ball") {
-      s.kind = Selector::Kind::ball;
+    } else if (key == "ball" || key == "geodesic") {
+      s.kind = key == "ball" ? Selector::Kind::ball : Selector::Kind::geodesic;
       if (!v.is_object()) fail(w, "expected {\"center\": [x, y, z], \"radius\": r}");
       only_keys(v, w, {"center", "radius"});
       s.center = point(member(v, "center", w), w + ".center");

@@ -9,6 +9,10 @@
 //   {"ball": {"center": [x, y, z], "radius": r}}        |x - center| <= r
 //   {"halfspace": {"normal": [nx, ny, nz], "offset": c}} n . x <= c
 //   {"nearest": [x, y, z]}                              the one closest vertex
+//   {"geodesic": {"center": [x, y, z], "radius": r}}   within geodesic distance r
+//                                                      (along the tet-mesh boundary's
+//                                                      edges) of the boundary vertex
+//                                                      nearest to center
 //   {"all": [SELECTOR, ...]}                            intersection
 // Several selectors in one list are a union. Parsing checks syntax only; the
 // mesh-dependent checks (empty selections, overlap, unconstrained volume
@@ -23,11 +27,11 @@
 namespace hexsweep {
 
 struct Selector {
-  enum class Kind { vertices, ball, halfspace, nearest, all };
+  enum class Kind { vertices, ball, halfspace, nearest, all, geodesic };
   Kind kind = Kind::vertices;
   std::vector<int> vertices;  // Kind::vertices
-  Vec3 center = Vec3::Zero();  // ball, nearest
-  double radius = 0;           // ball
+  Vec3 center = Vec3::Zero();  // ball, nearest, geodesic
+  double radius = 0;           // ball, geodesic
   Vec3 normal = Vec3::UnitZ();  // halfspace (normalised)
   double offset = 0;            // halfspace
   std::vector<Selector> children;  // all
