@@ -1,10 +1,12 @@
 // `hexsweep field [INPUT] [-c CONFIG] -o field.vtu`: the harmonic sweep field on
 // the tet mesh (point data u, critical type), its critical points as
-// <output stem>_critical.vtp, and a summary on stdout (saddles listed).
+// <output stem>_critical.vtp, the constraints used as a config that reproduces
+// them with -c as <output stem>_sweep.json, and a summary on stdout (saddles listed).
 #include <filesystem>
 #include <iostream>
 
 #include "commands.h"
+#include "field/sweep_config_json.h"
 #include "io/vtk_writer.h"
 #include "mesh/error.h"
 #include "sweep_setup.h"
@@ -53,17 +55,24 @@ void run_field(const FieldOptions& o, const GlobalOptions& global) {
   const std::filesystem::path out(o.output);
   const std::string crit = (out.parent_path() / (out.stem().string() + "_critical.vtp")).string();
   write_vtp(crit, pts);
+  const std::string sweep_file = (out.parent_path() / (out.stem().string() + "_sweep.json")).string();
+  SweepConfig used = explicit_sweep_config(s.config, s.constraints, s.surface, s.tet);
+  if (o.setup.tet_size > 0) used.tet_size = o.setup.tet_size;
+  used.repair = o.setup.repair || s.config.repair;
+  write_sweep_config(sweep_file, used,
+                     "sweep design of " + s.name + " (" + s.constraints.description +
+                         "), written by hexsweep field; pass it back with -c to reproduce these constraints");
 
-  char line[512];
+  char line[1024];
   std::snprintf(line, sizeof line,
                 "%s: %ld tet vertices, %ld tets; %s; %zu min / %zu max vertices; solver %s, residual %.2e, "
                 "max principle violation %.2e, negative cot weights %d of %d; %zu saddles (%d splits, %d merges), "
-                "%zu unintended extrema; tetrahedralize %.2fs, field %.2fs -> %s, %s",
+                "%zu unintended extrema; tetrahedralize %.2fs, field %.2fs -> %s, %s, %s",
                 s.name.c_str(), long(m.V.rows()), long(m.T.rows()), s.constraints.description.c_str(),
                 s.constraints.min_vertices.size(), s.constraints.max_vertices.size(), s.field.solver.c_str(),
                 s.field.residual, s.field.max_principle_violation, s.field.negative_weights, s.field.edges,
                 s.critical.saddles.size(), s.critical.splits(), s.critical.merges(),
-                s.critical.unintended_extrema.size(), s.seconds_tet, s.seconds_field, o.output.c_str(), crit.c_str());
+                s.critical.unintended_extrema.size(), s.seconds_tet, s.seconds_field, o.output.c_str(), crit.c_str(), sweep_file.c_str());
   std::cout << line << "\n";
   for (const auto& p : s.critical.saddles) std::cout << "  " << describe_point(p) << "\n";
   std::cout.flush();

@@ -19,6 +19,7 @@
 #include "report/report_blocks.h"
 #include "report/report_pictures.h"
 #include "report/report_spline.h"
+#include "field/sweep_config_json.h"
 #include "spline/fit_multipatch.h"
 
 #include <tbb/task_group.h>
@@ -104,6 +105,37 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   bc.singular_curves = h.base_complex.singular_curves;
   bc.singular_nodes = int(h.base_complex.singular_nodes.size());
   rep.base_complex = bc;
+}
+
+// sweep.json's description: where the design came from.
+std::string sweep_description(const HexmeshPipelineResult& r, const std::string& name) {
+  return "sweep design of " + name + " (" + r.constraints.description + "), written by hexsweep " +
+         HEXSWEEP_VERSION_STRING + "; pass it back with -c to reproduce the run's constraints";
+}
+
+SearchReport search_section(const AutomaticSearch& a) {
+  SearchReport x;
+  x.winner = a.winner;
+  x.reason = a.reason;
+  x.screened = a.screened;
+  x.extremities = a.extremities;
+  for (const CandidateRecord& c : a.candidates) {
+    SearchReport::Candidate y;
+    y.label = c.label;
+    y.status = c.status;
+    y.error = c.error;
+    if (c.status == "ranked") {
+      y.inverted = c.inverted;
+      y.blocks = c.blocks;
+      y.min_sj = c.min_sj;
+      y.mean_sj = c.mean_sj;
+      y.volume_error = c.volume_error;
+      y.input_to_hex = c.input_to_hex;
+    }
+    if (c.status != "not tried") y.seconds = c.seconds;
+    x.candidates.push_back(y);
+  }
+  return x;
 }
 
 PatchesReport patches_section(const Multipatch& mp, const FitReport& fit, int degree) {
@@ -347,6 +379,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   }
   for (const auto& t : r.times) rep.timings_s.push_back({t.stage, t.seconds});
   fill_hex_sections(r, rep);
+  if (r.search) rep.automatic_search = search_section(*r.search);
   rep.input = input_section(r.surface, rc.input);
   rep.tet = TetReport{r.tets.V.rows(), r.tets.T.rows(), tet_info.mesher, tet_info.notes};
   rep.resolution = std::array<int, 3>{r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v,
@@ -382,13 +415,16 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     writers.run([&] { write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding); });
     for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
       writers.run([&, file] { write_multipatch(out.path(file), mp, encoding); });
+    // The sweep design as a config: `-c sweep.json` reproduces this run's constraints.
+    writers.run([&] { write_sweep_config(out.path("sweep.json"), r.sweep_used, sweep_description(r, name)); });
     writers.wait();
   }
   rep.timings_s.push_back({"export", seconds_since(t0)});
 
   progress("report");
   rep.output_files = {"hex.vtu",      "hex.mesh",           "base_complex.vtp", "patches.xml", "patches.mfem",
-                      "patches_geopdes.txt", "patches.vtu", "patches.h5",       "report.json", "report.html"};
+                      "patches_geopdes.txt", "patches.vtu", "patches.h5",       "sweep.json",  "report.json",
+                      "report.html"};
   // Quality verdict: every hex checked (scaled Jacobian of all elements),
   // every patch certified by its Bernstein bound, and the hex mesh fills the
   // input (volume error and input->hex distance within fidelity_limit).

@@ -466,6 +466,31 @@ void timings_section(std::ostringstream& out, const RunReport& r) {
   out << bar_chart_svg(r.timings_s, "seconds per stage", "s") << "</div></section>";
 }
 
+// The automatic constraint search: every candidate with its figures, the winner and why.
+void search_section(std::ostringstream& out, const RunReport& r) {
+  if (!r.automatic_search) return;
+  const SearchReport& a = *r.automatic_search;
+  out << "<section id=\"automatic-search\"><h2>Automatic sweep design</h2><p>Kept <b>" << escape(a.winner)
+      << "</b>: " << escape(a.reason) << ".</p>";
+  if (!a.extremities.empty()) out << "<p class=\"muted\">" << escape(a.extremities) << "</p>";
+  out << "<p class=\"muted\">Ranked" << (a.screened ? " on a run without the global untangler" : "")
+      << ": fewest inverted hexes, then fidelity (volume error and input&rarr;hex distance), then fewest blocks, then "
+         "the highest minimum scaled Jacobian (docs/config.md). The run's sweep design is in sweep.json.</p>"
+      << "<table id=\"search-table\" class=\"data\"><thead><tr><th class=\"l\">candidate</th><th class=\"l\">status</th>"
+         "<th>inverted</th><th>blocks</th><th>min SJ</th><th>mean SJ</th><th>volume error</th><th>input&rarr;hex</th>"
+         "<th>seconds</th></tr></thead><tbody>";
+  auto num = [](const std::optional<double>& x, int digits) { return x ? format_number(*x, digits) : std::string(); };
+  auto pct = [](const std::optional<double>& x) { return x ? percent(*x) : std::string(); };
+  auto cnt = [](const std::optional<long long>& x) { return x ? count_text(*x) : std::string(); };
+  for (const SearchReport::Candidate& c : a.candidates)
+    out << "<tr" << (c.label == a.winner ? " class=\"total\"" : "") << "><td class=\"l\">" << escape(c.label)
+        << "</td><td class=\"l\">" << escape(c.status) << (c.error.empty() ? "" : ": " + escape(c.error)) << "</td><td>"
+        << cnt(c.inverted) << "</td><td>" << cnt(c.blocks) << "</td><td>" << num(c.min_sj, 3) << "</td><td>"
+        << num(c.mean_sj, 3) << "</td><td>" << pct(c.volume_error) << "</td><td>" << pct(c.input_to_hex) << "</td><td>"
+        << num(c.seconds, 3) << "</td></tr>";
+  out << "</tbody></table></section>";
+}
+
 void list_section(std::ostringstream& out, const char* title, const std::vector<std::string>& items, bool code,
                   const char* cls) {
   out << "<section class=\"" << cls << "\"><h2>" << title << "</h2><ul>";
@@ -506,6 +531,7 @@ std::string render_report_html(const RunReport& r, const ReportPictures& picture
   quality_section(out, r);
   patch_table(out, r);
   block_table(out, r, table_id == "block-table");
+  search_section(out, r);
   timings_section(out, r);
   details_section(out, r);
   if (!r.output_files.empty()) list_section(out, "Output files", r.output_files, true, "files");

@@ -292,6 +292,29 @@ nlohmann::json to_json(const RunReport& r) {
                          {"cpu_s", optional_number(s.cpu_s)},
                          {"peak_memory_mb", optional_number(s.peak_memory_mb)}});
   j["stage_resources"] = resources;
+  if (r.automatic_search) {
+    const SearchReport& a = *r.automatic_search;
+    json list = json::array();
+    auto opt_int = [](const std::optional<long long>& x) { return x ? json(*x) : json(nullptr); };
+    for (const SearchReport::Candidate& c : a.candidates)
+      list.push_back({{"label", c.label},
+                      {"status", c.status},
+                      {"error", c.error.empty() ? json(nullptr) : json(c.error)},
+                      {"inverted", opt_int(c.inverted)},
+                      {"blocks", opt_int(c.blocks)},
+                      {"min_sj", optional_number(c.min_sj)},
+                      {"mean_sj", optional_number(c.mean_sj)},
+                      {"volume_error", optional_number(c.volume_error)},
+                      {"input_to_hex", optional_number(c.input_to_hex)},
+                      {"seconds", optional_number(c.seconds)}});
+    j["automatic_search"] = {{"candidates", list},
+                             {"winner", a.winner},
+                             {"reason", a.reason},
+                             {"screened", a.screened},
+                             {"extremities", a.extremities.empty() ? json(nullptr) : json(a.extremities)}};
+  } else {
+    j["automatic_search"] = nullptr;
+  }
   j["warnings"] = r.warnings;
   j["output_files"] = r.output_files;
   if (r.error)
@@ -613,6 +636,40 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       s.peak_memory_mb = rd.opt_real(e, path, "peak_memory_mb");
       r.stage_resources.push_back(s);
     }
+  }
+  if (const json* a = rd.maybe(j, "automatic_search")) {  // absent in reports written before it existed
+    SearchReport x;
+    x.winner = rd.text(*a, "automatic_search", "winner");
+    x.reason = rd.text(*a, "automatic_search", "reason");
+    x.screened = rd.boolean(*a, "automatic_search", "screened");
+    if (const json* e = rd.maybe(*a, "extremities")) {
+      if (!e->is_string()) rd.fail("automatic_search.extremities", "must be a string or null");
+      x.extremities = e->get<std::string>();
+    }
+    const json& list = rd.array(*a, "automatic_search", "candidates");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string path = "automatic_search.candidates[" + std::to_string(i) + "]";
+      const json& c = list[i];
+      SearchReport::Candidate y;
+      y.label = rd.text(c, path, "label");
+      y.status = rd.text(c, path, "status");
+      if (const json* e = rd.maybe(c, "error")) {
+        if (!e->is_string()) rd.fail(path + ".error", "must be a string or null");
+        y.error = e->get<std::string>();
+      }
+      for (auto [key, out] : {std::pair{"inverted", &y.inverted}, std::pair{"blocks", &y.blocks}})
+        if (const json* n = rd.maybe(c, key)) {
+          if (!n->is_number_integer()) rd.fail(path + "." + key, "must be an integer or null");
+          *out = n->get<long long>();
+        }
+      y.min_sj = rd.opt_real(c, path, "min_sj");
+      y.mean_sj = rd.opt_real(c, path, "mean_sj");
+      y.volume_error = rd.opt_real(c, path, "volume_error");
+      y.input_to_hex = rd.opt_real(c, path, "input_to_hex");
+      y.seconds = rd.opt_real(c, path, "seconds");
+      x.candidates.push_back(y);
+    }
+    r.automatic_search = x;
   }
   r.warnings = rd.strings(j, "", "warnings");
   r.output_files = rd.strings(j, "", "output_files");

@@ -214,6 +214,24 @@ struct ReportError {
   std::string stage;     // the stage that was running ("config", "read", "validate", "field", ...)
 };
 
+// The automatic constraint search (no config; sweep/hexmesh_pipeline.h): every
+// candidate in the order tried, the winner and why it won.
+struct SearchReport {
+  struct Candidate {
+    std::string label;
+    std::string status;  // "ranked", "failed", "not tried"
+    std::string error;   // failed / not tried: why (empty for ranked)
+    // ranked only (the screening run's figures):
+    std::optional<long long> inverted, blocks;
+    std::optional<double> min_sj, mean_sj, volume_error, input_to_hex;
+    std::optional<double> seconds;  // ranked and failed
+  };
+  std::vector<Candidate> candidates;
+  std::string winner, reason;
+  bool screened = false;    // ranked without the global untangler
+  std::string extremities;  // what the extremity detection found (empty: not run)
+};
+
 struct RunReport {
   // "run" (the pipeline) or "check" (hexsweep check of a file made by any tool).
   std::string command = "run";
@@ -229,6 +247,7 @@ struct RunReport {
   std::optional<HexReport> hex;
   std::optional<BaseComplexReport> base_complex;
   std::optional<PatchesReport> patches;
+  std::optional<SearchReport> automatic_search;  // empty: constraints from a config, or one candidate
   // Seconds per stage in execution order (names are unique) and the wall time of the run.
   std::vector<std::pair<std::string, double>> timings_s;
   std::optional<double> total_s;

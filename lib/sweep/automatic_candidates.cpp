@@ -3,9 +3,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
+#include <iomanip>
 #include <sstream>
 #include <utility>
 
+#include "field/extremities.h"
 #include "field/selectors.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -35,13 +37,65 @@ std::array<Vec3, 3> principal_axes(const SurfaceMesh& s) {
   return out;
 }
 
+Selector geodesic_selector(const Vec3& center, double radius) {
+  Selector s;
+  s.kind = Selector::Kind::geodesic;
+  s.center = center;
+  s.radius = radius;
+  return s;
+}
+
+std::string point_text(const Vec3& p) {
+  std::ostringstream s;
+  s << std::setprecision(4) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// Min on one extremity, max on all the others, for the first
+// config.automatic_extremity_mins extremities as the min.
+std::vector<AutomaticCandidate> extremity_candidates(const Extremities& e, const HexmeshPipelineConfig& config) {
+  std::vector<AutomaticCandidate> out;
+  const size_t n = e.tips.size();
+  for (size_t i = 0; i < n && int(i) < config.automatic_extremity_mins; ++i) {
+    AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::extremities};
+    c.sweep.min = {geodesic_selector(e.tips[i].tip, e.tips[i].radius)};
+    c.sweep.max.clear();
+    for (size_t j = 0; j < n; ++j)
+      if (j != i) c.sweep.max.push_back(geodesic_selector(e.tips[j].tip, e.tips[j].radius));
+    std::ostringstream l;
+    l << "extremities: min on " << i + 1 << " of " << n << " " << point_text(e.tips[i].tip) << ", max on the other "
+      << n - 1;
+    c.label = l.str();
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
+std::string describe_extremities(const Extremities& e) {
+  std::ostringstream s;
+  s << std::setprecision(3) << e.tips.size() << " extremities (" << e.candidates
+    << " local maxima of the mean geodesic distance; geodesic diameter " << e.diameter << "):";
+  for (size_t i = 0; i < e.tips.size(); ++i)
+    s << (i ? "," : "") << " " << i + 1 << " at " << point_text(e.tips[i].tip) << " persistence "
+      << e.tips[i].persistence << " region " << e.tips[i].radius;
+  return s.str();
+}
+
 std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
-                                                     const HexmeshPipelineConfig& config) {
+                                                     const HexmeshPipelineConfig& config, Extremities* found) {
   std::vector<AutomaticCandidate> candidates;
+  // More than two extremities: the end-region and slab designs leave the
+  // other protrusions as dead-end bulges (holes in the slices, missed
+  // volume), so the extremity designs go first. Two: the end regions are
+  // that design already.
+  Extremities e;
+  if (config.automatic_extremities) e = find_extremities(surface, config.extremity_options);
+  if (found) *found = e;
+  if (e.tips.size() > 2) candidates = extremity_candidates(e, config);
   for (double radius : config.automatic_radii) {
-    AutomaticCandidate c{config.sweep, ""};
+    AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::end_regions};
     c.sweep.automatic_radius = radius;
     std::ostringstream l;
     l << "end regions " << 100 * radius << "%";
@@ -59,7 +113,7 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
       hi = std::max(hi, p);
     }
     const double slab = config.automatic_slab * (hi - lo);
-    AutomaticCandidate c{config.sweep, ""};
+    AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::slabs};
     c.sweep.min = {halfspace_selector(n, lo + slab)};
     c.sweep.max = {halfspace_selector(-n, -(hi - slab))};
     std::ostringstream l;
@@ -70,16 +124,18 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
   return candidates;
 }
 
-std::tuple<int, bool, double> candidate_rank(const HexStageResult& h, double limit) {
+std::tuple<int, bool, double, int, double> candidate_rank(const HexStageResult& h, double limit) {
   const bool fills = fills_shape(h.fidelity, limit);
   const double miss = std::max(h.fidelity.volume_error, h.fidelity.input_to_hex);
-  return std::make_tuple(-h.quality.inverted, fills, fills ? h.quality.min : -miss);
+  const int blocks = int(h.base_complex.blocks.size());
+  return std::make_tuple(-h.quality.inverted, fills, fills ? 0.0 : -miss, fills ? -blocks : 0, h.quality.min);
 }
 
 std::string candidate_figures(const HexStageResult& h) {
   std::ostringstream s;
   s << h.quality.inverted << " inverted, min SJ " << h.quality.min << ", mean SJ " << h.quality.mean
-    << ", volume error " << 100 * h.fidelity.volume_error << "%";
+    << ", volume error " << 100 * h.fidelity.volume_error << "%, input->hex " << 100 * h.fidelity.input_to_hex
+    << "%, " << h.base_complex.blocks.size() << " blocks";
   return s.str();
 }
 
@@ -91,11 +147,14 @@ std::string why_better(const HexStageResult& a, const HexStageResult& b, double 
   else if (fa != fb)
     s << "it fills the shape (volume error and input->hex distance within " << 100 * limit
       << "%), the other does not";
-  else if (fa)
-    s << "a higher minimum scaled Jacobian (" << a.quality.min << " against " << b.quality.min << ")";
+  else if (!fa)
+    s << "it misses less of the shape (volume error, input->hex distance " << 100 * a.fidelity.volume_error << "%, "
+      << 100 * a.fidelity.input_to_hex << "% against " << 100 * b.fidelity.volume_error << "%, "
+      << 100 * b.fidelity.input_to_hex << "%)";
+  else if (a.base_complex.blocks.size() != b.base_complex.blocks.size())
+    s << "fewer blocks (" << a.base_complex.blocks.size() << " against " << b.base_complex.blocks.size() << ")";
   else
-    s << "it misses less of the shape (volume error " << 100 * a.fidelity.volume_error << "% against "
-      << 100 * b.fidelity.volume_error << "%)";
+    s << "a higher minimum scaled Jacobian (" << a.quality.min << " against " << b.quality.min << ")";
   return s.str();
 }
 

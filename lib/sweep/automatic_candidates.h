@@ -3,24 +3,33 @@
 // HexmeshPipelineConfig::automatic_*): which sweeps it tries, how their hex
 // meshes are ranked, and the lines that say so in the run's warnings.
 //
-//   automatic_candidates(surface, config) -> candidates in the order tried:
+//   automatic_candidates(surface, config, found) -> candidates in the order tried:
+//     when config.automatic_extremities finds more than two extremities of
+//     `surface` (field/extremities.h; `found` receives them when not null),
+//     first the extremity designs: for each of the first
+//     config.automatic_extremity_mins extremities, the min on its region and
+//     the max on every other one (geodesic selectors); then
 //     geodesic-diameter end regions of each radius in config.automatic_radii,
 //     then (config.automatic_axes) slabs config.automatic_slab x the extent
 //     thick at both ends of each principal axis of `surface` (area-weighted,
 //     largest spread first). Each candidate's `sweep` is config.sweep with only
 //     the constraints changed, so running the pipeline with that sweep (and
 //     automatic_radii = {radius} for an end-region candidate) reproduces it.
-//   candidate_rank(hex, limit) -> a tuple ordered like "better": fewest inverted
-//     hexes, then a mesh that fills the shape (fills_shape with `limit`) with
-//     the highest minimum scaled Jacobian, else the one missing least of it.
+//   candidate_rank(hex, limit) -> a tuple ordered like "better" (docs/config.md):
+//     fewest inverted hexes; then fidelity: a mesh that fills the shape
+//     (fills_shape with `limit`), else the one missing least of it (the larger
+//     of volume error and input->hex distance); then fewest blocks of the base
+//     complex; then the highest minimum scaled Jacobian.
 //   candidate_figures(hex) -> "3 inverted, min SJ -0.12, mean SJ 0.93, volume
-//     error 0.4%".
+//     error 0.4%, input->hex 0.2%, 7 blocks".
+//   describe_extremities(e) -> one line: how many, where, persistence, region.
 //   why_better(winner, runner_up, limit) -> the first criterion of candidate_rank
 //     on which they differ, in words with both figures.
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "field/extremities.h"
 #include "field/sweep_config.h"
 #include "mesh/meshes.h"
 #include "sweep/hexmesh_from_layouts.h"
@@ -32,12 +41,16 @@ struct HexmeshPipelineConfig;
 struct AutomaticCandidate {
   SweepConfig sweep;
   std::string label;  // e.g. "end regions 5%", "slabs across principal axis 1 (1, 0, 0)"
+  enum class Kind { end_regions, slabs, extremities };
+  Kind kind = Kind::end_regions;
 };
 
-std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
-                                                     const HexmeshPipelineConfig& config);
+std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface, const HexmeshPipelineConfig& config,
+                                                     Extremities* found = nullptr);
 
-std::tuple<int, bool, double> candidate_rank(const HexStageResult& hex, double fidelity_limit);
+std::string describe_extremities(const Extremities& e);
+
+std::tuple<int, bool, double, int, double> candidate_rank(const HexStageResult& hex, double fidelity_limit);
 
 std::string candidate_figures(const HexStageResult& hex);
 

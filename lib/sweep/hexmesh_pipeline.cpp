@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "field/sweep_config_json.h"
 #include "mesh/error.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
@@ -74,6 +75,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
   lap("tetrahedralize");
 
+  // One stiffness matrix for every candidate, and one factorisation for the
+  // candidates that constrain the same vertices (field/harmonic_field.h).
+  HarmonicCache harmonic_cache;
   // Stages 3-6 for one set of sweep constraints.
   auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
     auto starting = [&](const char* what) {
@@ -89,7 +93,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // Config vertex indices are rows of the input file; validation may renumber.
     r.constraints = resolve_constraints(sweep, r.surface.mesh, r.tets, r.surface.input_vertex);
     r.warnings.insert(r.warnings.end(), r.constraints.notes.begin(), r.constraints.notes.end());
-    r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices);
+    r.sweep_used = explicit_sweep_config(sweep, r.constraints, r.surface.mesh, r.tets);
+    r.sweep_used.repair = config.validation.repair;
+    r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices,
+                             SparseSolver::cholmod_supernodal, &harmonic_cache);
     {
       std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
       for (int v : r.constraints.min_vertices) constrained[size_t(v)] = 1;
@@ -152,10 +159,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     r.times.push_back({"quality", r.hex.seconds_quality});
   };
 
-  if (!config.sweep.automatic() || (config.automatic_radii.size() < 2 && !config.automatic_axes)) {
-    SweepConfig sweep = config.sweep;
-    if (sweep.automatic() && !config.automatic_radii.empty()) sweep.automatic_radius = config.automatic_radii.front();
-    run_sweep(r, sweep, "");
+  if (!config.sweep.automatic()) {
+    run_sweep(r, config.sweep, "");
     return r;
   }
   // Automatic constraints: the end regions' size decides how the sweep starts
@@ -172,7 +177,16 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // candidate with no inverted hex after the local optimiser is final as it
   // is (the untangler would not run); a winner that keeps some runs once more
   // with the untangler, so the result is that of its constraints run directly.
-  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
+  Extremities extremities;
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config, &extremities);
+  if (candidates.size() < 2) {
+    // One candidate (or none: the default end regions): no search.
+    run_sweep(r, candidates.empty() ? config.sweep : candidates.front().sweep, "");
+    return r;
+  }
+  AutomaticSearch search;
+  search.screened = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
+  if (config.automatic_extremities) search.extremities = describe_extremities(extremities);
   const bool screening = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
   if (screening) config.hex.optimize.untangle = false;
   const HexmeshPipelineResult base = r;
@@ -202,6 +216,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     const auto started = Clock::now();
     t = started;
     tried << (i ? "; " : "") << candidates[i].label << ": ";
+    CandidateRecord record;
+    record.label = candidates[i].label;
     try {
       run_sweep(candidate, sweep, tag.str());
     } catch (const Error& e) {
@@ -209,10 +225,26 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       if (!first_error) first_error = std::current_exception();
       tried << e.what();
       other_seconds += seconds_since(started);
+      record.status = "failed";
+      record.error = e.what();
+      record.seconds = seconds_since(started);
+      search.candidates.push_back(record);
       continue;
     }
     tried << candidate_figures(candidate.hex) << " (" << std::setprecision(3) << seconds_since(started) << " s)"
           << std::setprecision(6);
+    {
+      const HexStageResult& h = candidate.hex;
+      record.status = "ranked";
+      record.inverted = h.quality.inverted;
+      record.blocks = int(h.base_complex.blocks.size());
+      record.min_sj = h.quality.min;
+      record.mean_sj = h.quality.mean;
+      record.volume_error = h.fidelity.volume_error;
+      record.input_to_hex = h.fidelity.input_to_hex;
+      record.seconds = seconds_since(started);
+      search.candidates.push_back(record);
+    }
     const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, config.fidelity_limit); };
     const QualitySummary& q = candidate.hex.quality;
     good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
@@ -226,8 +258,14 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       if (!runner_up || rank(candidate) > rank(*runner_up)) runner_up = std::move(candidate);
       other_seconds += seconds_since(started);
     }
-    if (good_enough) break;
+    if (good_enough) {
+      for (size_t k = i + 1; k < candidates.size(); ++k)
+        search.candidates.push_back({candidates[k].label, "not tried", "an earlier candidate was good enough"});
+      break;
+    }
   }
+  for (size_t k = candidates.size() - skipped; k < candidates.size(); ++k)
+    search.candidates.push_back({candidates[k].label, "not tried", "the search budget was used up"});
   config.hex = given.hex;
   if (!best) std::rethrow_exception(first_error);
   const std::string& best_label = candidates[best_index].label;
@@ -254,6 +292,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   }
   r = std::move(*best);
   r.constraints.description = "automatic: " + best_label;
+  search.winner = best_label;
+  search.reason = kept.str().substr(std::string("kept ").size() + best_label.size() + 2);
+  r.search = search;
+  if (!search.extremities.empty()) r.warnings.push_back("automatic search: " + search.extremities);
   r.warnings.push_back("automatic constraints tried" + std::string(screening ? " (ranked without the global untangler)" : "") +
                        ": " + tried.str() + "; " + kept.str());
   if (other_seconds > 0) r.times.push_back({"other candidates", other_seconds});

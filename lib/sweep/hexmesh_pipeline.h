@@ -18,6 +18,7 @@
 
 #include "field/constraints.h"
 #include "field/critical_points.h"
+#include "field/extremities.h"
 #include "field/harmonic_field.h"
 #include "field/sweep_config.h"
 #include "skeleton2d/build_layouts.h"
@@ -48,6 +49,13 @@ struct HexmeshPipelineConfig {
   // each principal axis of the surface, largest spread first.
   bool automatic_axes = true;
   double automatic_slab = 0.02;
+  // Before them, when the surface has more than two extremities
+  // (field/extremities.h): min on one extremity, max on the others, for each
+  // of the first automatic_extremity_mins extremities (by decreasing
+  // persistence).
+  bool automatic_extremities = true;
+  int automatic_extremity_mins = 3;
+  ExtremityOptions extremity_options;
   double automatic_good_enough = 0.3;
   // The search ranks candidates on a screening run of the hex stage without
   // the global untangler (hex.optimize.untangle; the local optimiser still
@@ -85,11 +93,34 @@ struct StageTime {
   double seconds = 0;
 };
 
+// One candidate of the automatic search, as report.json lists it.
+struct CandidateRecord {
+  std::string label;
+  std::string status;  // "ranked", "failed" (error), "not tried" (reason in error)
+  std::string error;   // failed / not tried: why
+  int inverted = 0, blocks = 0;
+  double min_sj = 0, mean_sj = 0, volume_error = 0, input_to_hex = 0;
+  double seconds = 0;
+};
+
+struct AutomaticSearch {
+  std::vector<CandidateRecord> candidates;  // in the order tried
+  std::string winner;                       // its label
+  std::string reason;                       // why it won
+  bool screened = false;                    // ranked without the global untangler
+  std::string extremities;                  // describe_extremities (sweep/automatic_candidates.h)
+};
+
 struct HexmeshPipelineResult {
   std::string name;
   ValidatedSurface surface;
   TetMesh tets;
   SweepConstraints constraints;
+  // The constraints as a config that reproduces them with -c
+  // (field/sweep_config_json.h; hexsweep writes it as sweep.json).
+  SweepConfig sweep_used;
+  // Set when the automatic search ran (more than one candidate).
+  std::optional<AutomaticSearch> search;
   SweepField field;
   CriticalPoints critical;
   std::vector<LevelSet> levels;             // flattened

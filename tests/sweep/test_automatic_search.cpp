@@ -7,6 +7,10 @@
 
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
+#include "field/sweep_config_json.h"
+#include "shapes/branching.h"
 #include "shapes/procedural.h"
 #include "sweep/automatic_candidates.h"
 #include "sweep/hexmesh_pipeline.h"
@@ -111,6 +115,52 @@ TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
   // Candidates ran until the first hex mesh, no further.
   const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
   EXPECT_EQ(why.find(candidates.back().label), std::string::npos) << why;
+}
+
+TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerExactly) {
+  const auto threads = one_thread();
+  const SurfaceMesh y = shapes::y_shape(0.12);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_radii = {0.05};
+  config.automatic_axes = false;
+  config.automatic_extremity_mins = 1;
+  config.automatic_good_enough = 2;  // unreachable: every candidate runs and is ranked
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(y, "y", config);
+  std::cout << r.warnings.back() << "\n";
+  // Three extremities (the stem's end and the two tips): min on the first, max on the others.
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
+  ASSERT_EQ(candidates.size(), 2u);
+  EXPECT_EQ(candidates[0].kind, AutomaticCandidate::Kind::extremities);
+  EXPECT_EQ(candidates[0].sweep.min.size(), 1u);
+  EXPECT_EQ(candidates[0].sweep.max.size(), 2u);
+  EXPECT_EQ(candidates[1].kind, AutomaticCandidate::Kind::end_regions);
+  bool listed = false;
+  for (const std::string& w : r.warnings) listed = listed || w.rfind("automatic search: 3 extremities", 0) == 0;
+  EXPECT_TRUE(listed);
+  // Every candidate recorded with its figures; the winner is the best by candidate_rank.
+  ASSERT_TRUE(r.search);
+  ASSERT_EQ(r.search->candidates.size(), 2u);
+  EXPECT_EQ("automatic: " + r.search->winner, r.constraints.description);
+  for (const CandidateRecord& c : r.search->candidates) {
+    EXPECT_EQ(c.status, "ranked") << c.label;
+    EXPECT_GT(c.blocks, 0) << c.label;
+  }
+  // Tip to tip, the third arm is a dead-end bulge the sweep misses; the
+  // extremity design sweeps it as a branch and wins on fidelity.
+  EXPECT_GT(r.search->candidates[1].volume_error, 0.1);
+  EXPECT_EQ(r.search->winner, candidates[0].label);
+  EXPECT_EQ(r.search->reason.rfind("it fills the shape", 0), 0u) << r.search->reason;
+  EXPECT_TRUE(r.branching);
+  // The winner's design written as sweep.json and read back: the same mesh, bit for bit.
+  const SweepConfig read = parse_sweep_config(sweep_config_json(r.sweep_used, "test"), "sweep.json");
+  HexmeshPipelineConfig direct = config;
+  direct.sweep = read;
+  const HexmeshPipelineResult again = run_hexmesh_pipeline(y, "y again", direct);
+  EXPECT_FALSE(again.search);
+  ASSERT_EQ(again.hex.mesh.H.rows(), r.hex.mesh.H.rows());
+  EXPECT_TRUE(again.hex.mesh.H == r.hex.mesh.H);
+  EXPECT_TRUE(again.hex.mesh.V == r.hex.mesh.V);
+  EXPECT_EQ(again.hex.quality.inverted, r.hex.quality.inverted);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 const char* kOutputs[] = {"hex.vtu",     "hex.mesh",           "base_complex.vtp", "patches.xml",
                           "patches.mfem", "patches_geopdes.txt", "patches.vtu",      "patches.h5",
-                          "report.json", "report.html"};
+                          "sweep.json",  "report.json", "report.html"};
 }
 
 TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
