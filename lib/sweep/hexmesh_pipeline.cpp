@@ -193,6 +193,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   const int base_stage = stage;
   std::optional<HexmeshPipelineResult> best, runner_up;
   size_t best_index = 0;
+  const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, config.fidelity_limit); };
+  // The best screened candidate that fills the shape (it may have lost on
+  // inverted hexes the untangler would remove).
+  std::optional<size_t> filling_index;
+  std::tuple<int, bool, double, int, double> filling_rank;
   std::exception_ptr first_error;
   std::ostringstream tried;
   double other_seconds = 0;
@@ -245,7 +250,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       record.seconds = seconds_since(started);
       search.candidates.push_back(record);
     }
-    const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, config.fidelity_limit); };
+    if (fills_shape(candidate.hex.fidelity, config.fidelity_limit) &&
+        (!filling_index || rank(candidate) > filling_rank)) {
+      filling_index = i;
+      filling_rank = rank(candidate);
+    }
     const QualitySummary& q = candidate.hex.quality;
     good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
                   fills_shape(candidate.hex.fidelity, config.fidelity_limit);
@@ -290,10 +299,38 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     kept << "; run again with the global untangler: " << candidate_figures(full.hex);
     best = std::move(full);
   }
+  std::string reason = kept.str().substr(std::string("kept ").size() + best_label.size() + 2);
+  size_t kept_index = best_index;
+  if (screening && filling_index && *filling_index != best_index &&
+      !fills_shape(best->hex.fidelity, config.fidelity_limit)) {
+    // The winner misses part of the shape, and a candidate that fills it
+    // lost on inverted hexes counted before the untangler (branching
+    // junctions): its full run, with the untangler, may have none left.
+    const std::string& label = candidates[*filling_index].label;
+    const auto started = Clock::now();
+    HexmeshPipelineResult full = base;
+    stage = base_stage;
+    t = started;
+    run_sweep(full, candidates[*filling_index].sweep, "(automatic, " + label + ", with the untangler)");
+    kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
+         << candidate_figures(full.hex);
+    if (rank(full) > rank(*best)) {
+      kept << ", kept instead: " << why_better(full.hex, best->hex, config.fidelity_limit);
+      reason = "run with the global untangler, " + why_better(full.hex, best->hex, config.fidelity_limit) + " than " +
+               best_label + ", the best screened candidate, which misses part of the shape";
+      other_seconds += best->total_seconds() - base.total_seconds();
+      best = std::move(full);
+      kept_index = *filling_index;
+    } else {
+      kept << ", not kept: " << best_label << " has " << why_better(best->hex, full.hex, config.fidelity_limit);
+      other_seconds += seconds_since(started);
+    }
+  }
+  const std::string& winner_label = candidates[kept_index].label;
   r = std::move(*best);
-  r.constraints.description = "automatic: " + best_label;
-  search.winner = best_label;
-  search.reason = kept.str().substr(std::string("kept ").size() + best_label.size() + 2);
+  r.constraints.description = "automatic: " + winner_label;
+  search.winner = winner_label;
+  search.reason = reason;
   r.search = search;
   if (!search.extremities.empty()) r.warnings.push_back("automatic search: " + search.extremities);
   r.warnings.push_back("automatic constraints tried" + std::string(screening ? " (ranked without the global untangler)" : "") +

@@ -62,7 +62,11 @@ struct HexmeshPipelineConfig {
   // runs), the untangler being most of the time on shapes that keep inverted
   // hexes. Only the winner, if it keeps inverted hexes, runs again with the
   // full hex stage, so the result is exactly that of running its constraints
-  // directly. false: every candidate runs the full hex stage (slow).
+  // directly. When that winner misses part of the shape (fills_shape) and a
+  // candidate that fills it lost on its screened inverted hexes, that one
+  // (the best ranked among those filling the shape) also runs with the full
+  // hex stage and is kept if it then ranks higher.
+  // false: every candidate runs the full hex stage (slow).
   bool automatic_screening = true;
   // Wall-time budget of the screening in seconds (0: none): once it is used
   // up no further candidate is started and the ones screened so far compete;
