@@ -69,6 +69,7 @@ json sweep_config_json(const SweepConfig& config, const std::string& description
   if (config.tet_size > 0) j["tet_size"] = config.tet_size;
   j["allow_holes"] = config.allow_holes;
   j["repair"] = config.repair;
+  j["trim_regions"] = config.trim_regions;
   return j;
 }
 

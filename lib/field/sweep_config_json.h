@@ -12,7 +12,8 @@
 //     `tet`: the tet mesh the constraints index.
 //   sweep_config_json(config, description) -> the JSON object parse_sweep_config
 //     reads back to the same selectors (numbers with round-trip precision):
-//     min, max, slices, tet_size (when set), allow_holes, repair, description.
+//     min, max, slices, tet_size (when set), allow_holes, repair, trim_regions,
+//     description.
 //   write_sweep_config(path, config, description): that object, atomically;
 //     throws OutputError naming `path`.
 #include <nlohmann/json_fwd.hpp>
