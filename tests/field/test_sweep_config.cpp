@@ -130,8 +130,11 @@ TEST(SweepConfig, MeshDependentErrorsAreClear) {
   EXPECT_NE(resolve_error(R"({"min": [{"vertices": [100000]}], "max": [{"vertices": [2]}]})")
                 .find("min[0]: vertex index 100000 is out of range (the input has"),
             std::string::npos);
+  // Untrimmed: trim_regions would cut both deep halfspace regions back to
+  // their end caps, and they would no longer overlap.
   EXPECT_NE(resolve_error(R"({"min": [{"halfspace": {"normal": [0, 0, 1], "offset": 2.5}}],
-                              "max": [{"halfspace": {"normal": [0, 0, -1], "offset": -1.5}}]})")
+                              "max": [{"halfspace": {"normal": [0, 0, -1], "offset": -1.5}}],
+                              "trim_regions": false})")
                 .find("min and max overlap"),
             std::string::npos);
   // Intersection of two disjoint regions is empty.
