@@ -179,4 +179,12 @@ SweepConfig read_sweep_config(const std::string& path) {
   return parse_sweep_config(j, path);
 }
 
+Selector geodesic_selector(const Vec3& center, double radius) {
+  Selector s;
+  s.kind = Selector::Kind::geodesic;
+  s.center = center;
+  s.radius = radius;
+  return s;
+}
+
 }  // namespace hexsweep

@@ -38,6 +38,10 @@ struct Selector {
   std::string where;  // JSON path for messages, e.g. "max[1].all[0]"
 };
 
+// The selector {"geodesic": {"center": center, "radius": radius}}: how the
+// automatic designs write their regions (sweep.json, automatic candidates).
+Selector geodesic_selector(const Vec3& center, double radius);
+
 // A cut (docs/config.md, "cuts"): the part of the plane through `point` with
 // unit normal `normal` that lies inside the shape within distance `radius` of
 // `point`. The tet mesh is split along it (field/cut_tets.h); u = 0 on the side

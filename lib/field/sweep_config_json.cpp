@@ -33,14 +33,6 @@ json selector_json(const Selector& s) {
   return json::object();
 }
 
-Selector geodesic(const Vec3& center, double radius) {
-  Selector s;
-  s.kind = Selector::Kind::geodesic;
-  s.center = center;
-  s.radius = radius;
-  return s;
-}
-
 }  // namespace
 
 SweepConfig explicit_sweep_config(const SweepConfig& used, const SweepConstraints& c,
@@ -49,8 +41,8 @@ SweepConfig explicit_sweep_config(const SweepConfig& used, const SweepConstraint
   SweepConfig out = used;
   const double radius = used.automatic_radius * bounding_box_diagonal(surface.V);
   for (size_t k = 0; k + 1 < c.diameter_ends.size(); k += 2) {
-    out.min.push_back(geodesic(tet.V.row(c.diameter_ends[k]).transpose(), radius));
-    out.max.push_back(geodesic(tet.V.row(c.diameter_ends[k + 1]).transpose(), radius));
+    out.min.push_back(geodesic_selector(tet.V.row(c.diameter_ends[k]).transpose(), radius));
+    out.max.push_back(geodesic_selector(tet.V.row(c.diameter_ends[k + 1]).transpose(), radius));
   }
   return out;
 }

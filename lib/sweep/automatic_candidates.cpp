@@ -37,14 +37,6 @@ std::array<Vec3, 3> principal_axes(const SurfaceMesh& s) {
   return out;
 }
 
-Selector geodesic_selector(const Vec3& center, double radius) {
-  Selector s;
-  s.kind = Selector::Kind::geodesic;
-  s.center = center;
-  s.radius = radius;
-  return s;
-}
-
 std::string point_text(const Vec3& p) {
   std::ostringstream s;
   s << std::setprecision(4) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
