@@ -24,6 +24,12 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "do not fold on smooth ends), auto (pad where the end surface continues the wall smoothly; "
                   "default)")
       ->check(CLI::IsMember({"auto", "cap", "padded"}));
+  cmd->add_option("--bifurcation", s.bifurcation,
+                  "Junctions where the sweep splits or merges: basic (one saddle patch between two parts, a "
+                  "valence-6 boundary node on each side) or valence5 (two saddle patches with a bridge block "
+                  "between them, two valence-5 nodes; paper Fig. 8). Default: the config's \"bifurcation\", "
+                  "else basic")
+      ->check(CLI::IsMember({"basic", "valence5"}));
   cmd->add_option("--feature-angle", s.feature_angle,
                   "Input edges whose faces' normals differ by more than this (degrees) are creases the hex "
                   "boundary is snapped onto (default 45; 0: no snapping)")

@@ -121,7 +121,7 @@ struct Parser {
 SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   Parser p{source_name};
   if (!j.is_object()) p.fail("", "the config must be a JSON object");
-  p.only_keys(j, "", {"min", "max", "cuts", "slices", "allow_holes", "tet_size", "repair", "trim_regions", "description", "model"});
+  p.only_keys(j, "", {"min", "max", "cuts", "slices", "allow_holes", "tet_size", "repair", "trim_regions", "bifurcation", "description", "model"});
   SweepConfig c;
   c.source = source_name;
   const bool has_min = j.contains("min"), has_max = j.contains("max");
@@ -150,6 +150,12 @@ SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   if (j.contains("trim_regions")) {
     if (!j["trim_regions"].is_boolean()) p.fail("trim_regions", "expected true or false");
     c.trim_regions = j["trim_regions"].get<bool>();
+  }
+  if (j.contains("bifurcation")) {
+    const json& b = j["bifurcation"];
+    if (!b.is_string() || (b.get<std::string>() != "basic" && b.get<std::string>() != "valence5"))
+      p.fail("bifurcation", "expected \"basic\" or \"valence5\"");
+    c.bifurcation = b.get<std::string>();
   }
   if (j.contains("repair")) {
     if (!j["repair"].is_boolean()) p.fail("repair", "expected true or false");

@@ -68,6 +68,9 @@ struct SweepConfig {
   // Trim min/max regions that bulge far beyond the disk their rim spans to
   // their outer caps (field/trim_regions.h); "trim_regions" in the JSON file.
   bool trim_regions = true;
+  // Junctions of a branching sweep: "basic" or "valence5" ("bifurcation" in
+  // the JSON file, --bifurcation on the command line; sweep/assemble_hexes.h).
+  std::string bifurcation = "basic";
   std::string source = "<config>";  // file name used in error messages
   // Automatic default only: end-region radius relative to the bounding-box
   // diagonal (field/constraints.h). Not read from the JSON file.
@@ -79,7 +82,7 @@ struct SweepConfig {
 // on unknown keys, wrong types, non-finite numbers, negative indices, a
 // non-positive radius, a zero normal, slices outside [1, 100000], or only one of
 // "min"/"max" given without "cuts". Allowed top-level keys: min, max, cuts,
-// slices, allow_holes, tet_size, repair, trim_regions, description, model. A cut is
+// slices, allow_holes, tet_size, repair, trim_regions, bifurcation, description, model. A cut is
 // {"point": [x, y, z], "normal": [nx, ny, nz], "radius": r}, all three required.
 SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
 

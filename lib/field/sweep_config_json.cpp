@@ -70,6 +70,7 @@ json sweep_config_json(const SweepConfig& config, const std::string& description
   j["allow_holes"] = config.allow_holes;
   j["repair"] = config.repair;
   j["trim_regions"] = config.trim_regions;
+  j["bifurcation"] = config.bifurcation;
   return j;
 }
 

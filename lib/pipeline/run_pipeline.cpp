@@ -70,6 +70,7 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   if (r.branching) {
     const BranchingSummary& b = *r.branching;
     HexReport::Branching xb;
+    xb.bifurcation = b.bifurcation;
     auto event_name = [&](int e) {
       return std::string(b.structure.events[size_t(e)].kind == SweepEvent::Kind::split ? "split " : "merge ") +
              std::to_string(e);
@@ -94,7 +95,11 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
       x.value = ev.value;
       x.below = ev.below;
       x.above = ev.above;
-      if (e < b.junctions.size()) x.hexes = b.junctions[e].hexes, x.crotch_hexes = b.junctions[e].crotch_hexes;
+      if (e < b.junctions.size()) {
+        x.hexes = b.junctions[e].hexes;
+        x.crotch_hexes = b.junctions[e].crotch_hexes;
+        x.bridge_hexes = b.junctions[e].bridge_hexes;
+      }
       xb.events.push_back(x);
     }
     hx.branching = xb;
@@ -287,6 +292,13 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
     config.validation.on_valid = [file](const ValidatedSurface& v) { write_surface(file, v.mesh); };
   }
   config.hex.assemble.ends = parse_sweep_end(s.ends);
+  if (!s.bifurcation.empty()) {
+    if (s.bifurcation != "basic" && s.bifurcation != "valence5")
+      throw ConfigError("--bifurcation must be basic or valence5 (got \"" + s.bifurcation + "\")");
+    config.sweep.bifurcation = s.bifurcation;  // so sweep.json reproduces the run
+  }
+  config.hex.assemble.bifurcation =
+      config.sweep.bifurcation == "valence5" ? BifurcationStyle::valence5 : BifurcationStyle::basic;
   if (!(s.feature_angle >= 0 && s.feature_angle < 180))
     throw ConfigError("--feature-angle must be in [0, 180) degrees (0: no feature snapping)");
   config.hex.feature_angle = s.feature_angle;

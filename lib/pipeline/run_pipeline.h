@@ -34,6 +34,7 @@ struct HexmeshSettings {
   bool repair = false;           // --repair (or "repair": true in the config): repair the input first
   std::string repaired_surface;  // --repaired-surface: write the repaired, validated surface here
   std::string ends = "auto";  // sweep ends: "auto", "cap" or "padded" (sweep/padded_end.h)
+  std::string bifurcation;    // "basic" or "valence5" (sweep/assemble_hexes.h); empty: the config's, else basic
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
   double search_budget = 0;   // seconds of automatic-candidate screening (automatic_budget_seconds); 0: none
   bool ascii = false;         // .vtu/.vtp with ASCII data arrays instead of zlib-compressed binary

@@ -202,8 +202,8 @@ nlohmann::json to_json(const RunReport& r) {
                             {"resolution", x.resolution}, {"start", x.start}, {"end", x.end}});
       for (const auto& e : b->events)
         events.push_back({{"kind", e.kind}, {"u", number(e.value)}, {"below", e.below}, {"above", e.above},
-                          {"hexes", e.hexes}, {"crotch_hexes", e.crotch_hexes}});
-      j["hex"]["branching"] = {{"branches", branches}, {"events", events}};
+                          {"hexes", e.hexes}, {"crotch_hexes", e.crotch_hexes}, {"bridge_hexes", e.bridge_hexes}});
+      j["hex"]["branching"] = {{"bifurcation", b->bifurcation}, {"branches", branches}, {"events", events}};
     }
   } else {
     j["hex"] = nullptr;
@@ -458,6 +458,10 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       const json& bs = rd.need(*br, "hex.branching", "branches");
       const json& es = rd.need(*br, "hex.branching", "events");
       if (!bs.is_array() || !es.is_array()) rd.fail("hex.branching", "branches and events must be arrays");
+      if (const json* st = rd.maybe(*br, "bifurcation")) {
+        if (!st->is_string()) rd.fail("hex.branching.bifurcation", "must be a string");
+        xb.bifurcation = st->get<std::string>();
+      }
       auto ints = [&](const json& a, const std::string& path) {
         std::vector<int> v;
         if (!a.is_array()) rd.fail(path, "must be an array of integers");
@@ -496,6 +500,7 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
         x_e.above = ints(rd.need(e, path, "above"), path + ".above");
         x_e.hexes = int(rd.integer(e, path, "hexes"));
         x_e.crotch_hexes = int(rd.integer(e, path, "crotch_hexes"));
+        if (e.contains("bridge_hexes")) x_e.bridge_hexes = int(rd.integer(e, path, "bridge_hexes"));
         xb.events.push_back(x_e);
       }
       x.branching = xb;

@@ -116,8 +116,9 @@ struct HexReport {
       std::string kind;          // "split" or "merge"
       double value = 0;          // u between the two slices it lies between
       std::vector<int> below, above;  // branch ids
-      int hexes = 0, crotch_hexes = 0;  // of its junction
+      int hexes = 0, crotch_hexes = 0, bridge_hexes = 0;  // of its junction
     };
+    std::string bifurcation = "basic";  // junction style: "basic" or "valence5" (paper Fig. 8)
     std::vector<Branch> branches;
     std::vector<Event> events;
   };

@@ -18,6 +18,12 @@ namespace hexsweep {
 // (padded_end.h); `automatic` pads an end whose rim angle exceeds padding_angle.
 enum class SweepEnd { automatic, cap, padded };
 
+// How a branching sweep joins the layouts at a split or merge
+// (bifurcation_junction.h): `basic` puts one saddle patch between two parts
+// (a valence-6 boundary node on each side), `valence5` two with a bridge
+// block between them (two valence-5 nodes each side; paper §5, Fig. 8).
+enum class BifurcationStyle { basic, valence5 };
+
 struct AssembleConfig {
   int n_w = 0;              // hex layers along the sweep; 0: from arc length (below)
   double layer_scale = 1.0; // with n_w = 0: layer thickness / mean in-slice edge length
@@ -25,6 +31,7 @@ struct AssembleConfig {
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
   SweepEnd ends = SweepEnd::automatic;  // both ends
+  BifurcationStyle bifurcation = BifurcationStyle::basic;  // branching sweeps only
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where
                                  // end_rim_angle (two cells) exceeds 180 - 2 (180 - padding_angle)
 };

@@ -31,18 +31,23 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
   if (n_parts < 2) throw InternalError("add_junction: a bifurcation needs at least two parts");
   if (int(spec.whole.vertex.size()) != TW.vertex_count || int(spec.whole_inward.size()) != TW.vertex_count)
     throw InternalError("add_junction: whole layout vertex map has the wrong size");
+  const int bridge = std::max(0, spec.bridge);
+  // offset[m]: W's column where part m starts; the bridge columns of cut c
+  // lie between offset[c] + n_u(c) and offset[c + 1].
   std::vector<int> offset(size_t(n_parts) + 1, 0);
   std::vector<LayoutTopology> TP;
   for (int m = 0; m < n_parts; ++m) {
     const LayoutResolution& r = spec.parts[size_t(m)].resolution;
     if (r.n_v != nv || r.n_ring != nr || r.n_u < 1)
-      throw InternalError("add_junction: part " + std::to_string(m) + " does not share the whole's n_v and n_ring");
+      throw InternalError("add_junction: part " + std::to_string(m) +
+                          " does not share the whole's n_v and n_ring");
     TP.push_back(layout_topology(r));
     if (int(spec.parts[size_t(m)].vertex.size()) != TP.back().vertex_count)
       throw InternalError("add_junction: part vertex map has the wrong size");
-    offset[size_t(m) + 1] = offset[size_t(m)] + r.n_u;
+    offset[size_t(m) + 1] = offset[size_t(m)] + r.n_u + (m + 1 < n_parts ? bridge : 0);
   }
-  if (offset[size_t(n_parts)] != nu) throw InternalError("add_junction: the parts' n_u do not add up to the whole's");
+  if (offset[size_t(n_parts)] != nu)
+    throw InternalError("add_junction: the parts' n_u and the bridges do not add up to the whole's n_u");
 
   const std::vector<int> perim_w = perimeter_index(TW);
   auto wpos = [&](int w) { return V[size_t(spec.whole.vertex[size_t(w)])]; };
@@ -78,72 +83,86 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
     }
   }
 
-  // Arches: one per cut, arch[c][r][i] mesh vertex.
-  std::vector<std::vector<std::vector<int>>> arch(static_cast<size_t>(n_parts - 1));
+  // Arches: one per W column from the left to the right end of each cut's
+  // bridge, arch[c][a][r][i] mesh vertex (basic: one arch per cut).
+  using Arch = std::vector<std::vector<int>>;
+  std::vector<std::vector<Arch>> arch(static_cast<size_t>(n_parts - 1));
   std::vector<Vec3> push_to;  // pushed positions of the cut columns (applied after the rays)
   std::vector<int> push_ids;
   for (int c = 0; c + 1 < n_parts; ++c) {
-    const int s = offset[size_t(c) + 1];
-    auto& A = arch[size_t(c)];
-    A.assign(size_t(nr) + 1, std::vector<int>(size_t(nv) + 1, -1));
-    for (int i = 0; i <= nv; ++i) A[0][size_t(i)] = spec.whole.vertex[size_t(TW.inner_id(s, i))];
-    const int k_bottom = perim_w[size_t(TW.inner_id(s, 0))], k_top = perim_w[size_t(TW.inner_id(s, nv))];
-    for (int r = 1; r <= nr; ++r) {
-      A[size_t(r)][0] = spec.whole.vertex[size_t(TW.ring_id(r, k_bottom))];
-      A[size_t(r)][size_t(nv)] = spec.whole.vertex[size_t(TW.ring_id(r, k_top))];
-    }
-    // Top row: the separatrix across the saddle, where the surface turns from
-    // one part to the other. Column vertex i is joined to the surface vertex
-    // i of part c's crotch side and to vertex nv - i of part c + 1's, so its
-    // ray aims at their midpoint, in the gap between the parts, and stops at
-    // the first surface it meets (the web between them). Aiming along the
-    // sweep at W's end instead goes wrong where W's layouts slide along the
-    // slice from one level to the next (a short branch between two events):
-    // the rays then lean over and leave through a part's tip.
+    const int s_left = offset[size_t(c) + 1] - bridge;
+    // Top rows: the separatrix across the saddle, where the surface turns
+    // from one part to the other. Column vertex i is joined to the surface
+    // vertex i of part c's crotch side and to vertex nv - i of part c + 1's;
+    // the ray of arch a aims at the point a fraction t_a of the way between
+    // them (basic: the midpoint), in the gap between the parts, and stops at
+    // the first surface it meets (the web between them). With a bridge the
+    // web is shared out as the crotch stacks' K layers, `bridge` cells, K
+    // layers. Aiming along the sweep at W's end instead goes wrong where W's
+    // layouts slide along the slice from one level to the next (a short
+    // branch between two events): the rays then lean over and leave through
+    // a part's tip.
     const LayoutTopology& TA = TP[size_t(c)];
     const LayoutTopology& TB = TP[size_t(c) + 1];
-    std::vector<Vec3> origins, dirs, aims;
-    for (int i = 1; i < nv; ++i) {
-      const Vec3 o = wpos(TW.inner_id(s, i));
-      const int a = spec.parts[size_t(c)].vertex[size_t(TA.ring_id(nr, (TA.corner_offset[1] + i) % TA.loop_length()))];
-      const int b =
-          spec.parts[size_t(c) + 1].vertex[size_t(TB.ring_id(nr, (TB.corner_offset[3] + nv - i) % TB.loop_length()))];
-      const Vec3 aim = 0.5 * (V[size_t(a)] + V[size_t(b)]);
-      Vec3 d = aim - o;
-      if (!(d.norm() > 0)) d = o - V[size_t(spec.whole_inward[size_t(TW.inner_id(s, i))])];
-      origins.push_back(o);
-      dirs.push_back(d.normalized());
-      aims.push_back(aim);
-    }
-    std::vector<Vec3> top = first_exits(origins, dirs, projector, &stats.ray_misses);
-    // Where the parts touch there is no gap: a ray that runs far past its aim
-    // takes the surface point closest to the aim instead.
-    for (size_t q = 0; q < top.size(); ++q)
-      if ((top[q] - origins[q]).norm() > 2 * (aims[q] - origins[q]).norm()) top[q] = projector.closest(aims[q]).point;
-    for (int i = 1; i < nv; ++i) A[size_t(nr)][size_t(i)] = new_vertex(top[size_t(i) - 1]);
-    // Push the column back into W's branch (paper: P0P1 pushed down along -grad u).
-    for (int i = 0; i <= nv; ++i) {
-      const int w = TW.inner_id(s, i);
-      const Vec3 p = wpos(w), in = V[size_t(spec.whole_inward[size_t(w)])];
-      push_ids.push_back(spec.whole.vertex[size_t(w)]);
-      push_to.push_back(p + 0.5 * (in - p));
+    for (int a = 0; a <= bridge; ++a) {
+      const int s = s_left + a;
+      const double t_a = double(K + a) / double(2 * K + bridge);
+      Arch A(size_t(nr) + 1, std::vector<int>(size_t(nv) + 1, -1));
+      for (int i = 0; i <= nv; ++i) A[0][size_t(i)] = spec.whole.vertex[size_t(TW.inner_id(s, i))];
+      const int k_bottom = perim_w[size_t(TW.inner_id(s, 0))], k_top = perim_w[size_t(TW.inner_id(s, nv))];
+      for (int r = 1; r <= nr; ++r) {
+        A[size_t(r)][0] = spec.whole.vertex[size_t(TW.ring_id(r, k_bottom))];
+        A[size_t(r)][size_t(nv)] = spec.whole.vertex[size_t(TW.ring_id(r, k_top))];
+      }
+      std::vector<Vec3> origins, dirs, aims;
+      for (int i = 1; i < nv; ++i) {
+        const Vec3 o = wpos(TW.inner_id(s, i));
+        const int va = spec.parts[size_t(c)]
+                           .vertex[size_t(TA.ring_id(nr, (TA.corner_offset[1] + i) % TA.loop_length()))];
+        const int vb = spec.parts[size_t(c) + 1]
+                           .vertex[size_t(TB.ring_id(nr, (TB.corner_offset[3] + nv - i) % TB.loop_length()))];
+        const Vec3 aim = (1 - t_a) * V[size_t(va)] + t_a * V[size_t(vb)];
+        Vec3 d = aim - o;
+        if (!(d.norm() > 0)) d = o - V[size_t(spec.whole_inward[size_t(TW.inner_id(s, i))])];
+        origins.push_back(o);
+        dirs.push_back(d.normalized());
+        aims.push_back(aim);
+      }
+      std::vector<Vec3> top = first_exits(origins, dirs, projector, &stats.ray_misses);
+      // Where the parts touch there is no gap: a ray that runs far past its
+      // aim takes the surface point closest to the aim instead.
+      for (size_t q = 0; q < top.size(); ++q)
+        if ((top[q] - origins[q]).norm() > 2 * (aims[q] - origins[q]).norm())
+          top[q] = projector.closest(aims[q]).point;
+      for (int i = 1; i < nv; ++i) A[size_t(nr)][size_t(i)] = new_vertex(top[size_t(i) - 1]);
+      // Push the column back into W's branch (paper: P0P1 pushed down along
+      // -grad u), which keeps the arch's corners at the ring off 180 degrees.
+      for (int i = 0; i <= nv; ++i) {
+        const int w = TW.inner_id(s, i);
+        const Vec3 p = wpos(w), in = V[size_t(spec.whole_inward[size_t(w)])];
+        push_ids.push_back(spec.whole.vertex[size_t(w)]);
+        push_to.push_back(p + 0.5 * (in - p));
+      }
+      arch[size_t(c)].push_back(std::move(A));
     }
   }
   for (size_t k = 0; k < push_ids.size(); ++k) V[size_t(push_ids[k])] = push_to[k];
-  for (auto& A : arch) {
-    // Coons patch of the four sides for the interior.
-    for (int r = 1; r < nr; ++r)
-      for (int i = 1; i < nv; ++i) {
-        const double rho = double(r) / nr, sig = double(i) / nv;
-        const Vec3 b = V[size_t(A[0][size_t(i)])], t = V[size_t(A[size_t(nr)][size_t(i)])];
-        const Vec3 l = V[size_t(A[size_t(r)][0])], rr = V[size_t(A[size_t(r)][size_t(nv)])];
-        const Vec3 b0 = V[size_t(A[0][0])], b1 = V[size_t(A[0][size_t(nv)])];
-        const Vec3 t0 = V[size_t(A[size_t(nr)][0])], t1 = V[size_t(A[size_t(nr)][size_t(nv)])];
-        const Vec3 p = (1 - rho) * b + rho * t + (1 - sig) * l + sig * rr -
-                       ((1 - rho) * (1 - sig) * b0 + (1 - rho) * sig * b1 + rho * (1 - sig) * t0 + rho * sig * t1);
-        A[size_t(r)][size_t(i)] = new_vertex(p);
-      }
-  }
+  for (auto& cut : arch)
+    for (Arch& A : cut) {
+      // Coons patch of the four sides for the interior.
+      for (int r = 1; r < nr; ++r)
+        for (int i = 1; i < nv; ++i) {
+          const double rho = double(r) / nr, sig = double(i) / nv;
+          const Vec3 b = V[size_t(A[0][size_t(i)])], t = V[size_t(A[size_t(nr)][size_t(i)])];
+          const Vec3 l = V[size_t(A[size_t(r)][0])], rr = V[size_t(A[size_t(r)][size_t(nv)])];
+          const Vec3 b0 = V[size_t(A[0][0])], b1 = V[size_t(A[0][size_t(nv)])];
+          const Vec3 t0 = V[size_t(A[size_t(nr)][0])], t1 = V[size_t(A[size_t(nr)][size_t(nv)])];
+          const Vec3 p =
+              (1 - rho) * b + rho * t + (1 - sig) * l + sig * rr -
+              ((1 - rho) * (1 - sig) * b0 + (1 - rho) * sig * b1 + rho * (1 - sig) * t0 + rho * sig * t1);
+          A[size_t(r)][size_t(i)] = new_vertex(p);
+        }
+    }
 
   // W-to-part stacks: layer k of part m's vertex v (k = 0: W, k = K: part).
   std::vector<std::vector<std::vector<int>>> stack(static_cast<size_t>(n_parts));  // [m][v][k]
@@ -177,7 +196,8 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
     for (int side : {1, 3}) {
       const bool faces = side == 1 ? m + 1 < n_parts : m > 0;
       if (!faces) continue;
-      const auto& A = arch[size_t(side == 1 ? m : m - 1)];
+      // Side 1 faces the left arch of cut m, side 3 the right arch of cut m - 1.
+      const Arch& A = side == 1 ? arch[size_t(m)].front() : arch[size_t(m) - 1].back();
       std::vector<std::array<int, 2>> ri(size_t(T.vertex_count), {-1, -1});
       for (int r = 0; r <= nr; ++r)
         for (int i = 0; i <= nv; ++i) {
@@ -237,9 +257,26 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
       }
     }
   }
-  if (stats.hexes != K * int(TW.quads.rows()))
+  // Bridges: the hexes between consecutive arches of a cut, on W's quads
+  // between the cut's two columns (inner strip at r = 0, ring strips at the
+  // arches' sides) and under the web between the arches' top rows.
+  for (const auto& cut : arch)
+    for (size_t a = 0; a + 1 < cut.size(); ++a)
+      for (int r = 0; r < nr; ++r)
+        for (int i = 0; i < nv; ++i) {
+          const Arch &P = cut[a], &Q = cut[a + 1];
+          add_hex({P[size_t(r)][size_t(i)], P[size_t(r)][size_t(i) + 1], P[size_t(r) + 1][size_t(i) + 1],
+                   P[size_t(r) + 1][size_t(i)]},
+                  {Q[size_t(r)][size_t(i)], Q[size_t(r)][size_t(i) + 1], Q[size_t(r) + 1][size_t(i) + 1],
+                   Q[size_t(r) + 1][size_t(i)]},
+                  9);
+          ++stats.bridge_hexes;
+        }
+  const int bridge_quads = (n_parts - 1) * bridge * (nv + 2 * nr);
+  if (stats.hexes != K * (int(TW.quads.rows()) - bridge_quads))
     throw InternalError("add_junction: " + std::to_string(stats.hexes / K) + " of the whole layout's " +
-                        std::to_string(TW.quads.rows()) + " quads were continued");
+                        std::to_string(int(TW.quads.rows()) - bridge_quads) +
+                        " quads outside the bridges were continued");
   for (int v : to_project) V[size_t(v)] = projector.closest(V[size_t(v)]).point;
   return stats;
 }

@@ -22,6 +22,15 @@
 // the crotch stacks share their sides with the neighbouring W-to-part stacks
 // and their bottoms (the arch) with the crotch stack of the other part. The
 // surface points R0, R1 become valence-6 boundary nodes as in the paper.
+//
+// Valence-5 variant (paper §5, Fig. 8; `bridge` > 0): the parts are cut
+// `bridge` columns apart, s_L = s and s_R = s + bridge. Every W column from
+// s_L to s_R gets an arch (their top rows spread over the web between the
+// parts), the crotch stacks of the two parts face the outermost arches, and
+// the hexes between consecutive arches form a bridge block whose bottom is
+// W's strip between the cuts (inner quads and both ring strips) and whose top
+// is the web. Each valence-6 node R0 (R1) splits into two valence-5 nodes,
+// one per outermost arch. W's n_u is then the parts' sum plus `bridge` per cut.
 // Node order follows layer k -> k + 1 from W; the caller orients the whole mesh
 // consistently afterwards (orient_hexes.h).
 #include <array>
@@ -42,15 +51,16 @@ struct JunctionSpec {
   std::vector<int> whole_inward;     // per whole vertex: the mesh vertex one layer into W's branch
   std::vector<JunctionLayout> parts; // along W's i; n_v and n_ring equal W's, n_u summing to W's
   int layers = 1;
+  int bridge = 0;  // W columns between the two parts at each cut: 0 basic, >= 1 valence-5 (Fig. 8)
 };
 
 struct JunctionStats {
-  int hexes = 0, crotch_hexes = 0, new_vertices = 0, ray_misses = 0;
+  int hexes = 0, crotch_hexes = 0, bridge_hexes = 0, new_vertices = 0, ray_misses = 0;
 };
 
 // Appends the junction's new vertices to V (moving W's cut columns back by half
 // a layer) and its hexes to H and hex_patch (7: W-to-part stacks, 8: crotch
-// stacks). Preconditions: the mesh vertex ids in `spec` index V; `projector`
+// stacks, 9: bridges). Preconditions: the mesh vertex ids in `spec` index V; `projector`
 // built on the closed surface. Throws InternalError on inconsistent sizes.
 JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& projector, std::vector<Vec3>& V,
                            std::vector<std::array<int, 8>>& H, std::vector<int>& hex_patch);

@@ -339,9 +339,13 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
     targets[size_t(b)] = {std::max(1.0, (a - d) / h), std::max(1.0, (c - d) / h), double(sc.curves.size())};
     rings.push_back(d / h);
   }
+  // Valence-5 junctions keep one W column between two parts (the bridge).
+  const int bridge = assemble.bifurcation == BifurcationStyle::valence5 ? 1 : 0;
+  out.summary.bifurcation = bridge > 0 ? "valence5" : "basic";
   std::vector<SizeJunction> sj;
   for (const EventPlan& P : plans) {
     SizeJunction j;
+    j.extra_u = bridge * (int(P.parts.size()) - 1);
     j.whole = P.whole;
     j.whole_turned = P.whole_turn % 2 == 1;
     j.parts = P.parts;
@@ -455,6 +459,7 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       spec.parts.push_back(std::move(part));
     }
     spec.layers = std::max(1, int(std::lround(gap / (h * std::max(1e-6, assemble.layer_scale)))));
+    spec.bridge = bridge;
     try {
       out.summary.junctions.push_back(add_junction(spec, projector, V, H, patch));
     } catch (const InternalError& err) {

@@ -43,6 +43,7 @@ struct BranchingSummary {
   std::vector<int> layers;                   // hex layers per branch
   std::vector<JunctionStats> junctions;      // per event
   int flipped_hexes = 0;                     // turned over by orient_hexes
+  std::string bifurcation = "basic";         // junction style: "basic" or "valence5"
 };
 
 struct BranchingSweep {

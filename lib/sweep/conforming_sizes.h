@@ -7,8 +7,9 @@
 // depth n_ring shared by the whole sweep. A bifurcation splits one layout W
 // (possibly renumbered by a quarter turn: then its n_u, n_v swap roles) along
 // columns into parts P_1..P_n, so
-//     U(W) = U(P_1) + ... + U(P_n)   and   V(W) = V(P_1) = ... = V(P_n),
-// U, V being n_u, n_v in the numbering the junction uses. Given real-valued
+//     U(W) = U(P_1) + ... + U(P_n) + e   and   V(W) = V(P_1) = ... = V(P_n),
+// U, V being n_u, n_v in the numbering the junction uses and e the columns of
+// W that no part continues (the bridges of the valence-5 variant). Given real-valued
 // targets (the cells a branch would get on its own), solve_conforming_sizes
 // returns positive integers meeting every such constraint that minimise
 //     sum_b weight_b ((n_u - t_u)^2 + (n_v - t_v)^2):
@@ -30,6 +31,7 @@ struct SizeJunction {
   bool whole_turned = false;    // its numbering is turned a quarter at the junction
   std::vector<int> parts;       // in order along the whole's u direction
   std::vector<char> part_turned;  // per part
+  int extra_u = 0;                // W columns between the parts (bridges), >= 0
 };
 
 // Result: per branch {n_u, n_v} in the branch's own numbering. Throws

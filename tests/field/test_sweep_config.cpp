@@ -42,6 +42,8 @@ TEST(SweepConfig, ParsesAllSelectors) {
   EXPECT_TRUE(c.allow_holes);
   EXPECT_TRUE(c.trim_regions);  // the default
   EXPECT_FALSE(parse_sweep_config(nlohmann::json::parse(R"({"trim_regions": false})"), "x").trim_regions);
+  EXPECT_EQ(c.bifurcation, "basic");  // the default
+  EXPECT_EQ(parse_sweep_config(nlohmann::json::parse(R"({"bifurcation": "valence5"})"), "x").bifurcation, "valence5");
   EXPECT_FALSE(c.automatic());
   EXPECT_TRUE(parse_sweep_config(nlohmann::json::parse("{}"), "x").automatic());
 }
@@ -72,6 +74,8 @@ TEST(SweepConfig, SyntaxErrorsAreClear) {
       {R"({"slices": "many"})", "slices: expected an integer"},
       {R"({"allow_holes": 1})", "allow_holes: expected true or false"},
       {R"({"trim_regions": "yes"})", "trim_regions: expected true or false"},
+      {R"({"bifurcation": "valence6"})", "bifurcation: expected \"basic\" or \"valence5\""},
+      {R"({"bifurcation": 5})", "bifurcation: expected \"basic\" or \"valence5\""},
       {R"([1, 2])", "must be a JSON object"},
   };
   for (const Case& c : cases) {

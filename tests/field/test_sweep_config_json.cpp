@@ -30,7 +30,8 @@ TEST(SweepConfigJson, EverySelectorKindRoundTrips) {
                                        {"geodesic": {"center": [1e-17, -2.5, 3.0000000000000004], "radius": 0.125}}],
                                "max": [{"all": [{"halfspace": {"normal": [0, 0, 2], "offset": 3}},
                                                 {"nearest": [1, 2, 3]}]}],
-                               "slices": 77, "tet_size": 0.05, "repair": true, "trim_regions": false})";
+                               "slices": 77, "tet_size": 0.05, "repair": true, "trim_regions": false,
+                               "bifurcation": "valence5"})";
   const SweepConfig a = parse_sweep_config(nlohmann::json::parse(text), "a.json");
   ASSERT_EQ(a.min[2].kind, Selector::Kind::geodesic);
   const nlohmann::json written = sweep_config_json(a, "round trip");
@@ -41,6 +42,7 @@ TEST(SweepConfigJson, EverySelectorKindRoundTrips) {
   EXPECT_EQ(b.tet_size, 0.05);
   EXPECT_TRUE(b.repair);
   EXPECT_FALSE(b.trim_regions);
+  EXPECT_EQ(b.bifurcation, "valence5");
   ASSERT_EQ(b.min.size(), 3u);
   EXPECT_EQ(b.min[0].vertices, (std::vector<int>{3, 1}));
   EXPECT_EQ(b.min[2].center, Vec3(1e-17, -2.5, 3.0000000000000004));

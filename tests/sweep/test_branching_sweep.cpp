@@ -37,13 +37,14 @@ struct Checked {
 
 // Faces shared by more than two hexes fail the test; boundary faces must lie
 // on the input surface; the hexes must form one connected piece.
-Checked run(const std::string& name) {
+Checked run(const std::string& name, BifurcationStyle style = BifurcationStyle::basic) {
   const auto shapes_list = shapes::branching_shapes();
   const auto it = std::find_if(shapes_list.begin(), shapes_list.end(),
                                [&](const shapes::RobustShape& s) { return s.name == name; });
   EXPECT_NE(it, shapes_list.end());
   HexmeshPipelineConfig config;
   config.sweep = parse_sweep_config(nlohmann::json::parse(it->config_json), name);
+  config.hex.assemble.bifurcation = style;
   Checked c;
   c.r = run_hexmesh_pipeline(it->surface, name, config);
   const HexMesh& m = c.r.hex.mesh;
@@ -81,6 +82,25 @@ Checked run(const std::string& name) {
   return c;
 }
 
+// Boundary vertices by the number of boundary quads around them.
+std::map<int, int> boundary_valences(const HexMesh& m) {
+  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::map<std::array<int, 4>, int> count;
+  for (int h = 0; h < m.H.rows(); ++h)
+    for (const auto& f : faces) {
+      std::array<int, 4> k = {m.H(h, f[0]), m.H(h, f[1]), m.H(h, f[2]), m.H(h, f[3])};
+      std::sort(k.begin(), k.end());
+      ++count[k];
+    }
+  std::map<int, int> quads_at;
+  for (const auto& [k, n] : count)
+    if (n == 1)
+      for (int v : k) ++quads_at[v];
+  std::map<int, int> histogram;
+  for (const auto& [v, n] : quads_at) ++histogram[n];
+  return histogram;
+}
+
 int count_patch(const HexStageResult& h, int patch) { return int((h.sweep.hex_patch.array() == patch).count()); }
 
 void expect_clean(const Checked& c, double min_sj) {
@@ -112,6 +132,35 @@ TEST(BranchingSweep, YSplitsIntoTwoBranches) {
   EXPECT_EQ(turned ? res[size_t(w)].n_v : res[size_t(w)].n_u, res[size_t(a)].n_u + res[size_t(b)].n_u);
   EXPECT_EQ(res[size_t(a)].n_v, res[size_t(b)].n_v);
   expect_clean(c, 0.15);
+  // The basic junction: one valence-6 boundary node on each side of the
+  // crotch (paper Fig. 8b, left), cap corners of valence 3, the rest regular.
+  const auto v = boundary_valences(c.r.hex.mesh);
+  EXPECT_EQ(v.count(6) ? v.at(6) : 0, 2);
+  for (const auto& [n, count] : v) EXPECT_TRUE(n == 3 || n == 4 || n == 6) << count << " boundary vertices of valence " << n;
+}
+
+// Paper §5, Fig. 8: the basic junction leaves one valence-6 node on each side
+// of the crotch (where six boundary quads meet); the valence-5 variant puts a
+// bridge block between two saddle patches, which splits each of them into two
+// valence-5 nodes. The rest of the boundary is regular (valence 4) except the
+// cap corners (valence 3).
+TEST(BranchingSweep, Valence5JunctionSplitsEachValence6NodeIntoTwo) {
+  // (The basic junction's two valence-6 nodes are checked in YSplitsIntoTwoBranches.)
+  const Checked c = run("y_split", BifurcationStyle::valence5);
+  ASSERT_TRUE(c.r.branching);
+  const auto v = boundary_valences(c.r.hex.mesh);
+  EXPECT_EQ(v.count(6), 0u);
+  EXPECT_EQ(v.count(5) ? v.at(5) : 0, 4);
+  for (const auto& [n, count] : v) EXPECT_TRUE(n >= 3 && n <= 5) << count << " boundary vertices of valence " << n;
+  // The parent keeps one column more than its children: the bridge.
+  const SweepStructure& s = c.r.branching->structure;
+  const auto& res = c.r.branching->resolution;
+  const int w = s.events[0].below[0], a = s.events[0].above[0], b = s.events[0].above[1];
+  const int sum = res[size_t(a)].n_u + res[size_t(b)].n_u + 1;
+  EXPECT_TRUE(res[size_t(w)].n_u == sum || res[size_t(w)].n_v == sum);
+  EXPECT_EQ(count_patch(c.r.hex, 9), res[size_t(a)].n_v * res[size_t(w)].n_ring);  // one bridge column
+  expect_clean(c, 0.15);
+  EXPECT_FALSE(multipatch_conflict(c.r.hex.base_complex.blocks).has_value());
 }
 
 TEST(BranchingSweep, YMergesTwoBranchesIntoOne) {
