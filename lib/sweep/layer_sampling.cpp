@@ -28,16 +28,43 @@ std::vector<double> chain_arc_length(const std::vector<SliceLayout>& chain) {
   return s;
 }
 
-int default_layer_count(const std::vector<SliceLayout>& chain, double scale) {
-  if (chain.empty()) throw InternalError("default_layer_count: empty chain");
-  const double length = chain_arc_length(chain).back();
-  // Sample the in-slice size at a few layouts: sizes vary smoothly along a sweep.
+namespace {
+// The chain's mean in-slice size, sampled at a few layouts: sizes vary
+// smoothly along a sweep.
+double sampled_edge(const std::vector<SliceLayout>& chain) {
   double h = 0;
   const int samples = std::min<int>(int(chain.size()), 9);
   for (int k = 0; k < samples; ++k) {
     const size_t i = samples == 1 ? 0 : size_t(std::lround(double(k) * double(chain.size() - 1) / (samples - 1)));
     h += mean_layout_edge(chain[i]) / samples;
   }
+  return h;
+}
+}  // namespace
+
+std::vector<double> graded_arc_length(const std::vector<SliceLayout>& chain) {
+  std::vector<double> s = chain_arc_length(chain);
+  const double h_mean = sampled_edge(chain);
+  if (!(h_mean > 0)) return s;
+  std::vector<double> h(chain.size());
+  for (size_t i = 0; i < chain.size(); ++i) h[i] = mean_layout_edge(chain[i]);
+  // Layers may be up to kAspect times thicker than the local cells are wide
+  // before they are graded: the ordinary size variation along a sweep then
+  // changes nothing (the factor is exactly 1, positions stay bit for bit).
+  constexpr double kAspect = 1.5;
+  std::vector<double> g(chain.size(), 0.0);
+  for (size_t i = 1; i < chain.size(); ++i) {
+    const double local = kAspect * 0.5 * (h[i - 1] + h[i]);
+    const double ds = s[i] - s[i - 1];
+    g[i] = g[i - 1] + (local < h_mean && local > 0 ? ds * (h_mean / local) : ds);
+  }
+  return g;
+}
+
+int default_layer_count(const std::vector<SliceLayout>& chain, double scale) {
+  if (chain.empty()) throw InternalError("default_layer_count: empty chain");
+  const double length = graded_arc_length(chain).back();
+  const double h = sampled_edge(chain);
   if (!(h > 0) || !(scale > 0)) return 1;
   return std::max(1, int(std::lround(length / (scale * h))));
 }
@@ -59,7 +86,7 @@ SliceLayout blend(const SliceLayout& a, const SliceLayout& b, double t) {
 
 std::vector<SliceLayout> resample_layouts(const std::vector<SliceLayout>& chain, int n_w) {
   if (chain.empty() || n_w < 1) throw InternalError("resample_layouts: empty chain or n_w < 1");
-  const std::vector<double> s = chain_arc_length(chain);
+  const std::vector<double> s = graded_arc_length(chain);
   std::vector<SliceLayout> out;
   out.reserve(size_t(n_w) + 1);
   if (chain.size() == 1 || !(s.back() > 0)) throw TopologyError("sweep has zero length: cannot stack hex layers");

@@ -82,6 +82,41 @@ TEST(LayerSampling, EqualArcLengthSpacingOnUnevenSlices) {
   EXPECT_NEAR(4.0 / n, h, 0.5 * h);
 }
 
+TEST(LayerSampling, LayersThinWhereTheSlicesShrinkToATip) {
+  // A tube of radius 1 for its first half, then narrowing to a tenth at the
+  // end (a finger or ear tip). Uniform arc length would keep layers as thick
+  // as in the middle where the cells are ten times smaller; graded, no layer
+  // is more than 1.5 times thicker than its cells are wide (plus the
+  // interpolation between slices), and the uniform half keeps equal spacing.
+  const LayoutResolution res{4, 4, 2};
+  std::vector<SliceLayout> chain;
+  const int n = 80;
+  for (int i = 0; i <= n; ++i) {
+    const double t = double(i) / n;
+    SliceLayout l = testing::tube_layouts(testing::cylinder_spec(1.0, 4.0), res, 1, t, t)[0];
+    const double scale = t < 0.5 ? 1.0 : 1.0 - 0.9 * (t - 0.5) / 0.5;
+    l.V.leftCols(2) *= scale;
+    chain.push_back(l);
+  }
+  const std::vector<double> g = graded_arc_length(chain), s = chain_arc_length(chain);
+  for (int i = 0; i <= n / 2; ++i) EXPECT_EQ(g[size_t(i)], s[size_t(i)]);  // bit for bit where cells are not small
+  const auto layers = resample_layouts(chain, default_layer_count(chain));
+  ASSERT_GT(layers.size(), 3u);
+  double first_half = -1;
+  for (size_t k = 0; k + 1 < layers.size(); ++k) {
+    const double dz = layers[k + 1].V(0, 2) - layers[k].V(0, 2);
+    const double h = mean_layout_edge(layers[k + 1]);
+    EXPECT_LT(dz, 1.5 * h * 1.15) << "layer " << k;
+    if (layers[k + 1].V(0, 2) <= 2.0) {
+      if (first_half < 0) first_half = dz;
+      EXPECT_NEAR(dz, first_half, 1e-9) << "layer " << k;
+    }
+  }
+  // Uniform spacing would give the last layer the middle's thickness.
+  const double last = layers.back().V(0, 2) - layers[layers.size() - 2].V(0, 2);
+  EXPECT_LT(last, 0.4 * first_half);
+}
+
 struct TubeCase {
   const char* name;
   SurfaceMesh surface;
