@@ -46,7 +46,7 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
   const VtkEncoding encoding = o.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
   write_hex_mesh(o.output, h.mesh, {},
-                 {{"scaled_jacobian", h.scaled_jacobian, false}, {"block", block, true},
+                 {{"scaled_jacobian", h.scaled_jacobian, false, true}, {"block", block, true},
                   {"layout_patch", patch, true}, {"layer", layer, true}},
                  encoding);
   const std::filesystem::path out(o.output);

@@ -204,6 +204,9 @@ VtkXmlArray read_array(const Context& c, const pugi::xml_node& a, const std::str
   const int size = value_size(c, r.type);
   if (r.format == "ascii") {
     r.values = parse_ascii(c, a.child_value(), what);
+    // A Float32 array holds floats: the text's values rounded as VTK stores them.
+    if (r.type == "Float32")
+      for (double& v : r.values) v = double(float(v));
     return r;
   }
   std::string bytes;

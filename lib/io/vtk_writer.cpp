@@ -41,6 +41,8 @@ void write_arrays(VtkArrayWriter& w, std::ostream& out, const char* tag, const s
     const int nc = int(a.values.cols());
     if (a.integer)
       w.add(out, 8, a.name, nc, detail::row_major_int32(a.values, path + ": array '" + a.name + "'"), nc);
+    else if (a.single)
+      w.add(out, 8, a.name, nc, detail::row_major_float(a.values), nc);
     else
       w.add(out, 8, a.name, nc, detail::row_major(a.values), nc);
   }

@@ -3,7 +3,8 @@
 // python3-vtk9 and meshio. Written atomically. By default every DataArray is
 // binary in one <AppendedData encoding="raw"> section, zlib-compressed in
 // blocks (vtkZLibDataCompressor, header_type UInt64): VTK's own default form,
-// exact (doubles stay doubles) and about 5-10x smaller than ASCII. On request
+// exact (doubles stay doubles; only arrays declared `single` are Float32) and
+// about 5-10x smaller than ASCII. On request
 // the arrays are appended uncompressed, or written inline as ASCII with 17
 // significant digits (deterministic, exact, readable by eye).
 //
@@ -24,6 +25,9 @@ struct VtkArray {
   std::string name;
   Eigen::MatrixXd values;
   bool integer = false;  // write as Int32 (ids, labels) instead of Float64
+  // Write as Float32 (values rounded to the nearest float, in every encoding):
+  // for derived diagnostics such as a per-cell quality, never for geometry.
+  bool single = false;
 };
 
 // VTK cell types used here.

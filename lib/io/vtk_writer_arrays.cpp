@@ -94,6 +94,12 @@ void format(std::string& s, double v) {
   const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
   s.append(b, r.ptr);
 }
+void format(std::string& s, float v) {
+  char b[24];
+  // 9 significant digits: every float round-trips exactly (the binary forms' values).
+  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 9);
+  s.append(b, r.ptr);
+}
 template <class Int>
 void format(std::string& s, Int v) {
   char b[24];
@@ -165,6 +171,7 @@ void VtkArrayWriter::add_bytes(std::ostream& xml, int indent, const char* type, 
             [&](const void* d, std::size_t n) { add_bytes(xml, indent, TYPE, name, components, d, n); }); \
   }
 HEXSWEEP_ADD(double, "Float64")
+HEXSWEEP_ADD(float, "Float32")
 HEXSWEEP_ADD(std::int32_t, "Int32")
 HEXSWEEP_ADD(std::int64_t, "Int64")
 HEXSWEEP_ADD(std::uint8_t, "UInt8")
@@ -193,6 +200,21 @@ std::vector<double> row_major(const Eigen::MatrixX3d& m) {
   std::vector<double> v(std::size_t(m.size()));
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < 3; ++j) v[std::size_t(i * 3 + j)] = m(i, j);
+  return v;
+}
+
+std::vector<float> row_major_float(const Eigen::MatrixXd& m) {
+  std::vector<float> v(std::size_t(m.size()));
+  const Eigen::Index c = m.cols();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < c; ++j) {
+      const double x = m(i, j);
+      float f = static_cast<float>(x);
+      // A value below the smallest float keeps its sign (a quality of 1e-50
+      // must not read back as 0, i.e. as a degenerate cell).
+      if (f == 0.0f && x != 0.0) f = x > 0 ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+      v[std::size_t(i * c + j)] = f;
+    }
   return v;
 }
 

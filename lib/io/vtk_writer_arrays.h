@@ -35,6 +35,8 @@ class VtkArrayWriter {
   void add(std::ostream& xml, int indent, const std::string& name, int components,
            const std::vector<double>& values, int per_line);
   void add(std::ostream& xml, int indent, const std::string& name, int components,
+           const std::vector<float>& values, int per_line);
+  void add(std::ostream& xml, int indent, const std::string& name, int components,
            const std::vector<std::int32_t>& values, int per_line);
   void add(std::ostream& xml, int indent, const std::string& name, int components,
            const std::vector<std::int64_t>& values, int per_line);
@@ -56,6 +58,9 @@ class VtkArrayWriter {
 // Tuples of an Eigen matrix one row after another (the order VTK stores them).
 std::vector<double> row_major(const Eigen::MatrixXd& m);
 std::vector<double> row_major(const Eigen::MatrixX3d& m);
+// Rounded to the nearest float (Float32 arrays); a non-zero value below the
+// smallest float becomes the smallest float of its sign, never 0.
+std::vector<float> row_major_float(const Eigen::MatrixXd& m);
 // Rounds to Int32; throws InternalError naming `what` for values out of range.
 std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::string& what);
 

@@ -432,7 +432,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
     Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
     Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
-    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false},
+    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false, true},
                                              {"block", block, true},
                                              {"layout_patch", patch, true},
                                              {"layer", layer, true}};

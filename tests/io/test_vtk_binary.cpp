@@ -4,7 +4,9 @@
 // files give one-line errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -55,7 +57,8 @@ VtkUnstructuredGrid hex_grid(int n) {
     id(c, 0) = double(c % 7) - 3;  // negative ids too
   }
   vec = g.points * 0.5;
-  g.cell_data = {{"scaled_jacobian", sj, false}, {"block", id, true}};
+  // A Float32 diagnostic next to the Float64 one (hex.vtu stores its scaled Jacobian so).
+  g.cell_data = {{"scaled_jacobian", sj, false}, {"block", id, true}, {"sj32", sj, false, true}};
   g.point_data = {{"half", vec, false}};
   return g;
 }
@@ -70,6 +73,13 @@ std::vector<double> tuples(const Eigen::MatrixXd& m) {
   std::vector<double> v;
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+  return v;
+}
+
+// The values a Float32 array holds: each rounded to the nearest float.
+std::vector<double> float_tuples(const Eigen::MatrixXd& m) {
+  std::vector<double> v = tuples(m);
+  for (double& x : v) x = double(float(x));
   return v;
 }
 
@@ -93,6 +103,9 @@ TEST(VtkBinary, EveryEncodingReadsBackIdenticalByOurReader) {
     expect_same_values(f.find("Points", ""), tuples(g.points), name(e));
     expect_same_values(f.find("CellData", "scaled_jacobian"), tuples(g.cell_data[0].values), name(e));
     expect_same_values(f.find("CellData", "block"), tuples(g.cell_data[1].values), name(e));
+    expect_same_values(f.find("CellData", "sj32"), float_tuples(g.cell_data[2].values), name(e));
+    EXPECT_NE(text.find("type=\"Float32\" Name=\"sj32\""), std::string::npos) << name(e);
+    EXPECT_NE(text.find("type=\"Float64\" Name=\"scaled_jacobian\""), std::string::npos) << name(e);
     expect_same_values(f.find("PointData", "half"), tuples(g.point_data[0].values), name(e));
     EXPECT_EQ(f.find("PointData", "half")->components, 3);
     expect_same_values(f.find("Cells", "connectivity"),
@@ -109,6 +122,33 @@ TEST(VtkBinary, EveryEncodingReadsBackIdenticalByOurReader) {
   }
   EXPECT_LT(size[VtkEncoding::zlib], size[VtkEncoding::raw]);
   EXPECT_LT(size[VtkEncoding::raw], size[VtkEncoding::ascii]);
+}
+
+TEST(VtkBinary, Float32KeepsTheSignOfTinyValues) {
+  // A cell quality of 1e-50 is positive (not degenerate): rounding it to the
+  // float 0 would change its verdict, so it becomes the smallest float.
+  test::TempDir dir("vtkf32");
+  VtkUnstructuredGrid g = hex_grid(1);
+  Eigen::MatrixXd q(1, 1);
+  for (double x : {1e-50, -1e-50, 0.0, 0.5}) {
+    q(0, 0) = x;
+    g.cell_data = {{"q", q, false, true}};
+    for (VtkEncoding e : kAll) {
+      const std::string path = dir.file(std::string(name(e)) + ".vtu");
+      write_vtu(path, g, e);
+      const VtkXmlFile f = read_vtk_xml_file(path);
+      const VtkXmlArray* a = f.find("CellData", "q");
+      ASSERT_NE(a, nullptr);
+      ASSERT_EQ(a->values.size(), 1u);
+      const double got = a->values[0];
+      EXPECT_EQ(got > 0, x > 0) << x << " " << name(e);
+      EXPECT_EQ(got < 0, x < 0) << x << " " << name(e);
+      if (std::abs(x) > 1e-40 || x == 0)
+        EXPECT_EQ(got, double(float(x))) << name(e);
+      else
+        EXPECT_EQ(std::abs(got), double(std::numeric_limits<float>::denorm_min())) << name(e);
+    }
+  }
 }
 
 TEST(VtkBinary, SameBytesForAnyRunAndDeterministic) {
@@ -132,6 +172,7 @@ TEST(VtkBinary, VtkReadsEveryEncodingAsTheAsciiForm) {
     EXPECT_EQ(s.find("error"), std::string::npos) << s;
     EXPECT_EQ(test::summary_line(s, "points"), std::to_string(g.points.rows())) << s;
     EXPECT_EQ(test::summary_line(s, "cellarray block"), "1 int -3 3") << s;
+    EXPECT_EQ(test::summary_line(s, "cellarray sj32").rfind("1 float ", 0), 0u) << s;  // VTK reads it as Float32
     if (e == VtkEncoding::ascii)
       ascii_summary = s;
     else
