@@ -72,6 +72,8 @@ def vtu_arrays(path):
             if not close and not empty:
                 section = tag
             continue
+        if close:
+            continue
         at_ = dict(re.findall(r'(\w+)="([^"]*)"', attrs))
         t = at_['type']
         if at_.get('format') == 'ascii':
