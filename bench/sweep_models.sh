@@ -2,7 +2,7 @@
 # Reliability sweep: every model through `hexsweep run` at defaults, each with
 # a timeout, and a Markdown table of exit code, time, peak memory and message.
 #
-#   bench/sweep_models.sh [--repair] [--timeout S] [--only REGEX] [--limit N]
+#   bench/sweep_models.sh [--repair] [--time-limit S] [--timeout S] [--only REGEX] [--limit N]
 #
 #   HEXSWEEP=path      the executable (default: ./build/hexsweep of the repository)
 #   HEXSWEEP_SURFACES  folder of local models (default: ../shared/data/surfaces
@@ -10,6 +10,9 @@
 #   HEXSWEEP_CGAL      folder of CGAL's meshes (default: build-data/cgal/meshes,
 #                      fetched by scripts/fetch-data.sh)
 #   --repair           pass --repair to every run
+#   --time-limit S     pass --time-limit S to every run (a little under the
+#                      timeout, so every run ends by itself: exit 8 before any
+#                      hex mesh, else its result)
 #   --timeout S        seconds per model (default 60); the run's process group is
 #                      then sent SIGTERM, and SIGKILL 5 s later
 #   --only REGEX       only models whose file name matches (grep -E)
@@ -17,10 +20,10 @@
 #
 # Every .off, .obj, .stl and .ply file of both folders is a model. The rule the
 # sweep checks (its exit status is 1 when a run breaks it):
-#   - no crash: the exit code is 0-6 (docs/exit-codes.md), never a signal, never 7;
+#   - no crash: the exit code is 0-6 or 8 (docs/exit-codes.md), never a signal, never 7;
 #   - no hang: every run ends within the timeout;
 #   - no partial output: a run that exits 1 or 6 leaves no output folder, one
-#     that exits 2-4 only its failure report (report.json with `error.code` the
+#     that exits 2-4 or 8 only its failure report (report.json with `error.code` the
 #     exit code, and report.html; docs/report-schema.md), and no run that ended
 #     by itself leaves a `.OUT.partial-PID` staging folder.
 # Runs killed at the timeout are hangs; their staging folder is expected (the
@@ -37,16 +40,18 @@ cgal="${HEXSWEEP_CGAL:-$repo/build-data/cgal/meshes}"
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
 repair=0
+time_limit=0
 timeout=60
 only=""
 limit=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --repair) repair=1 ;;
+    --time-limit) time_limit="$2"; shift ;;
     --timeout) timeout="$2"; shift ;;
     --only) only="$2"; shift ;;
     --limit) limit="$2"; shift ;;
-    -h | --help) sed -n '2,31p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,34p' "$0"; exit 0 ;;
     *) echo "sweep_models.sh: unknown option $1" >&2; exit 1 ;;
   esac
   shift
@@ -55,7 +60,7 @@ if [ ! -x "$hexsweep" ]; then
   echo "sweep_models.sh: no hexsweep executable at $hexsweep (build it, or set HEXSWEEP)" >&2
   exit 1
 fi
-exec "$py" - "$hexsweep" "$repair" "$timeout" "$only" "$limit" "$surfaces" "$cgal" <<'PYEOF'
+exec "$py" - "$hexsweep" "$repair" "$timeout" "$only" "$limit" "$surfaces" "$cgal" "$time_limit" <<'PYEOF'
 import json, os, re, signal, subprocess, sys, tempfile, time, shutil
 WRAPPER = """
 import os, resource, signal, subprocess, sys
@@ -71,8 +76,8 @@ if r < 0:
     os.kill(os.getpid(), -r)
 sys.exit(r)
 """
-hexsweep, repair, timeout, only, limit, surfaces, cgal = sys.argv[1:]
-repair, timeout, limit = repair == "1", float(timeout), int(limit)
+hexsweep, repair, timeout, only, limit, surfaces, cgal, time_limit = sys.argv[1:]
+repair, timeout, limit, time_limit = repair == "1", float(timeout), int(limit), float(time_limit)
 exts = (".off", ".obj", ".stl", ".ply")
 models = []
 for label, folder in (("local", surfaces), ("CGAL", cgal)):
@@ -85,12 +90,22 @@ for label, folder in (("local", surfaces), ("CGAL", cgal)):
 if limit > 0:
     models = models[:limit]
 work = tempfile.mkdtemp(prefix="hexsweep-sweep.")
+# The table is printed row by row (flushed), so a sweep stopped part-way
+# still leaves the rows it measured.
+print(f"Reliability sweep: {len(models)} models, `hexsweep run` at defaults{' with --repair' if repair else ''}"
+      f"{f' --time-limit {time_limit:g}' if time_limit > 0 else ''}, "
+      f"timeout {timeout:g} s per model; {time.strftime('%Y-%m-%d', time.gmtime())}.")
+print()
+print("| model | source | result | time (s) | peak memory (MiB) | last stderr line | rule broken |")
+print("|---|---|---|---:|---:|---|---|", flush=True)
 rows, problems = [], []
 counts = {}
 for i, (label, path) in enumerate(models):
     out = os.path.join(work, "out")  # one output path: a killed run's staging folder must be cleaned by the next
     shutil.rmtree(out, ignore_errors=True)
     args = [hexsweep, "--quiet", "run", path, "-o", out] + (["--repair"] if repair else [])
+    if time_limit > 0:
+        args += ["--time-limit", f"{time_limit:g}"]
     print(f"sweep_models.sh: [{i + 1}/{len(models)}] {' '.join(args[1:])}", file=sys.stderr, flush=True)
     # A small wrapper reports the run's peak memory (its children's maximum
     # resident set, TetGen's child process included) and passes the exit
@@ -131,13 +146,13 @@ for i, (label, path) in enumerate(models):
         verdict.append(f"crash (signal {-rc})")
     elif rc == 7:
         verdict.append("internal error (exit 7)")
-    elif rc > 7:
+    elif rc > 8:
         verdict.append(f"unknown exit {rc}")
     if not hung and left:
         verdict.append("staging folder left: " + ", ".join(left))
     if not hung and rc in (1, 6) and os.path.exists(out):
         verdict.append("output folder written by a failed run")
-    if not hung and rc in (2, 3, 4):
+    if not hung and rc in (2, 3, 4, 8):
         files = sorted(os.listdir(out)) if os.path.isdir(out) else []
         if files != ["report.html", "report.json"]:
             verdict.append("failure report missing or other files written: " + ", ".join(files))
@@ -160,16 +175,11 @@ for i, (label, path) in enumerate(models):
     key = "timeout" if hung else (f"signal {-rc}" if rc < 0 else f"exit {rc}")
     counts[key] = counts.get(key, 0) + 1
     rows.append((os.path.basename(path), label, key, seconds, peak, msg, "; ".join(verdict)))
+    print(f"| {rows[-1][0]} | {label} | {key} | {seconds:.1f} | {peak} | {msg} | {'; '.join(verdict) or '—'} |",
+          flush=True)
     if verdict:
         problems.append(f"{os.path.basename(path)} ({label}): " + "; ".join(verdict))
 shutil.rmtree(work, ignore_errors=True)
-print(f"Reliability sweep: {len(models)} models, `hexsweep run` at defaults{' with --repair' if repair else ''}, "
-      f"timeout {timeout:g} s per model; {time.strftime('%Y-%m-%d', time.gmtime())}.")
-print()
-print("| model | source | result | time (s) | peak memory (MiB) | last stderr line | rule broken |")
-print("|---|---|---|---:|---:|---|---|")
-for name, label, key, seconds, peak, msg, verdict in rows:
-    print(f"| {name} | {label} | {key} | {seconds:.1f} | {peak} | {msg} | {verdict or '—'} |")
 print()
 print("Results: " + ", ".join(f"{k}: {v}" for k, v in sorted(counts.items())))
 print(f"Rule broken by {len(problems)} run(s)" + (":" if problems else "."))

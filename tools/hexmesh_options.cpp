@@ -38,6 +38,11 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "Without a config: stop starting new automatic candidates once their screening has taken "
                   "this many seconds (default 0: try them all; docs/config.md)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", s.time_limit,
+                  "Whole-run limit in seconds: the automatic search keeps the best candidate so far, the "
+                  "optimiser stops with what it has, the tet mesher is stopped at half the time left; before "
+                  "any hex mesh exists the run ends with exit 8 (default 0: none; docs/exit-codes.md)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--ascii", s.ascii,
                 "Write .vtu/.vtp data arrays as ASCII text instead of zlib-compressed binary (larger, slower, "
                 "readable by eye)");

@@ -121,7 +121,9 @@ struct Parser {
 SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   Parser p{source_name};
   if (!j.is_object()) p.fail("", "the config must be a JSON object");
-  p.only_keys(j, "", {"min", "max", "cuts", "slices", "allow_holes", "tet_size", "repair", "trim_regions", "bifurcation", "description", "model"});
+  p.only_keys(j, "",
+              {"min", "max", "cuts", "slices", "allow_holes", "tet_size", "repair", "trim_regions", "bifurcation",
+               "time_limit", "description", "model"});
   SweepConfig c;
   c.source = source_name;
   const bool has_min = j.contains("min"), has_max = j.contains("max");
@@ -164,6 +166,10 @@ SweepConfig parse_sweep_config(const json& j, const std::string& source_name) {
   if (j.contains("tet_size")) {
     c.tet_size = p.number(j["tet_size"], "tet_size");
     if (!(c.tet_size > 0 && c.tet_size < 1)) p.fail("tet_size", "must be in (0, 1) (relative to the bounding-box diagonal)");
+  }
+  if (j.contains("time_limit")) {
+    c.time_limit = p.number(j["time_limit"], "time_limit");
+    if (!(c.time_limit >= 0)) p.fail("time_limit", "must be a number of seconds >= 0 (0: no limit)");
   }
   for (const char* key : {"description", "model"})
     if (j.contains(key) && !j[key].is_string()) p.fail(key, "expected a string");

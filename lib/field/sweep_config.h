@@ -65,6 +65,9 @@ struct SweepConfig {
   double tet_size = 0;
   // Repair the input surface before validation (like --repair; validate/validate_surface.h).
   bool repair = false;
+  // Whole-run time limit in seconds (like --time-limit, which overrides it;
+  // 0: none). Not written back into sweep.json: it is not part of the design.
+  double time_limit = 0;
   // Trim min/max regions that bulge far beyond the disk their rim spans to
   // their outer caps (field/trim_regions.h); "trim_regions" in the JSON file.
   bool trim_regions = true;
@@ -82,8 +85,8 @@ struct SweepConfig {
 // on unknown keys, wrong types, non-finite numbers, negative indices, a
 // non-positive radius, a zero normal, slices outside [1, 100000], or only one of
 // "min"/"max" given without "cuts". Allowed top-level keys: min, max, cuts,
-// slices, allow_holes, tet_size, repair, trim_regions, bifurcation, description, model. A cut is
-// {"point": [x, y, z], "normal": [nx, ny, nz], "radius": r}, all three required.
+// slices, allow_holes, tet_size, repair, trim_regions, bifurcation, time_limit, description, model.
+// A cut is {"point": [x, y, z], "normal": [nx, ny, nz], "radius": r}, all three required.
 SweepConfig parse_sweep_config(const nlohmann::json& json, const std::string& source_name);
 
 // Reads and parses a JSON file; InputError-free: a missing or malformed file is a

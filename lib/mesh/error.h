@@ -16,6 +16,7 @@ enum class ExitCode : int {
   quality_failure = 5,       // inverted hexes or uncertified patches remain
   output_error = 6,          // an output file could not be written
   internal_error = 7,        // a bug: please report
+  time_limit = 8,            // --time-limit reached before any hex mesh existed
 };
 
 // Base class: what() is one line meant for the user, without a trailing newline.
@@ -59,6 +60,13 @@ class OutputError : public Error {
  public:
   OutputError(const std::string& file, const std::string& problem)
       : Error(ExitCode::output_error, file + ": " + problem) {}
+};
+
+// The run's time limit (mesh/deadline.h) came before a hex mesh existed. The
+// message names the stage and what to change.
+class TimeLimitError : public Error {
+ public:
+  explicit TimeLimitError(const std::string& message) : Error(ExitCode::time_limit, message) {}
 };
 
 class InternalError : public Error {

@@ -273,7 +273,12 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     if (s.mobility[size_t(v)] != VertexMobility::fixed) movable.push_back(v);
   const std::vector<std::vector<int>> colours = colour_vertices(mesh, s, movable);
 
-  for (int it = 0; it < config.smoothing_iterations; ++it)
+  auto out_of_time = [&](const char* phase) {
+    if (!config.deadline.expired()) return false;
+    if (r.stopped_at_deadline.empty()) r.stopped_at_deadline = phase;
+    return true;
+  };
+  for (int it = 0; it < config.smoothing_iterations && !out_of_time("smoothing"); ++it)
     for (const auto& cls : colours)
       tbb::parallel_for(0, int(cls.size()), [&](int i) {
         const int v = cls[size_t(i)];
@@ -290,7 +295,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
 
   auto optimisation_passes = [&]() {
     int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
-    for (int pass = 0; pass < config.optimization_passes; ++pass) {
+    for (int pass = 0; pass < config.optimization_passes && !out_of_time("optimisation"); ++pass) {
       const Eigen::VectorXd q = all_quality(mesh);
       std::vector<char> active(size_t(nv), 0);
       int count = 0;
@@ -333,8 +338,11 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     const auto tu = Clock::now();
     int before = 0;
     for (int h = 0; h < nh; ++h) before += hex_quality(mesh, h) <= 0;
-    if (before > 0) {
-      const UntangleResult u = untangle_hex_mesh(mesh, s.vertex_hexes, motion, config.untangle_config);
+    if (before > 0 && !out_of_time("untangler")) {
+      UntangleConfig uc = config.untangle_config;
+      uc.deadline = config.deadline;
+      const UntangleResult u = untangle_hex_mesh(mesh, s.vertex_hexes, motion, uc);
+      if (u.stopped_at_deadline && r.stopped_at_deadline.empty()) r.stopped_at_deadline = "untangler";
       r.untangle_ran = true;
       r.untangle_inverted_before = u.initial_inverted;
       r.untangle_inverted_after = u.inverted;

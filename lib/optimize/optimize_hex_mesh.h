@@ -20,6 +20,7 @@
 //    then step 2 again.
 // 4. The result names every hex that is still inverted (scaled Jacobian <= 0);
 //    nothing is hidden.
+#include <string>
 #include <vector>
 
 #include "geometry/feature_curves.h"
@@ -56,6 +57,9 @@ struct OptimizeConfig {
   // instead of along themselves (the input is smooth there).
   bool release_smooth_creases = true;
   UntangleConfig untangle_config;
+  // No smoothing iteration, optimisation pass or untangler step starts after
+  // it (mesh/deadline.h; none: no limit); the mesh is then what they had.
+  Deadline deadline;
 };
 
 struct OptimizeResult {
@@ -78,6 +82,9 @@ struct OptimizeResult {
   int untangle_inverted_before = 0, untangle_inverted_after = 0;
   int untangle_steps = 0, untangle_vertices = 0;
   double seconds_smoothing = 0, seconds_optimization = 0, seconds_untangle = 0;
+  // The phase config.deadline stopped ("smoothing", "optimisation",
+  // "untangler"); empty: every phase ran to its end.
+  std::string stopped_at_deadline;
 };
 
 // Moves mesh.V in place. `locked` (optional, per vertex) keeps vertices fixed.

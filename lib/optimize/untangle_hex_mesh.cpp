@@ -254,6 +254,10 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
     P.eps = detmin > 0 ? 1e-10 : std::sqrt(1e-12 + 0.04 * detmin * detmin);
     int clean_steps = 0, last_gain = 0;
     for (int step = 0; step < cfg.max_steps; ++step) {
+      if (cfg.deadline.expired()) {
+        r.stopped_at_deadline = true;
+        break;
+      }
       // Unknowns at the current positions (bases follow the moving mesh).
       int n = 0;
       for (size_t i = 0; i < P.vars.size(); ++i) {
@@ -295,7 +299,7 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
     }
     bool whole = true;
     for (char c : in_region) whole = whole && c;
-    if (best_inverted == 0 || whole) break;
+    if (best_inverted == 0 || whole || r.stopped_at_deadline) break;
     // Inversions left: enlarge the region around them (and what was there).
     for (int h = 0; h < nh; ++h) in_region[size_t(h)] = in_region[size_t(h)] || hex_quality(mesh, h) <= 0;
     rings *= 2;

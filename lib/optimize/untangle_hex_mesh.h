@@ -31,6 +31,7 @@
 //   minimum scaled Jacobian), never worse than the input.
 #include <vector>
 
+#include "mesh/deadline.h"
 #include "mesh/meshes.h"
 #include "optimize/vertex_motion.h"
 
@@ -44,6 +45,7 @@ struct UntangleConfig {
   int settle_steps = 3;              // steps kept going after the last inversion is gone
   int patience = 6;                  // steps without fewer inversions before the region grows
   int max_region_growths = 3;        // region of 3 hex rings, then 6, 12, 24 (or the whole mesh)
+  Deadline deadline;                 // no step starts after it (the best state so far is returned)
 };
 
 struct UntangleResult {
@@ -52,6 +54,7 @@ struct UntangleResult {
   int steps = 0, lbfgs_iterations = 0;
   int movable_vertices = 0, unknowns = 0;
   double seconds = 0;
+  bool stopped_at_deadline = false;  // config.deadline came before it finished
 };
 
 UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<int>>& vertex_hexes,

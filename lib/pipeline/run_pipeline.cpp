@@ -215,6 +215,7 @@ const char* exit_code_name(ExitCode code) {
     case ExitCode::quality_failure: return "quality_failure";
     case ExitCode::output_error: return "output_error";
     case ExitCode::internal_error: return "internal_error";
+    case ExitCode::time_limit: return "time_limit";
   }
   return "unknown";
 }
@@ -231,7 +232,7 @@ struct RunSoFar {
   }
 };
 
-// A run that stopped with exit 2, 3 or 4: report.json and report.html with
+// A run that stopped with exit 2, 3, 4 or 8: report.json and report.html with
 // what was computed before and the error, moved into the output folder
 // atomically (only these two files; any other file there is an earlier run's).
 // A failure to write them is a warning: the run's own error is what counts.
@@ -239,6 +240,10 @@ void write_failure_report(const RunConfig& rc, RunSoFar& so_far, const Error& e,
                           const std::function<void(const std::string&)>& say) {
   RunReport& rep = so_far.report;
   rep.error = ReportError{int(e.code()), exit_code_name(e.code()), e.what(), so_far.stage};
+  if (e.code() == ExitCode::time_limit && rep.time_limit) {
+    rep.time_limit->reached = true;
+    rep.time_limit->stopped.push_back(e.what());
+  }
   rep.output_files = {"report.json", "report.html"};
   rep.total_s = seconds_since(so_far.started);
   so_far.meter.finish();
@@ -305,6 +310,10 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (!(s.search_budget >= 0 && std::isfinite(s.search_budget)))
     throw ConfigError("--search-budget must be a number of seconds (0: no budget)");
   config.automatic_budget_seconds = s.search_budget;
+  if (!(s.time_limit >= 0 && std::isfinite(s.time_limit)))
+    throw ConfigError("--time-limit must be a number of seconds (0: no limit)");
+  // The clock starts here, when the command's work starts.
+  config.deadline = Deadline::in_seconds(s.time_limit > 0 ? s.time_limit : config.sweep.time_limit);
   return config;
 }
 
@@ -369,6 +378,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     rep.warnings = v.warnings;
     if (write_repaired) write_repaired(v);
   };
+  if (config.deadline.set()) rep.time_limit = TimeLimitReport{config.deadline.limit(), false, {}};
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   rep.warnings.clear();  // collected again below, with the later stages' lines
   int stage = hexmesh_pipeline_stages;
@@ -399,6 +409,20 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   rep.resolution = std::array<int, 3>{r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v,
                                       r.hex.sweep.n_w};
   const HexStageResult& h = r.hex;
+
+  if (config.deadline.set()) {
+    TimeLimitReport& tl = *rep.time_limit;
+    tl.stopped = r.time_limit_notes;
+    // With a hex mesh the run delivers it: fit, certify and export run to
+    // their end (their time follows the mesh size, not the search).
+    if (config.deadline.expired()) {
+      const std::string n = "fit, certify and export ran after the time limit (a hex mesh existed)";
+      tl.stopped.push_back(n);
+      say("warning: time limit: " + n);
+      rep.warnings.push_back("time limit: " + n);
+    }
+    tl.reached = !tl.stopped.empty();
+  }
 
   // Fit one patch per block; certification and deviation happen inside.
   progress("fit + certify");
@@ -505,7 +529,7 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
     // report says what was computed and why the run stopped. Output and
     // internal errors write nothing (the folder may be the problem).
     if (e.code() == ExitCode::bad_input || e.code() == ExitCode::bad_config ||
-        e.code() == ExitCode::unsupported_topology)
+        e.code() == ExitCode::unsupported_topology || e.code() == ExitCode::time_limit)
       write_failure_report(rc, so_far, e, say);
     throw;
   }

@@ -315,6 +315,12 @@ nlohmann::json to_json(const RunReport& r) {
   } else {
     j["automatic_search"] = nullptr;
   }
+  if (r.time_limit)
+    j["time_limit"] = {{"seconds", number(r.time_limit->seconds)},
+                       {"reached", r.time_limit->reached},
+                       {"stopped", r.time_limit->stopped}};
+  else
+    j["time_limit"] = nullptr;
   j["warnings"] = r.warnings;
   j["output_files"] = r.output_files;
   if (r.error)
@@ -675,6 +681,13 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x.candidates.push_back(y);
     }
     r.automatic_search = x;
+  }
+  if (const json* a = rd.maybe(j, "time_limit")) {  // absent in reports written before it existed
+    TimeLimitReport x;
+    x.seconds = rd.real(*a, "time_limit", "seconds");
+    x.reached = rd.boolean(*a, "time_limit", "reached");
+    x.stopped = rd.strings(*a, "time_limit", "stopped");
+    r.time_limit = x;
   }
   r.warnings = rd.strings(j, "", "warnings");
   r.output_files = rd.strings(j, "", "output_files");

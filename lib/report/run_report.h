@@ -233,6 +233,14 @@ struct SearchReport {
   std::string extremities;  // what the extremity detection found (empty: not run)
 };
 
+// The whole-run time limit (--time-limit), when one was set: what it cut
+// short (the automatic search, the optimiser, the untangler re-run), one line each.
+struct TimeLimitReport {
+  double seconds = 0;
+  bool reached = false;  // something was cut short (stopped non-empty)
+  std::vector<std::string> stopped;
+};
+
 struct RunReport {
   // "run" (the pipeline) or "check" (hexsweep check of a file made by any tool).
   std::string command = "run";
@@ -249,6 +257,7 @@ struct RunReport {
   std::optional<BaseComplexReport> base_complex;
   std::optional<PatchesReport> patches;
   std::optional<SearchReport> automatic_search;  // empty: constraints from a config, or one candidate
+  std::optional<TimeLimitReport> time_limit;     // empty: no time limit set
   // Seconds per stage in execution order (names are unique) and the wall time of the run.
   std::vector<std::pair<std::string, double>> timings_s;
   std::optional<double> total_s;

@@ -44,6 +44,25 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
   return lc;
 }
 
+TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline,
+                                const std::string& detail) {
+  std::ostringstream m;
+  m << "time limit of " << deadline.limit() << " s reached in stage " << stage
+    << " before a hex mesh existed";
+  if (!detail.empty()) m << " (" << detail << ")";
+  m << "; raise --time-limit (\"time_limit\" in the config)";
+  // What else makes the stage cheaper.
+  if (stage == "validate")
+    m << ", or repair the surface once (--repair --repaired-surface FILE) and run on the repaired file";
+  else if (stage == "tetrahedralize")
+    m << ", or use a larger --tet-size";
+  else
+    m << ", or give a sweep config (-c, e.g. a sweep.json of an earlier run) so that no automatic search "
+         "runs, "
+         "or fewer --slices";
+  return TimeLimitError(m.str());
+}
+
 HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
                                            const HexmeshPipelineConfig& given) {
   using Clock = std::chrono::steady_clock;
@@ -66,15 +85,25 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   auto starting = [&](const char* what) {
     if (config.progress) config.progress(what, ++stage, hexmesh_pipeline_stages);
   };
+  const Deadline& deadline = config.deadline;
   starting("validate");
   r.surface = validate_surface(input, name, config.validation);
   lap("validate");
+  if (deadline.expired()) throw time_limit_error("validate", deadline);
 
   TetrahedralizeConfig tc = config.tetra;
   if (config.sweep.tet_size > 0) tc.tet_size = config.sweep.tet_size;
+  // Half of the time left: a mesher slower than that leaves too little for
+  // the sweep anyway.
+  tc.deadline = deadline.share(0.5);
   starting("tetrahedralize");
-  r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
+  try {
+    r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
+  } catch (const TimeLimitError& e) {
+    throw time_limit_error("tetrahedralize", deadline, e.what());
+  }
   lap("tetrahedralize");
+  if (deadline.expired()) throw time_limit_error("tetrahedralize", deadline);
   if (!config.sweep.cuts.empty()) {
     CutTets cut = cut_tets(r.tets, config.sweep.cuts, config.sweep.source);
     r.tets = std::move(cut.tets);
@@ -88,8 +117,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // Stages 3-6 for one set of sweep constraints.
   auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
     auto starting = [&](const char* what) {
-      if (config.progress) config.progress(tag.empty() ? std::string(what) : std::string(what) + " " + tag, ++stage,
-                                           hexmesh_pipeline_stages);
+      // No sweep stage starts after the time limit (the search keeps the best
+      // candidate so far; without one the run ends here).
+      if (deadline.expired()) throw time_limit_error(what, deadline);
+      if (config.progress)
+        config.progress(tag.empty() ? std::string(what) : std::string(what) + " " + tag, ++stage,
+                        hexmesh_pipeline_stages);
     };
     auto lap = [&](const char* what) {
       const auto now = Clock::now();
@@ -129,6 +162,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     starting("layouts");
     const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
     HexStageConfig hc = config.hex;
+    hc.optimize.deadline = deadline;
     if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
     const SurfaceProjector projector(r.surface.mesh);
     if (branching && !r.cuts.empty())
@@ -175,7 +209,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         const LayoutResolution& res = bs.summary.resolution[b];
         what << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
       }
-      if (config.resolution_w > 0) what << "; the W resolution is ignored (every branch takes its layers from its length)";
+      if (config.resolution_w > 0)
+        what << "; the W resolution is ignored (every branch takes its layers from its length)";
       r.warnings.push_back(what.str());
       r.branching = bs.summary;
       r.times.push_back({"layouts", bs.seconds_layouts});
@@ -191,13 +226,22 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       starting("hexes");
       r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
     }
+    if (!r.hex.optimization.stopped_at_deadline.empty())
+      r.time_limit_notes.push_back("the optimiser stopped in its " + r.hex.optimization.stopped_at_deadline +
+                                   " at the time limit, with " + std::to_string(r.hex.quality.inverted) +
+                                   " inverted hexes, min scaled Jacobian " +
+                                   std::to_string(r.hex.quality.min));
     r.times.push_back({"assemble", r.hex.seconds_assemble});
     r.times.push_back({"optimize", r.hex.seconds_optimize});
     r.times.push_back({"quality", r.hex.seconds_quality});
   };
 
+  auto note_time_limit = [](HexmeshPipelineResult& x) {
+    for (const std::string& n : x.time_limit_notes) x.warnings.push_back("time limit: " + n);
+  };
   if (!config.sweep.automatic()) {
     run_sweep(r, config.sweep, "");
+    note_time_limit(r);
     return r;
   }
   // Automatic constraints: the end regions' size decides how the sweep starts
@@ -219,6 +263,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   if (candidates.size() < 2) {
     // One candidate (or none: the default end regions): no search.
     run_sweep(r, candidates.empty() ? config.sweep : candidates.front().sweep, "");
+    note_time_limit(r);
     return r;
   }
   AutomaticSearch search;
@@ -240,6 +285,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   double other_seconds = 0;
   bool good_enough = false;
   size_t skipped = 0;
+  std::string skip_reason;  // why the last `skipped` candidates were not tried
   const auto search_started = Clock::now();
   auto seconds_since = [](Clock::time_point from) {
     return std::chrono::duration<double>(Clock::now() - from).count();
@@ -248,6 +294,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     if (best && config.automatic_budget_seconds > 0 &&
         seconds_since(search_started) >= config.automatic_budget_seconds) {
       skipped = candidates.size() - i;
+      skip_reason = "the search budget was used up";
+      break;
+    }
+    if (best && deadline.expired()) {
+      skipped = candidates.size() - i;
+      skip_reason = "the time limit was reached";
       break;
     }
     const SweepConfig& sweep = candidates[i].sweep;
@@ -263,6 +315,20 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     try {
       run_sweep(candidate, sweep, tag.str());
     } catch (const Error& e) {
+      if (e.code() == ExitCode::time_limit && best) {
+        // Caught by the limit mid-way: dropped; the ones ranked so far compete.
+        record.status = "failed";
+        record.error = "stopped by the time limit";
+        record.seconds = seconds_since(started);
+        search.candidates.push_back(record);
+        tried << "stopped by the time limit";
+        other_seconds += seconds_since(started);
+        skipped = candidates.size() - i - 1;
+        skip_reason = "the time limit was reached";
+        r.time_limit_notes.push_back("automatic search: candidate " + candidates[i].label +
+                                     " stopped by the time limit and dropped");
+        break;
+      }
       if (e.code() != ExitCode::unsupported_topology && e.code() != ExitCode::bad_config) throw;
       if (!first_error) first_error = std::current_exception();
       tried << e.what();
@@ -311,7 +377,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     }
   }
   for (size_t k = candidates.size() - skipped; k < candidates.size(); ++k)
-    search.candidates.push_back({candidates[k].label, "not tried", "the search budget was used up"});
+    search.candidates.push_back({candidates[k].label, "not tried", skip_reason});
+  if (skipped > 0 && skip_reason == "the time limit was reached")
+    r.time_limit_notes.push_back("automatic search: " + std::to_string(skipped) + " of " +
+                                 std::to_string(candidates.size()) +
+                                 " candidates not tried, the best of those ranked is kept");
   config.hex = given.hex;
   if (!best) std::rethrow_exception(first_error);
   const std::string& best_label = candidates[best_index].label;
@@ -323,18 +393,44 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     kept << why_better(best->hex, runner_up->hex, config.fidelity_limit) << " than the next best";
   else
     kept << "the only one that gave a hex mesh";
-  if (skipped > 0)
-    kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: the search budget of "
-         << config.automatic_budget_seconds << " s was used up";
+  if (skipped > 0) {
+    kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: ";
+    if (skip_reason == "the time limit was reached")
+      kept << "the time limit of " << deadline.limit() << " s was reached";
+    else
+      kept << "the search budget of " << config.automatic_budget_seconds << " s was used up";
+  }
+  // A full re-run the time limit comes before (or catches) keeps the
+  // screened result.
+  auto rerun = [&](HexmeshPipelineResult& full, const SweepConfig& sweep, const std::string& tag,
+                   const std::string& what) {
+    stage = base_stage;
+    t = Clock::now();
+    const std::string note =
+        "automatic search: " + what + " not run again with the global untangler (the time limit was reached)";
+    if (deadline.expired()) {
+      r.time_limit_notes.push_back(note);
+      return false;
+    }
+    try {
+      run_sweep(full, sweep, tag);
+    } catch (const TimeLimitError&) {
+      r.time_limit_notes.push_back(note);
+      return false;
+    }
+    return true;
+  };
   if (screening && best->hex.quality.inverted > 0) {
     // The winner keeps inverted hexes: its full run, with the untangler.
     other_seconds += best->total_seconds() - base.total_seconds();
     HexmeshPipelineResult full = base;
-    stage = base_stage;
-    t = Clock::now();
-    run_sweep(full, candidates[best_index].sweep, "(automatic, " + best_label + ", with the untangler)");
-    kept << "; run again with the global untangler: " << candidate_figures(full.hex);
-    best = std::move(full);
+    if (rerun(full, candidates[best_index].sweep, "(automatic, " + best_label + ", with the untangler)",
+              "the winner " + best_label)) {
+      kept << "; run again with the global untangler: " << candidate_figures(full.hex);
+      best = std::move(full);
+    } else {
+      kept << "; not run again with the global untangler: the time limit was reached";
+    }
   }
   std::string reason = kept.str().substr(std::string("kept ").size() + best_label.size() + 2);
   size_t kept_index = best_index;
@@ -346,25 +442,34 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     const std::string& label = candidates[*filling_index].label;
     const auto started = Clock::now();
     HexmeshPipelineResult full = base;
-    stage = base_stage;
-    t = started;
-    run_sweep(full, candidates[*filling_index].sweep, "(automatic, " + label + ", with the untangler)");
-    kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
-         << candidate_figures(full.hex);
-    if (rank(full) > rank(*best)) {
-      kept << ", kept instead: " << why_better(full.hex, best->hex, config.fidelity_limit);
-      reason = "run with the global untangler, " + why_better(full.hex, best->hex, config.fidelity_limit) + " than " +
-               best_label + ", the best screened candidate, which misses part of the shape";
-      other_seconds += best->total_seconds() - base.total_seconds();
-      best = std::move(full);
-      kept_index = *filling_index;
+    if (!rerun(full, candidates[*filling_index].sweep, "(automatic, " + label + ", with the untangler)",
+               label + ", the best candidate filling the shape,")) {
+      kept << "; " << label
+           << ", the best candidate filling the shape, not run with the global untangler: the time "
+              "limit was reached";
     } else {
-      kept << ", not kept: " << best_label << " has " << why_better(best->hex, full.hex, config.fidelity_limit);
-      other_seconds += seconds_since(started);
+      kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
+           << candidate_figures(full.hex);
+      if (rank(full) > rank(*best)) {
+        kept << ", kept instead: " << why_better(full.hex, best->hex, config.fidelity_limit);
+        reason = "run with the global untangler, " + why_better(full.hex, best->hex, config.fidelity_limit) +
+                 " than " + best_label + ", the best screened candidate, which misses part of the shape";
+        other_seconds += best->total_seconds() - base.total_seconds();
+        best = std::move(full);
+        kept_index = *filling_index;
+      } else {
+        kept << ", not kept: " << best_label << " has "
+             << why_better(best->hex, full.hex, config.fidelity_limit);
+        other_seconds += seconds_since(started);
+      }
     }
   }
   const std::string& winner_label = candidates[kept_index].label;
+  // The search's own notes, then those of the mesh kept (its optimiser's).
+  std::vector<std::string> notes = std::move(r.time_limit_notes);
   r = std::move(*best);
+  notes.insert(notes.end(), r.time_limit_notes.begin(), r.time_limit_notes.end());
+  r.time_limit_notes = std::move(notes);
   r.constraints.description = "automatic: " + winner_label;
   search.winner = winner_label;
   search.reason = reason;
@@ -373,6 +478,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   r.warnings.push_back("automatic constraints tried" + std::string(screening ? " (ranked without the global untangler)" : "") +
                        ": " + tried.str() + "; " + kept.str());
   if (other_seconds > 0) r.times.push_back({"other candidates", other_seconds});
+  note_time_limit(r);
   return r;
 }
 

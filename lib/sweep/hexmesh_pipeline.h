@@ -21,6 +21,8 @@
 #include "field/extremities.h"
 #include "field/harmonic_field.h"
 #include "field/sweep_config.h"
+#include "mesh/deadline.h"
+#include "mesh/error.h"
 #include "skeleton2d/build_layouts.h"
 #include "slice/slice.h"
 #include "sweep/branching_sweep.h"
@@ -77,6 +79,15 @@ struct HexmeshPipelineConfig {
   // good candidate late in the order is never tried), so it is opt-in
   // (--search-budget).
   double automatic_budget_seconds = 0;
+  // The whole run's time limit (mesh/deadline.h; none: no limit). The tet
+  // stage's mesher is killed at half of the time left when it starts; no
+  // stage of a sweep starts after it while no hex mesh exists (TimeLimitError,
+  // naming the stage and what to change); the automatic search starts no new
+  // candidate after it once one gave a hex mesh (the best so far is kept), a
+  // candidate it catches mid-way is dropped, and the winner's re-run with the
+  // untangler is skipped; the optimiser and untangler stop at it with what
+  // they have. What it cut short is in HexmeshPipelineResult::time_limit_notes.
+  Deadline deadline;
   // A hex mesh "fills the shape" when its volume error and input->hex
   // distance (hex_fidelity.h) are both within this fraction (of the input
   // volume, of the diagonal). Ranks automatic candidates; run_pipeline's
@@ -87,6 +98,11 @@ struct HexmeshPipelineConfig {
   // k = 1, 2, ...; empty: silent.
   std::function<void(const std::string& stage, int k, int n)> progress;
 };
+
+// The TimeLimitError for a run whose limit came in `stage` before any hex mesh
+// existed: one line naming the stage, `detail` (may be empty) and what to change.
+TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline,
+                                const std::string& detail = "");
 
 // Stages run_hexmesh_pipeline announces: validate, tetrahedralize, field,
 // slices, layouts, hexes (assembly, optimisation and quality).
@@ -139,6 +155,9 @@ struct HexmeshPipelineResult {
   // What the run left out or worked around, one line each (the input's own
   // warnings are in surface.warnings): e.g. slices whose layout was dropped.
   std::vector<std::string> warnings;
+  // What the time limit (config.deadline) cut short, one line each (also in
+  // warnings); empty: nothing.
+  std::vector<std::string> time_limit_notes;
   double total_seconds() const;
 };
 

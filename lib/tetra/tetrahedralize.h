@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/deadline.h"
 #include "mesh/meshes.h"
 
 namespace hexsweep {
@@ -42,6 +43,10 @@ struct TetrahedralizeConfig {
   double simplify_below = 0.2;
   int simplify_min_faces = 20000;
   double simplify_distance = 0.1;
+  // The meshers' child processes are killed at this point in time (none: no
+  // limit) and the stage throws a TimeLimitError without trying the
+  // fallbacks (a mesher that ran out of time leaves none for the next).
+  Deadline deadline;
   // Called with the TetStageInfo once the tets are made (e.g. to put the
   // mesher into the run report); empty: nothing.
   std::function<void(const TetStageInfo&)> on_done;

@@ -5,10 +5,13 @@
 // printed. Fork keeps the parent's memory copy-on-write, so nothing is copied
 // in; the child is single-threaded (TetGen does not use TBB).
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -78,7 +81,8 @@ std::string last_line(const std::string& path) {
 
 }  // namespace
 
-TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& mesher) {
+TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& mesher,
+                     const Deadline& deadline) {
   int fds[2];
   if (::pipe(fds) != 0) return work();
   char err_path[] = "/tmp/hexsweep-tetgen-XXXXXX";
@@ -130,10 +134,24 @@ TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& me
     }
   }
   ::close(fds[1]);
+  const auto started = std::chrono::steady_clock::now();
   std::string buf;
+  bool timed_out = false;
   {
     char chunk[1 << 16];
     while (true) {
+      if (deadline.set()) {
+        // Wait for data at most until the deadline (poll's milliseconds, rounded up).
+        pollfd pfd{fds[0], POLLIN, 0};
+        const double left = deadline.remaining();
+        const int ms = left <= 0 ? 0 : int(std::min(std::ceil(left * 1000), 1e9));
+        const int ready = ::poll(&pfd, 1, ms);
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready == 0) {
+          timed_out = true;
+          break;
+        }
+      }
       const ssize_t r = ::read(fds[0], chunk, sizeof chunk);
       if (r < 0 && errno == EINTR) continue;
       if (r <= 0) break;
@@ -141,8 +159,20 @@ TetMesh run_isolated(const std::function<TetMesh()>& work, const std::string& me
     }
     ::close(fds[0]);
   }
+  if (timed_out) ::kill(pid, SIGKILL);
   int wstatus = 0;
   while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    if (err_fd >= 0) {
+      ::close(err_fd);
+      ::unlink(err_path);
+    }
+    std::ostringstream msg;
+    msg << mesher << " was stopped after "
+        << std::lround(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count())
+        << " s (its share of the " << deadline.limit() << " s time limit)";
+    throw TimeLimitError(msg.str());
   }
   std::string tetgen_said;
   if (err_fd >= 0) {

@@ -2,6 +2,7 @@
 // for very fine inputs, TetGen, TetGen with safer switches, CGAL Mesh_3; and
 // the closest-point links to the input when the tets do not come from TetGen
 // on the input itself.
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -58,6 +59,7 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   // so a 345k-triangle surface gives a million tets whatever the tet size).
   SurfaceMesh coarse;
   bool simplified = false;
+  const auto started = std::chrono::steady_clock::now();
   if (config.simplify_large && surface.F.rows() >= config.simplify_min_faces &&
       mean_edge(surface) < config.simplify_below * h) {
     // Edges of h / 3: chords that short lose ~1 % of a tube whose radius is
@@ -75,6 +77,19 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     }
   }
   const SurfaceMesh& work = simplified ? coarse : surface;
+  // Simplifying runs here and cannot be stopped inside: when it used up the
+  // stage's time, say so (rather than "the mesher was stopped after 0 s").
+  if (config.deadline.expired()) {
+    std::ostringstream line;
+    if (simplified)
+      line << "simplifying the surface (" << surface.F.rows() << " triangles) took "
+           << std::lround(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count())
+           << " s, the tet stage's share of the " << config.deadline.limit() << " s time limit";
+    else
+      line << "the tet stage's share of the " << config.deadline.limit()
+           << " s time limit was used up before the mesher started";
+    throw TimeLimitError(line.str());
+  }
 
   auto finish = [&](TetMesh m, const std::string& mesher, bool relink) {
     if (relink || simplified) link_to_input_surface(m, surface);
@@ -85,9 +100,12 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   };
   std::string tetgen_error;
   try {
-    return finish(run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen"), "TetGen", false);
+    return finish(
+        run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen", config.deadline),
+        "TetGen", false);
   } catch (const Error& e) {
-    if (!config.fallback || e.code() == ExitCode::unsupported_topology) throw;
+    if (!config.fallback || e.code() == ExitCode::unsupported_topology || e.code() == ExitCode::time_limit)
+      throw;
     tetgen_error = e.what();
   }
   TetrahedralizeConfig safer = config;
@@ -96,16 +114,20 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   std::string safer_error;
   try {
     notes.push_back("TetGen failed (" + tetgen_error + "); retried with -Y, radius-edge 2.0");
-    return finish(run_isolated([&] { return tetrahedralize_in_process(work, safer); }, "TetGen"), "TetGen (-Y q2.0 retry)",
-                  false);
+    return finish(
+        run_isolated([&] { return tetrahedralize_in_process(work, safer); }, "TetGen", config.deadline),
+        "TetGen (-Y q2.0 retry)", false);
   } catch (const Error& e) {
+    if (e.code() == ExitCode::time_limit) throw;
     safer_error = e.what();
   }
   try {
     notes.back() = "TetGen failed (" + tetgen_error + "), also with -Y, radius-edge 2.0 (" + safer_error +
                    "); tetrahedralised with CGAL Mesh_3";
-    return finish(run_isolated([&] { return tetrahedralize_mesh3(work, h); }, "CGAL Mesh_3"), "CGAL Mesh_3", true);
+    return finish(run_isolated([&] { return tetrahedralize_mesh3(work, h); }, "CGAL Mesh_3", config.deadline),
+                  "CGAL Mesh_3", true);
   } catch (const Error& e) {
+    if (e.code() == ExitCode::time_limit) throw;
     throw Error(ExitCode::bad_input, tetgen_error + "; the fallbacks failed too (TetGen -Y: " + safer_error +
                                          "; CGAL Mesh_3: " + e.what() + ")");
   }

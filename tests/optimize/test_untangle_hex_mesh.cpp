@@ -121,5 +121,37 @@ TEST(UntangleHexMesh, OptimiserCallsItWhenTheLocalSearchLeavesInversions) {
   }
 }
 
+// The time limit: no untangler step and no optimiser phase starts after it;
+// the mesh is then what they had (here: untouched), and the result says so.
+TEST(UntangleHexMesh, StopsAtTheDeadlineWithWhatItHas) {
+  HexMesh m = test::structured_box(6, 6, 6);
+  const HexStructure s0 = hex_structure(m);
+  tangle(m, 1.0 / 6, 0.9, 11, [&](int v) { return s0.mobility[size_t(v)] == VertexMobility::free; });
+  const int before = inverted(m);
+  ASSERT_GT(before, 0);
+  const Eigen::MatrixX3d start = m.V;
+  const HexStructure s = hex_structure(m);
+  const VertexMotion motion(m, s, nullptr);
+  UntangleConfig config;
+  config.deadline = Deadline::in_seconds(1e-9);
+  const UntangleResult u = untangle_hex_mesh(m, s.vertex_hexes, motion, config);
+  EXPECT_TRUE(u.stopped_at_deadline);
+  EXPECT_EQ(u.steps, 0);
+  EXPECT_EQ(u.inverted, before);
+  EXPECT_EQ((m.V - start).norm(), 0.0);
+
+  OptimizeConfig oc;
+  oc.deadline = Deadline::in_seconds(1e-9);
+  const OptimizeResult r = optimize_hex_mesh(m, nullptr, oc);
+  EXPECT_EQ(r.stopped_at_deadline, "smoothing");
+  EXPECT_FALSE(r.untangle_ran);
+  EXPECT_EQ(r.inverted, before);  // reported as it is
+  EXPECT_EQ((m.V - start).norm(), 0.0);
+  // Without a limit the same mesh is untangled (the limit made the difference).
+  const OptimizeResult full = optimize_hex_mesh(m, nullptr);
+  EXPECT_TRUE(full.stopped_at_deadline.empty());
+  EXPECT_LT(full.inverted, before);
+}
+
 }  // namespace
 }  // namespace hexsweep

@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <chrono>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "field/sweep_config_json.h"
 #include "shapes/branching.h"
@@ -115,6 +116,72 @@ TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
   // Candidates ran until the first hex mesh, no further.
   const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config);
   EXPECT_EQ(why.find(candidates.back().label), std::string::npos) << why;
+}
+
+// The time limit reached while the first candidate starts its hex stage
+// (the progress callback waits for it there): that candidate's optimiser
+// stops at once with what it has, the mesh is kept, no further candidate is
+// started, and the warnings and the search record say so.
+TEST(AutomaticSearch, TimeLimitKeepsTheBestSoFarAndStartsNoMoreCandidates) {
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_radii = {};       // the three slabs only
+  config.automatic_good_enough = 2;  // unreachable: without a limit, all three run
+  config.deadline = Deadline::in_seconds(3);
+  const Deadline limit = config.deadline;
+  bool waited = false;
+  config.progress = [&](const std::string& what, int, int) {
+    if (what.rfind("hexes", 0) == 0 && !waited) {
+      waited = true;
+      while (!limit.expired()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  };
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
+  ASSERT_TRUE(waited);
+  ASSERT_TRUE(r.search);
+  EXPECT_GT(r.hex.mesh.H.rows(), 0);
+  EXPECT_EQ(r.hex.optimization.stopped_at_deadline, "smoothing");
+  ASSERT_EQ(r.search->candidates.size(), 3u);
+  EXPECT_EQ(r.search->candidates[0].status, "ranked");
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(r.search->candidates[k].status, "not tried");
+    EXPECT_EQ(r.search->candidates[k].error, "the time limit was reached");
+  }
+  EXPECT_EQ(r.search->winner, r.search->candidates[0].label);
+  ASSERT_EQ(r.time_limit_notes.size(), 2u);
+  EXPECT_NE(r.time_limit_notes[0].find("2 of 3 candidates not tried"), std::string::npos)
+      << r.time_limit_notes[0];
+  EXPECT_NE(r.time_limit_notes[1].find("the optimiser stopped in its smoothing"), std::string::npos)
+      << r.time_limit_notes[1];
+  int lines = 0;
+  for (const std::string& w : r.warnings) lines += w.rfind("time limit: ", 0) == 0;
+  EXPECT_EQ(lines, 2);
+}
+
+// Reached before any hex mesh exists: a TimeLimitError naming the stage and
+// what to change.
+TEST(AutomaticSearch, TimeLimitBeforeAnyHexMeshIsATypedError) {
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.deadline = Deadline::in_seconds(3);
+  const Deadline limit = config.deadline;
+  config.progress = [&](const std::string& what, int, int) {
+    if (what.rfind("slices", 0) == 0)
+      while (!limit.expired()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  };
+  try {
+    run_hexmesh_pipeline(box, "box", config);
+    FAIL() << "no TimeLimitError";
+  } catch (const TimeLimitError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.code(), ExitCode::time_limit);
+    EXPECT_EQ(
+        m.rfind("time limit of 3 s reached in stage layouts before a hex mesh existed; raise --time-limit",
+                0),
+        0u)
+        << m;
+    EXPECT_NE(m.find("sweep config (-c"), std::string::npos) << m;
+  }
 }
 
 TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerExactly) {

@@ -4,13 +4,16 @@
 // re-derived by closest points there; check them against the input.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "geometry/surface_projector.h"
 #include "io/read_surface.h"
 #include "mesh/error.h"
 #include "shapes/procedural.h"
+#include "tetra/isolated.h"
 #include "tetra/mesh3_tetrahedralize.h"
 #include "tetra/tetrahedralize.h"
 
@@ -116,4 +119,40 @@ TEST(TetFallback, VeryFineInputIsTetrahedralisedFromASimplifiedCopy) {
   // Fewer tet vertices than input vertices: impossible for TetGen on the
   // input itself, which keeps every input vertex.
   EXPECT_LT(m.V.rows(), s.V.rows());
+}
+
+// A mesher still running at the deadline is killed: a TimeLimitError after
+// about the deadline, not after the mesher's own time.
+TEST(TetIsolation, ChildRunningPastTheDeadlineIsKilled) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run_isolated(
+        [] {
+          std::this_thread::sleep_for(std::chrono::seconds(20));
+          return TetMesh{};
+        },
+        "TetGen", Deadline::in_seconds(0.3));
+    FAIL() << "no TimeLimitError";
+  } catch (const TimeLimitError& e) {
+    EXPECT_EQ(e.code(), ExitCode::time_limit);
+    EXPECT_NE(std::string(e.what()).find("TetGen was stopped after"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.3 s time limit"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+}
+
+// With time to spare, the deadline changes nothing; the tet stage rethrows a
+// limit without trying the fallbacks.
+TEST(TetIsolation, DeadlineWithTimeToSpareAndExpiredDeadline) {
+  const SurfaceMesh cube = shapes::box(Vec3::Zero(), Vec3::Ones(), 3);
+  TetrahedralizeConfig config;
+  config.tet_size = 0.2;
+  config.deadline = Deadline::in_seconds(60);
+  TetStageInfo info;
+  const TetMesh m = tetrahedralize(cube, config, &info);
+  EXPECT_GT(m.T.rows(), 0);
+  EXPECT_EQ(info.mesher, "TetGen");
+  config.deadline = Deadline::in_seconds(1e-9);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_THROW(tetrahedralize(cube, config), TimeLimitError);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -108,4 +109,52 @@ TEST(CliFailureReport, ConfigSyntaxErrorAndTopologyError) {
   EXPECT_EQ(j["input"]["genus"], 1);
   EXPECT_GT(j["tet"]["vertices"].get<long long>(), 0);
   expect_only_reports(box, "out", "");
+}
+
+// --time-limit reached before any hex mesh existed: exit 8, one line naming
+// the stage and what to change, the failure report (error.code 8 and the
+// time_limit section), no staging folder, no other output; quickly.
+TEST(CliFailureReport, TimeLimitBeforeAnyHexMesh) {
+  test::CliSandbox box("fail_time");
+  box.surface("cyl.off", shapes::cylinder(1.0, 2.0, 24));
+  const auto t0 = std::chrono::steady_clock::now();
+  const test::CliResult r = box.run("run cyl.off --time-limit 0.001 -o out");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+  ASSERT_EQ(r.code, 8) << r.err;
+  const std::string line = "hexsweep: time limit of 0.001 s reached in stage ";
+  const size_t at = r.err.find(line);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n', at), r.err.size() - 1) << "one line, the last: " << r.err;
+  EXPECT_NE(r.err.find("raise --time-limit (\"time_limit\" in the config)"), std::string::npos) << r.err;
+  const nlohmann::json j = report(box, "out");
+  EXPECT_EQ(j["error"]["code"], 8);
+  EXPECT_EQ(j["error"]["name"], "time_limit");
+  EXPECT_EQ(j["time_limit"]["seconds"], 0.001);
+  EXPECT_EQ(j["time_limit"]["reached"], true);
+  EXPECT_TRUE(j["hex"].is_null());
+  expect_only_reports(box, "out", "");
+}
+
+// The limit from the config, and its parsing errors (exit 3 for the config,
+// exit 1 for the command line).
+TEST(CliFailureReport, TimeLimitFromTheConfigAndBadValues) {
+  test::CliSandbox box("fail_time_config");
+  box.surface("cyl.off", shapes::cylinder(1.0, 2.0, 24));
+  box.write("quick.json", R"({"time_limit": 0.001})");
+  test::CliResult r = box.run("run cyl.off -c quick.json -o out --quiet");
+  EXPECT_EQ(r.code, 8) << r.err;
+  EXPECT_NE(r.err.find("time limit of 0.001 s reached"), std::string::npos) << r.err;
+  box.write("negative.json", R"({"time_limit": -1})");
+  r = box.run("run cyl.off -c negative.json -o out2 --quiet");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("time_limit: must be a number of seconds >= 0"), std::string::npos) << r.err;
+  box.write("text.json", R"({"time_limit": "soon"})");
+  r = box.run("run cyl.off -c text.json -o out2 --quiet");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("time_limit"), std::string::npos) << r.err;
+  r = box.run("run cyl.off --time-limit -5 -o out3 --quiet");
+  EXPECT_EQ(r.code, 1) << r.err;
+  r = box.run("run cyl.off --time-limit soon -o out3 --quiet");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(fs::exists(box.dir / "out3"));
 }

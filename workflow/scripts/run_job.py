@@ -15,7 +15,7 @@ Output: DIR/NAME/ gets hexsweep's files (report.json, report.html, ...);
           this run wrote it, else null), stale_report (an older report.json
           is still in the folder), wall_s, attempt, host, slurm_job_id,
           started (UTC, ISO 8601).
-Exit:   0 when the run ended with a documented hexsweep exit code (0-7,
+Exit:   0 when the run ended with a documented hexsweep exit code (0-8,
         docs/exit-codes.md): the code is the result, not a failure of the job.
         1 when hexsweep was killed or gave an undocumented code (transient:
         a signal, out of memory) and this is not the last attempt, so that
@@ -32,7 +32,7 @@ import subprocess
 import sys
 import time
 
-DOCUMENTED_CODES = range(0, 8)
+DOCUMENTED_CODES = range(0, 9)
 
 
 def write_atomic(path, text):
