@@ -338,6 +338,11 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   const auto t_start = so_far.started;
   if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
   HexmeshPipelineConfig config = hexmesh_config(rc);
+  // The fit, certification and export cannot stop half-way and take a time
+  // that follows the mesh size (bunny on a loaded machine: 8 s of a 30 s
+  // limit): the stages up to the hex mesh get three quarters of the limit.
+  const Deadline whole_limit = config.deadline;
+  config.deadline = whole_limit.share(0.75);
 
   // Fail on an unwritable output folder before hours of work, not after.
   StagedDirectory out(rc.output_dir);
@@ -410,18 +415,9 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
                                       r.hex.sweep.n_w};
   const HexStageResult& h = r.hex;
 
-  if (config.deadline.set()) {
-    TimeLimitReport& tl = *rep.time_limit;
-    tl.stopped = r.time_limit_notes;
-    // With a hex mesh the run delivers it: fit, certify and export run to
-    // their end (their time follows the mesh size, not the search).
-    if (config.deadline.expired()) {
-      const std::string n = "fit, certify and export ran after the time limit (a hex mesh existed)";
-      tl.stopped.push_back(n);
-      say("warning: time limit: " + n);
-      rep.warnings.push_back("time limit: " + n);
-    }
-    tl.reached = !tl.stopped.empty();
+  if (rep.time_limit) {
+    rep.time_limit->stopped = r.time_limit_notes;
+    rep.time_limit->reached = !r.time_limit_notes.empty();
   }
 
   // Fit one patch per block; certification and deviation happen inside.
@@ -502,6 +498,16 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges,
                                                            h.scaled_jacobian);
   rep.total_s = seconds_since(t_start);
+  if (rep.time_limit && whole_limit.expired()) {
+    // With a hex mesh the run delivers it: fit, certify and export run to their end.
+    std::ostringstream n;
+    n << "the run took " << std::lround(*rep.total_s) << " s, over its " << whole_limit.limit()
+      << " s time limit: the fit, certification and export do not stop at it";
+    rep.time_limit->stopped.push_back(n.str());
+    rep.time_limit->reached = true;
+    say("warning: time limit: " + n.str());
+    rep.warnings.push_back("time limit: " + n.str());
+  }
   // Stage peaks reset the kernel's high-water mark: the run's peak is the
   // largest of them (or, where resets are refused, the process's own figure).
   meter.finish();

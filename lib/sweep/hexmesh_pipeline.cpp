@@ -422,13 +422,15 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   };
   if (screening && best->hex.quality.inverted > 0) {
     // The winner keeps inverted hexes: its full run, with the untangler.
-    other_seconds += best->total_seconds() - base.total_seconds();
+    const auto started = Clock::now();
     HexmeshPipelineResult full = base;
     if (rerun(full, candidates[best_index].sweep, "(automatic, " + best_label + ", with the untangler)",
               "the winner " + best_label)) {
+      other_seconds += best->total_seconds() - base.total_seconds();
       kept << "; run again with the global untangler: " << candidate_figures(full.hex);
       best = std::move(full);
     } else {
+      other_seconds += seconds_since(started);  // a re-run the limit caught mid-way
       kept << "; not run again with the global untangler: the time limit was reached";
     }
   }
@@ -447,6 +449,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       kept << "; " << label
            << ", the best candidate filling the shape, not run with the global untangler: the time "
               "limit was reached";
+      other_seconds += seconds_since(started);
     } else {
       kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
            << candidate_figures(full.hex);
