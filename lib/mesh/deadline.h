@@ -12,6 +12,7 @@
 //   d.remaining()     seconds left (infinity for none, 0 once expired)
 //   d.share(0.5)      a deadline half of the remaining time from now
 //   d.limit()         the whole limit in seconds, for messages (0: none)
+//   d.span()          the seconds this deadline gave when made (a share: its part)
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -29,6 +30,7 @@ class Deadline {
     if (seconds > 0) {
       d.set_ = true;
       d.limit_ = seconds;
+      d.span_ = seconds;
       d.at_ =
           Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     }
@@ -37,6 +39,7 @@ class Deadline {
 
   bool set() const { return set_; }
   double limit() const { return limit_; }
+  double span() const { return span_; }
   bool expired() const { return set_ && Clock::now() >= at_; }
 
   double remaining() const {
@@ -49,14 +52,14 @@ class Deadline {
   Deadline share(double fraction) const {
     if (!set_) return *this;
     Deadline d = *this;
-    d.at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(std::clamp(fraction, 0.0, 1.0) * remaining()));
+    d.span_ = std::clamp(fraction, 0.0, 1.0) * remaining();
+    d.at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.span_));
     return d;
   }
 
  private:
   bool set_ = false;
-  double limit_ = 0;
+  double limit_ = 0, span_ = 0;
   Clock::time_point at_{};
 };
 

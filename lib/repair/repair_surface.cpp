@@ -181,15 +181,27 @@ RepairResult repair_surface(const SurfaceMesh& soup, const RepairOptions& opt) {
       // Local re-meshing first (keeps the rest of the surface as it is); when
       // that leaves some, autorefine along the intersection curves and keep
       // the outer hull of the pieces (a fold or a part poking through).
+      // Both are experimental and throw where they give up (CGAL's pinched
+      // corner_poly.off: "Non-handled triple intersection of input
+      // triangles"): the surface is then kept as it was before that step and
+      // validation names the intersection (exit 2, not an internal error).
       Mesh copy = mesh;
-      PMP::experimental::remove_self_intersections(mesh, CGAL::parameters::preserve_genus(false));
+      try {
+        PMP::experimental::remove_self_intersections(mesh, CGAL::parameters::preserve_genus(false));
+      } catch (const std::exception&) {
+        mesh = copy;
+      }
       mesh.collect_garbage();
       c.self_intersections_removed = !PMP::does_self_intersect(mesh);
-      if (!c.self_intersections_removed &&
-          PMP::experimental::autorefine_and_remove_self_intersections(copy) && !PMP::does_self_intersect(copy)) {
-        mesh = std::move(copy);
-        mesh.collect_garbage();
-        c.self_intersections_removed = true;
+      if (!c.self_intersections_removed) {
+        try {
+          if (PMP::experimental::autorefine_and_remove_self_intersections(copy) && !PMP::does_self_intersect(copy)) {
+            mesh = std::move(copy);
+            mesh.collect_garbage();
+            c.self_intersections_removed = true;
+          }
+        } catch (const std::exception&) {
+        }
       }
     }
   }

@@ -47,8 +47,11 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
 TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline,
                                 const std::string& detail) {
   std::ostringstream m;
-  m << "time limit of " << deadline.limit() << " s reached in stage " << stage
-    << " before a hex mesh existed";
+  if (deadline.span() < 0.999 * deadline.limit())  // a share (hexsweep run keeps the rest for the fit)
+    m << "time limit reached in stage " << stage << " before a hex mesh existed (the stages up to the hex mesh had "
+      << std::setprecision(3) << deadline.span() << " s of the " << deadline.limit() << " s limit)";
+  else
+    m << "time limit of " << deadline.limit() << " s reached in stage " << stage << " before a hex mesh existed";
   if (!detail.empty()) m << " (" << detail << ")";
   m << "; raise --time-limit (\"time_limit\" in the config)";
   // What else makes the stage cheaper.

@@ -26,6 +26,9 @@ TEST(Deadline, ExpiresAndSharesTheTimeLeft) {
   EXPECT_LE(d.remaining(), 0.2);
   const Deadline half = d.share(0.5);
   EXPECT_EQ(half.limit(), 0.2);  // messages name the whole limit
+  EXPECT_EQ(d.span(), 0.2);
+  EXPECT_LE(half.span(), 0.1 + 1e-9);
+  EXPECT_GT(half.span(), 0.09);
   EXPECT_LE(half.remaining(), 0.1 + 1e-9);
   EXPECT_GT(half.remaining(), 0.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(120));

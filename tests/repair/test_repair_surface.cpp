@@ -234,6 +234,26 @@ TEST(RepairSurface, CgalModelsWithDefectsValidateAfterRepair) {
   if (checked == 0) GTEST_SKIP() << "fetched data missing";
 }
 
+// Found by the reliability sweep: on CGAL's corner_poly.off (two pinched
+// corners) CGAL's experimental self-intersection removal throws "Non-handled
+// triple intersection of input triangles", which ended the run as an
+// internal error (exit 7). The repair now keeps the surface as it was and
+// validation names the intersection: exit 2.
+TEST(RepairSurface, SelfIntersectionRemoverThatGivesUpIsABadInputNotACrash) {
+  const std::string file = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/corner_poly.off";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "fetched data missing";
+  const SurfaceMesh s = read_surface(file);
+  EXPECT_NO_THROW(repair_surface(s));
+  ValidationOptions vo;
+  vo.repair = true;
+  try {
+    validate_surface(s, "corner_poly.off", vo);
+    SUCCEED() << "repaired";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("corner_poly.off: after --repair"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SimplifySurface, CoarsensWithinTheDistanceBound) {
   const SurfaceMesh s = shapes::cylinder(1.0, 2.0, 128);
   const auto c = simplify_surface(s, 0.3, 0.01);

@@ -121,10 +121,14 @@ TEST(CliFailureReport, TimeLimitBeforeAnyHexMesh) {
   const test::CliResult r = box.run("run cyl.off --time-limit 0.001 -o out");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
   ASSERT_EQ(r.code, 8) << r.err;
-  const std::string line = "hexsweep: time limit of 0.001 s reached in stage ";
+  // The stages up to the hex mesh have three quarters of the limit.
+  const std::string line = "hexsweep: time limit reached in stage ";
   const size_t at = r.err.find(line);
   ASSERT_NE(at, std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n', at), r.err.size() - 1) << "one line, the last: " << r.err;
+  EXPECT_NE(r.err.find("before a hex mesh existed (the stages up to the hex mesh had 0.000"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(" s of the 0.001 s limit)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("raise --time-limit (\"time_limit\" in the config)"), std::string::npos) << r.err;
   const nlohmann::json j = report(box, "out");
   EXPECT_EQ(j["error"]["code"], 8);
@@ -143,7 +147,7 @@ TEST(CliFailureReport, TimeLimitFromTheConfigAndBadValues) {
   box.write("quick.json", R"({"time_limit": 0.001})");
   test::CliResult r = box.run("run cyl.off -c quick.json -o out --quiet");
   EXPECT_EQ(r.code, 8) << r.err;
-  EXPECT_NE(r.err.find("time limit of 0.001 s reached"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("of the 0.001 s limit)"), std::string::npos) << r.err;
   box.write("negative.json", R"({"time_limit": -1})");
   r = box.run("run cyl.off -c negative.json -o out2 --quiet");
   EXPECT_EQ(r.code, 3) << r.err;
