@@ -425,11 +425,20 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   FitConfig fit;
   fit.degree = rc.degree;
   fit.spans = rc.spans;
+  fit.deadline = whole_limit;
   FitReport fit_report;
   Multipatch mp = fit_multipatch(h.mesh, h.base_complex, fit, &r.surface.mesh, &fit_report);
   rep.timings_s.push_back({"fit", fit_report.seconds_fit});
   rep.timings_s.push_back({"certify", fit_report.seconds_certify + fit_report.seconds_measure});
   rep.patches = patches_section(mp, fit_report, rc.degree);
+  if (fit_report.stopped_at_deadline) {
+    const std::string n = "the fit's remedies for uncertified patches stopped at the time limit (after " +
+                          std::to_string(fit_report.remedy_rounds) + " rounds)";
+    rep.time_limit->stopped.push_back(n);
+    rep.time_limit->reached = true;
+    say("warning: time limit: " + n);
+    rep.warnings.push_back("time limit: " + n);
+  }
 
   progress("export");
   auto t0 = Clock::now();

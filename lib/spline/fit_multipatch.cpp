@@ -381,6 +381,8 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
   CertifySummary sum;
   std::vector<JacobianCertificate> cert(static_cast<size_t>(nb));
   for (int round = 0;; ++round) {
+    // Decided before the round, so its certificates are complete when it is the last.
+    const bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
     const auto tf = Clock::now();
     std::vector<SplineVolume> vols = make_volumes(pb, cls);
     solve_global(pb, ps, vols, &rep);
@@ -390,7 +392,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     // verdict: its certification stops at the first uncertified element.
     tbb::parallel_for(0, nb, [&](int b) {
       CertifyConfig cc = cfg.certify;
-      cc.stop_at_failure = cfg.remedies && round < cfg.max_remedy_rounds && ps[size_t(b)].level < 5;
+      cc.stop_at_failure = cfg.remedies && !last_round && ps[size_t(b)].level < 5;
       cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cc);
     });
     seconds_certify += seconds_since(tc);
@@ -399,7 +401,8 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     std::vector<int> bad;
     for (int b = 0; b < nb; ++b)
       if (cert[size_t(b)].status != "certified" && ps[size_t(b)].level < 5) bad.push_back(b);
-    if (bad.empty() || !cfg.remedies || round >= cfg.max_remedy_rounds) break;
+    rep.stopped_at_deadline = !bad.empty() && cfg.remedies && round < cfg.max_remedy_rounds && last_round;
+    if (bad.empty() || !cfg.remedies || last_round) break;
     // Next remedy for every uncertified patch; skip levels that change nothing.
     for (int b : bad) {
       PatchSetting& p = ps[size_t(b)];

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/deadline.h"
 #include "quality/base_complex.h"
 #include "spline/certify_jacobian.h"
 #include "spline/multipatch.h"
@@ -49,6 +50,9 @@ struct FitConfig {
   // three times that bounds the chains seen so far; rounds stop as soon as
   // every patch is certified or trilinear.
   int max_remedy_rounds = 15;
+  // The run's time limit (mesh/deadline.h): no remedy round starts after it;
+  // the round running then is the last (its certificates are complete).
+  Deadline deadline;
   int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
   int direct_solver_limit = 4000;  // up to this many unknowns SimplicialLDLT, above: CG + Jacobi
   CertifyConfig certify;
@@ -66,6 +70,7 @@ struct FitReport {
   int fixed = 0;     // control points fixed by the trilinear remedy
   int samples = 0;
   int remedy_rounds = 0;
+  bool stopped_at_deadline = false;  // uncertified patches were left because config.deadline came
   double diagonal = 0;             // bounding-box diagonal of the hex mesh
   double interface_gap = 0;        // max distance between the two sides of interfaces (absolute)
   double deviation_max_rel = -1;   // two-sided surface deviation / surface bbox diagonal (-1: no surface)
