@@ -44,20 +44,22 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
   return lc;
 }
 
-TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline,
-                                const std::string& detail) {
+TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline, const std::string& detail,
+                                const std::string& next) {
+  const std::string where = next.empty() ? "in stage " + stage : "after stage " + stage + " (before " + next + ")";
   std::ostringstream m;
   if (deadline.span() < 0.999 * deadline.limit())  // a share (hexsweep run keeps the rest for the fit)
-    m << "time limit reached in stage " << stage << " before a hex mesh existed (the stages up to the hex mesh had "
+    m << "time limit reached " << where << " before a hex mesh existed (the stages up to the hex mesh had "
       << std::setprecision(3) << deadline.span() << " s of the " << deadline.limit() << " s limit)";
   else
-    m << "time limit of " << deadline.limit() << " s reached in stage " << stage << " before a hex mesh existed";
+    m << "time limit of " << deadline.limit() << " s reached " << where << " before a hex mesh existed";
   if (!detail.empty()) m << " (" << detail << ")";
   m << "; raise --time-limit (\"time_limit\" in the config)";
-  // What else makes the stage cheaper.
-  if (stage == "validate")
+  // What else makes the stage cheaper (the one that was to start, if any).
+  const std::string& key = next.empty() ? stage : next;
+  if (key == "validate")
     m << ", or repair the surface once (--repair --repaired-surface FILE) and run on the repaired file";
-  else if (stage == "tetrahedralize")
+  else if (key == "tetrahedralize")
     m << ", or use a larger --tet-size";
   else
     m << ", or give a sweep config (-c, e.g. a sweep.json of an earlier run) so that no automatic search "
@@ -117,12 +119,16 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // One stiffness matrix for every candidate, and one factorisation for the
   // candidates that constrain the same vertices (field/harmonic_field.h).
   HarmonicCache harmonic_cache;
+  // The stage that ran last (the failure report's stage when the limit comes
+  // before the next one starts).
+  std::string ran = "tetrahedralize";  // (a cut is part of it in the progress lines)
   // Stages 3-6 for one set of sweep constraints.
   auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
     auto starting = [&](const char* what) {
       // No sweep stage starts after the time limit (the search keeps the best
       // candidate so far; without one the run ends here).
-      if (deadline.expired()) throw time_limit_error(what, deadline);
+      if (deadline.expired()) throw time_limit_error(ran, deadline, "", what);
+      ran = what;
       if (config.progress)
         config.progress(tag.empty() ? std::string(what) : std::string(what) + " " + tag, ++stage,
                         hexmesh_pipeline_stages);

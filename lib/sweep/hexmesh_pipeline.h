@@ -99,10 +99,11 @@ struct HexmeshPipelineConfig {
   std::function<void(const std::string& stage, int k, int n)> progress;
 };
 
-// The TimeLimitError for a run whose limit came in `stage` before any hex mesh
-// existed: one line naming the stage, `detail` (may be empty) and what to change.
-TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline,
-                                const std::string& detail = "");
+// The TimeLimitError for a run whose limit came in `stage` (or, with `next`,
+// after `stage` ended and before `next` started) before any hex mesh existed:
+// one line naming the stage, `detail` (may be empty) and what to change.
+TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadline, const std::string& detail = "",
+                                const std::string& next = "");
 
 // Stages run_hexmesh_pipeline announces: validate, tetrahedralize, field,
 // slices, layouts, hexes (assembly, optimisation and quality).

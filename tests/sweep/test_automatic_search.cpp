@@ -176,7 +176,7 @@ TEST(AutomaticSearch, TimeLimitBeforeAnyHexMeshIsATypedError) {
     const std::string m = e.what();
     EXPECT_EQ(e.code(), ExitCode::time_limit);
     EXPECT_EQ(
-        m.rfind("time limit of 3 s reached in stage layouts before a hex mesh existed; raise --time-limit",
+        m.rfind("time limit of 3 s reached after stage slices (before layouts) before a hex mesh existed; raise --time-limit",
                 0),
         0u)
         << m;

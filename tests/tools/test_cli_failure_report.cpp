@@ -133,6 +133,8 @@ TEST(CliFailureReport, TimeLimitBeforeAnyHexMesh) {
   const nlohmann::json j = report(box, "out");
   EXPECT_EQ(j["error"]["code"], 8);
   EXPECT_EQ(j["error"]["name"], "time_limit");
+  EXPECT_EQ(j["error"]["stage"], "validate");  // the stage the message names
+  EXPECT_NE(r.err.find("reached in stage validate"), std::string::npos) << r.err;
   EXPECT_EQ(j["time_limit"]["seconds"], 0.001);
   EXPECT_EQ(j["time_limit"]["reached"], true);
   EXPECT_TRUE(j["hex"].is_null());
