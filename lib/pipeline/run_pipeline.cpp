@@ -215,6 +215,7 @@ const char* exit_code_name(ExitCode code) {
     case ExitCode::quality_failure: return "quality_failure";
     case ExitCode::output_error: return "output_error";
     case ExitCode::internal_error: return "internal_error";
+    case ExitCode::time_limit: return "time_limit";
   }
   return "unknown";
 }
@@ -231,7 +232,7 @@ struct RunSoFar {
   }
 };
 
-// A run that stopped with exit 2, 3 or 4: report.json and report.html with
+// A run that stopped with exit 2, 3, 4 or 8: report.json and report.html with
 // what was computed before and the error, moved into the output folder
 // atomically (only these two files; any other file there is an earlier run's).
 // A failure to write them is a warning: the run's own error is what counts.
@@ -239,6 +240,10 @@ void write_failure_report(const RunConfig& rc, RunSoFar& so_far, const Error& e,
                           const std::function<void(const std::string&)>& say) {
   RunReport& rep = so_far.report;
   rep.error = ReportError{int(e.code()), exit_code_name(e.code()), e.what(), so_far.stage};
+  if (e.code() == ExitCode::time_limit && rep.time_limit) {
+    rep.time_limit->reached = true;
+    rep.time_limit->stopped.push_back(e.what());
+  }
   rep.output_files = {"report.json", "report.html"};
   rep.total_s = seconds_since(so_far.started);
   so_far.meter.finish();
@@ -305,6 +310,10 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (!(s.search_budget >= 0 && std::isfinite(s.search_budget)))
     throw ConfigError("--search-budget must be a number of seconds (0: no budget)");
   config.automatic_budget_seconds = s.search_budget;
+  if (!(s.time_limit >= 0 && std::isfinite(s.time_limit)))
+    throw ConfigError("--time-limit must be a number of seconds (0: no limit)");
+  // The clock starts here, when the command's work starts.
+  config.deadline = Deadline::in_seconds(s.time_limit > 0 ? s.time_limit : config.sweep.time_limit);
   return config;
 }
 
@@ -329,6 +338,11 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   const auto t_start = so_far.started;
   if (rc.degree < 1 || rc.degree > 6) throw ConfigError("--degree must be between 1 and 6");
   HexmeshPipelineConfig config = hexmesh_config(rc);
+  // The fit, certification and export cannot stop half-way and take a time
+  // that follows the mesh size (bunny on a loaded machine: 8 s of a 30 s
+  // limit): the stages up to the hex mesh get three quarters of the limit.
+  const Deadline whole_limit = config.deadline;
+  config.deadline = whole_limit.share(0.75);
 
   // Fail on an unwritable output folder before hours of work, not after.
   StagedDirectory out(rc.output_dir);
@@ -369,6 +383,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     rep.warnings = v.warnings;
     if (write_repaired) write_repaired(v);
   };
+  if (config.deadline.set()) rep.time_limit = TimeLimitReport{config.deadline.limit(), false, {}};
   const HexmeshPipelineResult r = run_hexmesh_pipeline(surface, name, config);
   rep.warnings.clear();  // collected again below, with the later stages' lines
   int stage = hexmesh_pipeline_stages;
@@ -400,16 +415,30 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
                                       r.hex.sweep.n_w};
   const HexStageResult& h = r.hex;
 
+  if (rep.time_limit) {
+    rep.time_limit->stopped = r.time_limit_notes;
+    rep.time_limit->reached = !r.time_limit_notes.empty();
+  }
+
   // Fit one patch per block; certification and deviation happen inside.
   progress("fit + certify");
   FitConfig fit;
   fit.degree = rc.degree;
   fit.spans = rc.spans;
+  fit.deadline = whole_limit;
   FitReport fit_report;
   Multipatch mp = fit_multipatch(h.mesh, h.base_complex, fit, &r.surface.mesh, &fit_report);
   rep.timings_s.push_back({"fit", fit_report.seconds_fit});
   rep.timings_s.push_back({"certify", fit_report.seconds_certify + fit_report.seconds_measure});
   rep.patches = patches_section(mp, fit_report, rc.degree);
+  if (fit_report.stopped_at_deadline) {
+    const std::string n = "the fit's remedies for uncertified patches stopped at the time limit (after " +
+                          std::to_string(fit_report.remedy_rounds) + " rounds)";
+    rep.time_limit->stopped.push_back(n);
+    rep.time_limit->reached = true;
+    say("warning: time limit: " + n);
+    rep.warnings.push_back("time limit: " + n);
+  }
 
   progress("export");
   auto t0 = Clock::now();
@@ -478,6 +507,16 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges,
                                                            h.scaled_jacobian);
   rep.total_s = seconds_since(t_start);
+  if (rep.time_limit && whole_limit.expired()) {
+    // With a hex mesh the run delivers it: fit, certify and export run to their end.
+    std::ostringstream n;
+    n << "the run took " << std::lround(*rep.total_s) << " s, over its " << whole_limit.limit()
+      << " s time limit: the fit, certification and export do not stop at it";
+    rep.time_limit->stopped.push_back(n.str());
+    rep.time_limit->reached = true;
+    say("warning: time limit: " + n.str());
+    rep.warnings.push_back("time limit: " + n.str());
+  }
   // Stage peaks reset the kernel's high-water mark: the run's peak is the
   // largest of them (or, where resets are refused, the process's own figure).
   meter.finish();
@@ -505,7 +544,7 @@ RunResult run_pipeline(const RunConfig& rc, const std::function<void(const std::
     // report says what was computed and why the run stopped. Output and
     // internal errors write nothing (the folder may be the problem).
     if (e.code() == ExitCode::bad_input || e.code() == ExitCode::bad_config ||
-        e.code() == ExitCode::unsupported_topology)
+        e.code() == ExitCode::unsupported_topology || e.code() == ExitCode::time_limit)
       write_failure_report(rc, so_far, e, say);
     throw;
   }
