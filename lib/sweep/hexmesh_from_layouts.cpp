@@ -4,6 +4,8 @@
 #include <chrono>
 #include <sstream>
 
+#include <tbb/parallel_invoke.h>
+
 #include "geometry/feature_curves.h"
 #include "quality/compute_base_complex.h"
 
@@ -82,12 +84,19 @@ HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const
                                        config.feature_angle > 0 ? &features : nullptr);
   }
   auto t2 = Clock::now();
-  r.scaled_jacobian = scaled_jacobians(r.mesh);
-  r.quality = summarize_quality(r.scaled_jacobian);
-  r.base_complex = compute_base_complex(r.mesh, r.sweep.seam_faces);
-  r.fidelity = measure_fidelity(r.mesh, surface, projector);
-  r.aspect = summarize_aspect(r.mesh);
-  r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);
+  // Independent read-only measures of the finished mesh, each writing its
+  // own result: run side by side (the base complex is the longest, 3 s of
+  // the 4.6 s at 1M hexes). Each is deterministic on its own, so the result
+  // does not depend on the thread count.
+  tbb::parallel_invoke(
+      [&] {
+        r.scaled_jacobian = scaled_jacobians(r.mesh);
+        r.quality = summarize_quality(r.scaled_jacobian);
+        r.aspect = summarize_aspect(r.mesh);
+        r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);
+      },
+      [&] { r.base_complex = compute_base_complex(r.mesh, r.sweep.seam_faces); },
+      [&] { r.fidelity = measure_fidelity(r.mesh, surface, projector); });
   auto t3 = Clock::now();
   r.seconds_assemble = seconds_assemble;
   r.seconds_optimize = std::chrono::duration<double>(t2 - t1).count();
