@@ -302,8 +302,6 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
       throw ConfigError("--bifurcation must be basic or valence5 (got \"" + s.bifurcation + "\")");
     config.sweep.bifurcation = s.bifurcation;  // so sweep.json reproduces the run
   }
-  config.hex.assemble.bifurcation =
-      config.sweep.bifurcation == "valence5" ? BifurcationStyle::valence5 : BifurcationStyle::basic;
   if (!(s.feature_angle >= 0 && s.feature_angle < 180))
     throw ConfigError("--feature-angle must be in [0, 180) degrees (0: no feature snapping)");
   config.hex.feature_angle = s.feature_angle;

@@ -31,7 +31,8 @@ struct AssembleConfig {
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
   SweepEnd ends = SweepEnd::automatic;  // both ends
-  BifurcationStyle bifurcation = BifurcationStyle::basic;  // branching sweeps only
+  // Branching sweeps only; run_hexmesh_pipeline sets it from SweepConfig::bifurcation.
+  BifurcationStyle bifurcation = BifurcationStyle::basic;
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where
                                  // end_rim_angle (two cells) exceeds 180 - 2 (180 - padding_angle)
 };

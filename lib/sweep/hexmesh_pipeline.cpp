@@ -172,6 +172,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     const LayoutConfig lc = sweep_layout_config(r.sweep_slices, config);
     HexStageConfig hc = config.hex;
     hc.optimize.deadline = deadline;
+    // The sweep config is the one place the junction style is chosen (it
+    // goes into sweep.json with the rest of the design).
+    hc.assemble.bifurcation =
+        sweep.bifurcation == "valence5" ? BifurcationStyle::valence5 : BifurcationStyle::basic;
     if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
     const SurfaceProjector projector(r.surface.mesh);
     if (branching && !r.cuts.empty())
