@@ -12,6 +12,7 @@
 #include "field/cut_tets.h"
 #include "field/harmonic_field.h"
 #include "field/sweep_config.h"
+#include "field/cut_fixture.h"
 #include "mesh/error.h"
 #include "shapes/procedural.h"
 #include "tetra/tetrahedralize.h"
@@ -32,14 +33,7 @@ const TetMesh& torus_tets() {
   return tets;
 }
 
-Cut cut_at(const Vec3& point, const Vec3& normal, double radius) {
-  Cut c;
-  c.point = point;
-  c.normal = normal.normalized();
-  c.radius = radius;
-  c.where = "cuts[0]";
-  return c;
-}
+using hexsweep::testing::cut_at;
 
 double volume(const TetMesh& m, double* min_volume = nullptr) {
   double v = 0, lo = 1e300;

@@ -22,6 +22,7 @@
 #include "io/write_surface.h"
 #include "pipeline/run_pipeline.h"
 #include "quality/block_conflicts.h"
+#include "quality/hex_faces.h"
 #include "report/run_report.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -37,14 +38,14 @@ struct Checked {
 
 // Faces shared by more than two hexes fail the test; boundary faces must lie
 // on the input surface; the hexes must form one connected piece.
-Checked run(const std::string& name, BifurcationStyle style = BifurcationStyle::basic) {
+Checked run(const std::string& name, const std::string& bifurcation = "basic") {
   const auto shapes_list = shapes::branching_shapes();
   const auto it = std::find_if(shapes_list.begin(), shapes_list.end(),
                                [&](const shapes::RobustShape& s) { return s.name == name; });
   EXPECT_NE(it, shapes_list.end());
   HexmeshPipelineConfig config;
   config.sweep = parse_sweep_config(nlohmann::json::parse(it->config_json), name);
-  config.hex.assemble.bifurcation = style;
+  config.sweep.bifurcation = bifurcation;
   Checked c;
   c.r = run_hexmesh_pipeline(it->surface, name, config);
   const HexMesh& m = c.r.hex.mesh;
@@ -84,18 +85,11 @@ Checked run(const std::string& name, BifurcationStyle style = BifurcationStyle::
 
 // Boundary vertices by the number of boundary quads around them.
 std::map<int, int> boundary_valences(const HexMesh& m) {
-  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::map<std::array<int, 4>, int> count;
-  for (int h = 0; h < m.H.rows(); ++h)
-    for (const auto& f : faces) {
-      std::array<int, 4> k = {m.H(h, f[0]), m.H(h, f[1]), m.H(h, f[2]), m.H(h, f[3])};
-      std::sort(k.begin(), k.end());
-      ++count[k];
-    }
+  const HexFaces F = hex_faces(m);
   std::map<int, int> quads_at;
-  for (const auto& [k, n] : count)
-    if (n == 1)
-      for (int v : k) ++quads_at[v];
+  for (int f = 0; f < F.faces.rows(); ++f)
+    if (F.is_boundary_face(f))
+      for (int c = 0; c < 4; ++c) ++quads_at[F.faces(f, c)];
   std::map<int, int> histogram;
   for (const auto& [v, n] : quads_at) ++histogram[n];
   return histogram;
@@ -146,7 +140,7 @@ TEST(BranchingSweep, YSplitsIntoTwoBranches) {
 // cap corners (valence 3).
 TEST(BranchingSweep, Valence5JunctionSplitsEachValence6NodeIntoTwo) {
   // (The basic junction's two valence-6 nodes are checked in YSplitsIntoTwoBranches.)
-  const Checked c = run("y_split", BifurcationStyle::valence5);
+  const Checked c = run("y_split", "valence5");
   ASSERT_TRUE(c.r.branching);
   const auto v = boundary_valences(c.r.hex.mesh);
   EXPECT_EQ(v.count(6), 0u);

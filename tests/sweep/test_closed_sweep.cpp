@@ -10,6 +10,7 @@
 #include <map>
 #include <numeric>
 
+#include "field/cut_fixture.h"
 #include "mesh/error.h"
 #include "quality/hex_faces.h"
 #include "shapes/closed_tube.h"
@@ -23,14 +24,7 @@
 namespace hexsweep {
 namespace {
 
-Cut cut_at(const Vec3& point, const Vec3& normal, double radius) {
-  Cut c;
-  c.point = point;
-  c.normal = normal.normalized();
-  c.radius = radius;
-  c.where = "cuts[0]";
-  return c;
-}
+using hexsweep::testing::cut_at;
 
 HexmeshPipelineConfig torus_config() {
   HexmeshPipelineConfig config;
