@@ -170,10 +170,15 @@ SurfaceMesh tube_through(const std::function<Vec3(double)>& curve,
   std::vector<std::vector<int>> rings(along + 1, std::vector<int>(around));
   for (int i = 0; i <= along; ++i) {
     const TubeSection s = section(ts[size_t(i)]);
-    const Vec3 B = T[i].cross(N[i]);
+    // The section's axes: the frame turned by the twist about T. (Adding the
+    // twist to the angle parameter instead, as this did until 2026-12-18, only
+    // re-parameterises the same untwisted ellipse.)
+    const Vec3 B0 = T[i].cross(N[i]);
+    const Vec3 Na = std::cos(s.twist) * N[i] + std::sin(s.twist) * B0;
+    const Vec3 Nb = T[i].cross(Na);
     for (int k = 0; k < around; ++k) {
-      const double phi = 2 * kPi * k / around + s.twist;
-      rings[i][k] = b.add(P[i] + s.offset_n * N[i] + s.a * std::cos(phi) * N[i] + s.b * std::sin(phi) * B);
+      const double phi = 2 * kPi * k / around;
+      rings[i][k] = b.add(P[i] + s.offset_n * N[i] + s.a * std::cos(phi) * Na + s.b * std::sin(phi) * Nb);
     }
   }
   for (int i = 0; i < along; ++i)

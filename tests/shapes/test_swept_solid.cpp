@@ -24,6 +24,29 @@ TEST(SweptSolid, EveryRobustShapeIsAClosedManifoldSphere) {
   }
 }
 
+// Direction (degrees in [0, 180)) of the section's major axis: the vertex
+// farthest from the z axis among those within dz of height z.
+double major_axis_deg(const SurfaceMesh& m, double z, double dz) {
+  double best = -1, deg = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    if (std::abs(m.V(v, 2) - z) > dz) continue;
+    const double r = std::hypot(m.V(v, 0), m.V(v, 1));
+    if (r > best) best = r, deg = std::atan2(m.V(v, 1), m.V(v, 0)) * 180 / pi;
+  }
+  return std::fmod(deg + 360.0, 180.0);
+}
+
+TEST(SweptSolid, TwistTurnsTheSection) {
+  // A 2:1 bar twisted by 90 degrees over its length: the major axis turns by
+  // 45 degrees at mid-length and 90 at the end (within the 48-gon's 7.5).
+  const SurfaceMesh bar = shapes::twisted_bar(1.0, 0.5, 6.0, pi / 2, 0.0);
+  const double a0 = major_axis_deg(bar, 0.0, 1e-6), a_mid = major_axis_deg(bar, 3.0, 0.2),
+               a1 = major_axis_deg(bar, 6.0, 1e-6);
+  auto turn = [](double from, double to) { return std::fmod(to - from + 360.0, 180.0); };
+  EXPECT_NEAR(turn(a0, a_mid), 45.0, 8.0);
+  EXPECT_NEAR(turn(a0, a1), 90.0, 8.0);
+}
+
 TEST(SweptSolid, VolumesMatchTheirFormulas) {
   // Capsule: cylinder plus a sphere (polygon of 48 sides: -0.3 %).
   const double r = 0.6, L = 2.4;

@@ -52,7 +52,7 @@ struct TubeSpec {
   std::function<Vec3(double)> tangent;  // unit tangent
   Vec3 binormal = Vec3::UnitY();        // constant B (planar curves); N = B x T
   double a = 1.0, b = 1.0;              // ellipse semi-axes along N and B
-  std::function<double(double)> rotation = [](double) { return 0.0; };  // O-grid rotation in the section
+  std::function<double(double)> rotation = [](double) { return 0.0; };  // section (and O-grid) rotation about T
   int n = 8;        // inner square cells per side
   int ring = 3;     // ring cells
   int along = 16;   // layers along the curve
@@ -115,8 +115,11 @@ inline MeshWithBlocks ogrid_tube(const TubeSpec& s) {
     const double th = s.rotation(t), c = std::cos(th), sn = std::sin(th);
     for (int v = 0; v < n2; ++v) {
       const Eigen::Vector2d p = p2[size_t(v)];
-      const double x = c * p.x() - sn * p.y(), y = sn * p.x() + c * p.y();
-      out.mesh.V.row(v + n2 * l) = (s.curve(t) + s.a * x * N + s.b * y * B).transpose();
+      // The section (its ellipse and O-grid together) turned by th about T,
+      // as shapes::tube turns a twisted section.
+      const double xa = s.a * p.x(), yb = s.b * p.y();
+      const double x = c * xa - sn * yb, y = sn * xa + c * yb;
+      out.mesh.V.row(v + n2 * l) = (s.curve(t) + x * N + y * B).transpose();
     }
   }
   const int nq = int(quads.size());
@@ -167,8 +170,8 @@ inline MeshWithBlocks ogrid_cylinder(double radius, double height, int n, int ri
 }
 
 // The U-tube of shapes::u_tube(R, r, leg, twist, aspect) (ellipse a = r along the
-// in-plane normal, b = aspect r along -z), with the O-grid rotated by `twist` from
-// one end to the other inside the section.
+// in-plane normal, b = aspect r along -z), the section and its O-grid turned by
+// `twist` from one end to the other.
 inline MeshWithBlocks ogrid_u_tube(double R, double r, double leg, double twist, double aspect, int n, int ring,
                                    int along) {
   const double arc = M_PI * R, total = 2 * leg + arc;

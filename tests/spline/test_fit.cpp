@@ -82,8 +82,8 @@ TEST(Fit, OgridCylinderIsConformingCertifiedAndClose) {
 }
 
 TEST(Fit, TwistedUTubeWithComputedBaseComplex) {
-  // The U-tube of shapes::u_tube with the O-grid turning by pi/2 inside the
-  // elliptic section; blocks from compute_base_complex (not the hand-made ones).
+  // The U-tube of shapes::u_tube with its section and O-grid turning by pi/2 (an
+  // elliptic section); blocks from compute_base_complex (not the hand-made ones).
   const MeshWithBlocks m = ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 6, 3, 40);
   const BaseComplex cx = compute_base_complex(m.mesh);
   ASSERT_EQ(cx.blocks.size(), 5u);

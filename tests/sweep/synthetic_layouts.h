@@ -132,10 +132,10 @@ inline std::vector<SliceLayout> tube_layouts(const TubeSpec& spec, const LayoutR
     const double t = count == 1 ? t0 : t0 + (t1 - t0) * s / (count - 1);
     const int i = std::min(f.samples, int(std::lround(t * f.samples)));
     const Vec3 P = spec.curve(t), T = f.T[size_t(i)];
-    const Vec3 N = (f.N[size_t(i)] - f.N[size_t(i)].dot(T) * T).normalized(), B = T.cross(N);
+    const Vec3 N0 = (f.N[size_t(i)] - f.N[size_t(i)].dot(T) * T).normalized(), B0 = T.cross(N0);
     const shapes::TubeSection sec = spec.section(t);
-    // shapes::tube's twist only shifts where its surface vertices sit on the
-    // ellipse (angle phi + twist); the ellipse itself keeps its axes along N, B.
+    // shapes::tube turns the section's axes by the twist about T.
+    const Vec3 N = std::cos(sec.twist) * N0 + std::sin(sec.twist) * B0, B = T.cross(N);
     const Eigen::MatrixX2d D = ellipse_ogrid(topo, sec.a, sec.b);
     SliceLayout L;
     L.level = s;
