@@ -33,6 +33,7 @@ void run_hexmesh(const HexmeshOptions& o, const GlobalOptions& global) {
   auto say = [&](const std::string& line) {
     if (!global.quiet) std::cerr << "hexsweep: " << line << "\n";
   };
+  require_output_folder(o.output);
   HexmeshPipelineConfig config = hexmesh_config(o);
   config.hex.optimize_mesh = !o.no_optimize;
   std::string name;

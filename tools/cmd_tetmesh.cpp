@@ -71,6 +71,7 @@ TetStats tet_stats(const TetMesh& m) {
 }
 
 void run_tetmesh(const TetmeshOptions& o, const GlobalOptions& global) {
+  require_output_folder(o.output);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto say = [&](const std::string& line) {

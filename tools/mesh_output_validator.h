@@ -6,7 +6,18 @@
 #include <filesystem>
 #include <string>
 
+#include "mesh/error.h"
+
 namespace hexsweep::cli {
+
+// Throws OutputError (exit 6) when the folder a mesh output goes to does not
+// exist, so a typo in -o fails at once instead of after the whole run.
+inline void require_output_folder(const std::string& output) {
+  const std::filesystem::path folder = std::filesystem::path(output).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    throw OutputError(output, "the folder " + folder.string() + " does not exist");
+}
 
 // `name` is what --help shows for the value, e.g. "OUT.(mesh|vtu)".
 inline CLI::Validator mesh_output_validator(const std::string& name) {

@@ -68,5 +68,18 @@ TEST(CliHexmesh, UsageErrorsNameTheOption) {
   EXPECT_NE(r.err.find("--ends"), std::string::npos) << r.err;
 }
 
+TEST(CliHexmesh, MissingOutputFolderFailsBeforeAnyWork) {
+  // Exit 6 naming the folder, before the tet mesh is even made: the message
+  // would otherwise come after the whole run. tetmesh checks the same.
+  test::CliSandbox box("hexmesh_folder");
+  for (const char* args : {"hexmesh -o no_such_folder/hex.vtu", "tetmesh -o no_such_folder/tets.vtu"}) {
+    const test::CliResult r = box.run(args);
+    EXPECT_EQ(r.code, 6) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("no_such_folder does not exist"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("tetrahedralize"), std::string::npos) << "work started: " << r.err;
+    EXPECT_FALSE(fs::exists(box.dir / "no_such_folder"));
+  }
+}
+
 }  // namespace
 }  // namespace hexsweep
