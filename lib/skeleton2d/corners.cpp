@@ -39,24 +39,16 @@ bool shared_feet(const MedialAxis& m, int u, int w, int& f0, int& f1) {
 }
 
 // Trace along `path` (from its first vertex) until the separation angle of the
-// feet of the current medial vertex exceeds `angle` and the feet lie at least
-// `min_gap` apart along the boundary (the shorter way, round the end the trace
-// starts from); returns the index in path and the two feet, or -1.
-// Why the gap: on a slice thinner than the boundary sampling near its ends (a
-// fin, a blade edge) the very first medial vertex already sees its feet at
-// more than 120 degrees, and those feet are neighbouring samples; corners that
-// close fail the cyclic-order check and the slice fell back to spreading
-// corners by arc length, which puts two of them mid-side.
-int trace(const MedialAxis& m, const std::vector<int>& path, double angle, double min_gap, double length,
-          int& f0, int& f1) {
+// feet of the current medial vertex exceeds `angle`; returns the index in path
+// and the two feet, or -1.
+int trace(const MedialAxis& m, const std::vector<int>& path, double angle, int& f0, int& f1) {
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     int a, b;
     if (!shared_feet(m, path[i], path[i + 1], a, b)) return -1;
     const Vec2 c = m.centre.row(path[i]).transpose();
     const Vec2 da = m.samples.row(a).transpose() - c, db = m.samples.row(b).transpose() - c;
     const double ang = std::atan2(std::abs(cross2(da, db)), da.dot(db));
-    const double d = std::fmod(std::abs(m.sample_s(a) - m.sample_s(b)), length);
-    if (ang > angle && std::min(d, length - d) >= min_gap) {
+    if (ang > angle) {
       f0 = a;
       f1 = b;
       return int(i);
@@ -107,8 +99,8 @@ SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& cfg
     const std::vector<int> path = path_between(m, m.end_points[0], m.end_points[1]);
     std::vector<int> rev(path.rbegin(), path.rend());
     int a0, a1, b0, b1;
-    const int ia = path.empty() ? -1 : trace(m, path, angle, min_gap, curve.length(), a0, a1);
-    const int ib = path.empty() ? -1 : trace(m, rev, angle, min_gap, curve.length(), b0, b1);
+    const int ia = path.empty() ? -1 : trace(m, path, angle, a0, a1);
+    const int ib = path.empty() ? -1 : trace(m, rev, angle, b0, b1);
     if (ia >= 0 && ib >= 0 && ia < int(path.size()) - 1 - ib) {
       const int f[4] = {a0, a1, b0, b1};
       for (int k = 0; k < 4; ++k) out.p[size_t(k)] = point_at_arc(curve, m.sample_s(f[k]));

@@ -43,29 +43,6 @@ TEST(Corners, ElongatedEllipseUsesTwoEndsNearTheLongAxisEnds) {
   for (int j = 0; j < 4; ++j) EXPECT_LT(k.p[size_t(j)].s, k.p[size_t((j + 1) % 4)].s + (j == 3 ? c.length() : 0));
 }
 
-TEST(Corners, ThinEllipseKeepsTwoCornersAtEachTipAtLeastTheMinimumGapApart) {
-  // 15:1 (a fin's end section): the first medial vertex at each tip already
-  // sees its feet more than 120 degrees apart, and they are neighbouring
-  // boundary samples. The trace must go on until the feet are min_gap apart,
-  // not give up and spread corners by arc length (two of them mid-side).
-  const SliceComponent s = test::ellipse_slice(1.5, 0.1, 96);
-  const BoundaryCurve c = boundary_curve(s);
-  const CornerConfig cfg;
-  const SliceCorners k = extract_corners(c, cfg);
-  EXPECT_EQ(k.rule, "two-ends");
-  int left = 0, right = 0;
-  for (const auto& p : k.p) {
-    EXPECT_GT(std::abs(p.uv.x()), 0.6 * 1.5) << p.uv.transpose();
-    (p.uv.x() < 0 ? left : right)++;
-  }
-  EXPECT_EQ(left, 2);
-  EXPECT_EQ(right, 2);
-  for (int j = 0; j < 4; ++j) {
-    const double gap = std::fmod(k.p[size_t((j + 1) % 4)].s - k.p[size_t(j)].s + c.length(), c.length());
-    EXPECT_GE(gap, cfg.min_gap_ratio * c.length()) << "corners " << j << " and " << (j + 1) % 4;
-  }
-}
-
 TEST(Corners, CircleGivesFourCornersAboutNinetyDegreesApart) {
   const SliceComponent s = test::ellipse_slice(1.0, 1.0, 100);
   const BoundaryCurve c = boundary_curve(s);
