@@ -2,6 +2,10 @@
 // Internal to lib/skeleton2d (include only from .cpp files: CGAL headers): the
 // constrained Delaunay triangulation of a polygon with an int per vertex and
 // per face, and the flood fill that tells the polygon's faces from the outside.
+// Walk faces and vertices (storage order, fixed by the sequence of insertions),
+// not finite_edges where the order matters: the edge iterator reports an edge
+// from the face with the lower address, so its order changes with the heap
+// (patch_map.cpp, same_side_midpoints).
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>

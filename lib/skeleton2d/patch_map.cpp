@@ -15,6 +15,36 @@ namespace {
 using cdt2::CDT;
 using cdt2::K;
 
+// Midpoints of the unconstrained edges of the patch (an inside face on either
+// side) whose two end vertices lie on the same side (side_mask bits in common),
+// each edge once, in the order of the triangulation's face storage: an edge
+// comes with the first of its two faces in finite-face order, as edge (f, i)
+// for i = 0, 1, 2. That order follows from the sequence of insertions alone.
+// CGAL's finite_edges iterator is not used: it reports an edge from whichever
+// of its faces has the lower address, and the face blocks' addresses depend on
+// the heap (one run in ten, and every run with ASLR off, split the edges of
+// one patch in another order, numbered the new vertices differently and gave
+// other last bits). Precondition: face info 1 inside, -1 outside (mark_inside);
+// restored on return.
+std::vector<Vec2> same_side_midpoints(CDT& cdt, const std::vector<Vec2>& X,
+                                      const std::vector<int>& side_mask) {
+  std::vector<Vec2> mids;
+  // info +-2: the face has been passed (its edges are taken).
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const auto g = f->neighbor(i);
+      if (std::abs(g->info()) == 2 || cdt.is_infinite(g)) continue;  // taken with g, or a hull edge
+      if (f->info() != 1 && g->info() != 1) continue;
+      if (cdt.is_constrained(CDT::Edge(f, i))) continue;
+      const int a = f->vertex(CDT::cw(i))->info(), b = f->vertex(CDT::ccw(i))->info();
+      if (side_mask[size_t(a)] & side_mask[size_t(b)]) mids.push_back(0.5 * (X[size_t(a)] + X[size_t(b)]));
+    }
+    f->info() *= 2;
+  }
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) f->info() /= 2;
+  return mids;
+}
+
 }  // namespace
 
 Eigen::MatrixX2d map_patch_grid(const std::array<Eigen::MatrixX2d, 4>& sides, int W, int H, double spacing,
@@ -90,15 +120,7 @@ Eigen::MatrixX2d map_patch_grid(const std::array<Eigen::MatrixX2d, 4>& sides, in
   cdt2::mark_inside(cdt, 1);
   // Split edges joining two vertices of the same side (they would map onto a line).
   for (int guard = 0; guard < 200; ++guard) {
-    std::vector<Vec2> mids;
-    for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
-      if (cdt.is_constrained(*e)) continue;
-      auto f = e->first;
-      if (f->info() != 1 && f->neighbor(e->second)->info() != 1) continue;
-      const int a = f->vertex(CDT::cw(e->second))->info(), b = f->vertex(CDT::ccw(e->second))->info();
-      if (side_mask[size_t(a)] & side_mask[size_t(b)])
-        mids.push_back(0.5 * (X[size_t(a)] + X[size_t(b)]));
-    }
+    const std::vector<Vec2> mids = same_side_midpoints(cdt, X, side_mask);
     if (mids.empty()) break;
     for (const Vec2& p : mids) {
       const auto before = cdt.number_of_vertices();
