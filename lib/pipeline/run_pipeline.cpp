@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <mutex>
 #include <sstream>
 
 #include "io/read_surface.h"
@@ -455,30 +457,6 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
       rep.warnings.push_back(w);
     }
   }
-  {
-    const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
-    Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
-    Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
-    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false, true},
-                                             {"block", block, true},
-                                             {"layout_patch", patch, true},
-                                             {"layer", layer, true}};
-    // The files are independent: written concurrently (each writer is itself
-    // parallel where it can be). Any writer's error is rethrown by wait().
-    tbb::task_group writers;
-    writers.run([&] { write_hex_mesh(out.path("hex.vtu"), h.mesh, {}, cell_data, encoding); });
-    writers.run([&] { write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data); });
-    writers.run([&] { write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding); });
-    for (const char* file : {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
-      if (!(mfem_skipped && std::string(file) == "patches.mfem"))
-        writers.run([&, file] { write_multipatch(out.path(file), mp, encoding); });
-    // The sweep design as a config: `-c sweep.json` reproduces this run's constraints.
-    writers.run([&] { write_sweep_config(out.path("sweep.json"), r.sweep_used, sweep_description(r, name)); });
-    writers.wait();
-  }
-  rep.timings_s.push_back({"export", seconds_since(t0)});
-
-  progress("report");
   rep.output_files = {"hex.vtu",      "hex.mesh",           "base_complex.vtp", "patches.xml", "patches.mfem",
                       "patches_geopdes.txt", "patches.vtu", "patches.h5",       "sweep.json",  "report.json",
                       "report.html"};
@@ -500,10 +478,56 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   result.quality_ok = result.quality_problem.empty();
   if (!result.quality_ok) rep.warnings.push_back("quality: " + result.quality_problem);
 
-  add_worst_points(mp, *rep.patches);
-  rep.base_complex->blocks = block_entries(h.base_complex, h.scaled_jacobian);
-  const ReportPictures pictures = report_pictures_from_hex(h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges,
-                                                           h.scaled_jacobian);
+  // The files, and beside them the report's tables and pictures (which read
+  // the hex mesh and the patches, not the files): all independent, run
+  // concurrently (each writer is itself parallel where it can be). The first
+  // error is rethrown by wait(); every file is in the staging folder, so a
+  // failure leaves the output folder as it was. report.json and report.html
+  // are written after the files: they hold the export's time.
+  ReportPictureSections page_pictures;
+  double seconds_export = 0;
+  {
+    const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
+    Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
+    Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
+    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false, true},
+                                             {"block", block, true},
+                                             {"layout_patch", patch, true},
+                                             {"layer", layer, true}};
+    std::mutex end_mutex;
+    auto file = [&](std::function<void()> write) {
+      return [&, write] {
+        write();
+        const double s = seconds_since(t0);
+        const std::lock_guard<std::mutex> lock(end_mutex);
+        seconds_export = std::max(seconds_export, s);
+      };
+    };
+    tbb::task_group tasks;
+    tasks.run([&] {
+      add_worst_points(mp, *rep.patches);
+      rep.base_complex->blocks = block_entries(h.base_complex, h.scaled_jacobian);
+      const ReportPictures pictures = report_pictures_from_hex(
+          h.mesh, h.base_complex.hex_block, h.base_complex.singular_edges, h.scaled_jacobian);
+      page_pictures = render_report_picture_sections(rep, pictures);
+    });
+    tasks.run(file([&] { write_hex_mesh(out.path("hex.vtu"), h.mesh, {}, cell_data, encoding); }));
+    tasks.run(file([&] { write_hex_mesh(out.path("hex.mesh"), h.mesh, {}, cell_data); }));
+    tasks.run(file([&] {
+      write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding);
+    }));
+    for (const char* iga :
+         {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
+      if (!(mfem_skipped && std::string(iga) == "patches.mfem"))
+        tasks.run(file([&, iga] { write_multipatch(out.path(iga), mp, encoding); }));
+    // The sweep design as a config: `-c sweep.json` reproduces this run's constraints.
+    tasks.run(
+        file([&] { write_sweep_config(out.path("sweep.json"), r.sweep_used, sweep_description(r, name)); }));
+    tasks.wait();
+  }
+  rep.timings_s.push_back({"export", seconds_export});
+
+  progress("report");
   rep.total_s = seconds_since(t_start);
   if (rep.time_limit && whole_limit.expired()) {
     // With a hex mesh the run delivers it: fit, certify and export run to their end.
@@ -520,7 +544,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   meter.finish();
   rep.stage_resources = meter.stages();
   rep.peak_memory_mb = std::max(meter.peak_mb().value_or(0.0), peak_memory_mb());
-  write_report_files(out.path(""), rep, pictures);
+  write_report_files(out.path(""), rep, page_pictures);
 
   progress("commit");
   result.files = out.commit();

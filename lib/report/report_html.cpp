@@ -502,16 +502,38 @@ std::string dump_json(const nlohmann::json& j, int indent) {
   return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+// The table the 3D view links to.
+std::string linked_table_id(const RunReport& r) {
+  return r.patches && !r.patches->per_patch.empty()          ? "patch-table"
+         : r.base_complex && !r.base_complex->blocks.empty() ? "block-table"
+                                                             : "";
+}
+
 }  // namespace
 
-std::string render_report_html(const RunReport& r, const ReportPictures& pictures, const ReportHtmlOptions& options) {
+ReportPictureSections render_report_picture_sections(const RunReport& r, const ReportPictures& pictures,
+                                                     const ReportHtmlOptions& options) {
+  ReportPictureSections s;
+  std::ostringstream view3d, figures;
+  view3d_section(view3d, r, pictures, options, linked_table_id(r));
+  pictures_section(figures, pictures, options);
+  s.view3d = view3d.str();
+  s.pictures = figures.str();
+  s.has_pictures = !pictures.empty();
+  return s;
+}
+
+std::string render_report_html(const RunReport& r, const ReportPictures& pictures,
+                               const ReportHtmlOptions& options) {
+  return render_report_html(r, render_report_picture_sections(r, pictures, options));
+}
+
+std::string render_report_html(const RunReport& r, const ReportPictureSections& sections) {
   std::ostringstream out;
   const bool check = r.command == "check";
   const std::string name = check ? r.checked_file
                                  : r.input ? (r.input->file.empty() ? "built-in example" : r.input->file) : "hexsweep run";
-  const std::string table_id = r.patches && !r.patches->per_patch.empty() ? "patch-table"
-                               : r.base_complex && !r.base_complex->blocks.empty() ? "block-table"
-                                                                                    : "";
+  const std::string table_id = linked_table_id(r);
   out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
          "<title>hexsweep report: "
@@ -526,8 +548,7 @@ std::string render_report_html(const RunReport& r, const ReportPictures& picture
         << "</p><p>The sections below hold what was computed before; the rest was not computed.</p></section>";
   headline(out, r);
   if (!r.warnings.empty()) list_section(out, "Warnings", r.warnings, false, "warnings");
-  view3d_section(out, r, pictures, options, table_id);
-  pictures_section(out, pictures, options);
+  out << sections.view3d << sections.pictures;
   quality_section(out, r);
   patch_table(out, r);
   block_table(out, r, table_id == "block-table");
@@ -544,7 +565,7 @@ std::string render_report_html(const RunReport& r, const ReportPictures& picture
   for (char c : data) safe += c == '<' ? std::string("\\u003c") : std::string(1, c);
   out << "<script type=\"application/json\" id=\"report-data\">" << safe << "</script>";
   out << "<script>" << report_page_script() << "</script>";
-  if (!report_viewer_script().empty() && !pictures.empty()) {
+  if (!report_viewer_script().empty() && sections.has_pictures) {
     // "</script" cannot occur inside the element: the embedding step checks the bundle for it.
     out << "<script>" << report_viewer_script() << "</script>";
     out << "<footer><details id=\"licences\"><summary>Third-party licence: three.js " << escape(report_viewer_three_version())
@@ -565,8 +586,15 @@ void write_report_files(const std::string& dir, const RunReport& report, const R
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw OutputError(dir, "output folder does not exist");
+  write_report_files(dir, report, render_report_picture_sections(report, pictures, options));
+}
+
+void write_report_files(const std::string& dir, const RunReport& report, const ReportPictureSections& sections) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw OutputError(dir, "output folder does not exist");
   const std::string json_text = dump_json(to_json(report), 2) + "\n";
-  const std::string page = render_report_html(report, pictures, options);
+  const std::string page = render_report_html(report, sections);
   write_file_atomically((fs::path(dir) / "report.json").string(), [&](std::ostream& os) { os << json_text; });
   write_file_atomically((fs::path(dir) / "report.html").string(), [&](std::ostream& os) { os << page; });
 }

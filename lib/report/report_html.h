@@ -31,6 +31,20 @@ struct ReportHtmlOptions {
 std::string render_report_html(const RunReport& report, const ReportPictures& pictures,
                                const ReportHtmlOptions& options = {});
 
+// The page's geometry sections (3D view and pictures: the display reductions
+// and SVG views, most of the page's time at large meshes) rendered ahead, so
+// a run can draw them while its files are written. They read only the
+// report's patches and base_complex (and the pictures): render them once
+// those are final; the page from them is byte for byte the one
+// render_report_html(report, pictures, options) gives.
+struct ReportPictureSections {
+  std::string view3d, pictures;
+  bool has_pictures = false;  // !pictures.empty() (the page then inlines the viewer)
+};
+ReportPictureSections render_report_picture_sections(const RunReport& report, const ReportPictures& pictures,
+                                                     const ReportHtmlOptions& options = {});
+std::string render_report_html(const RunReport& report, const ReportPictureSections& sections);
+
 // Writes the page alone to `path`, atomically (`hexsweep check --html`).
 void write_report_html(const std::string& path, const RunReport& report, const ReportPictures& pictures,
                        const ReportHtmlOptions& options = {});
@@ -39,5 +53,6 @@ void write_report_html(const std::string& path, const RunReport& report, const R
 // (lib/mesh/atomic_file.h). `dir` must exist; throws OutputError otherwise.
 void write_report_files(const std::string& dir, const RunReport& report, const ReportPictures& pictures,
                         const ReportHtmlOptions& options = {});
+void write_report_files(const std::string& dir, const RunReport& report, const ReportPictureSections& sections);
 
 }  // namespace hexsweep

@@ -140,6 +140,22 @@ TEST(ReportHtml, WriteReportFiles) {
   std::filesystem::remove_all(dir);
 }
 
+// A run draws the pictures while its files are written and the rest of the
+// page afterwards, with the timings filled in: the same page as in one go.
+TEST(ReportHtml, PictureSectionsRenderedAheadGiveTheSamePage) {
+  Sample s = make_sample();
+  const ReportPictureSections ahead = render_report_picture_sections(s.report, s.pictures);
+  EXPECT_TRUE(ahead.has_pictures);
+  EXPECT_NE(ahead.view3d.find("view3d-section"), std::string::npos);
+  EXPECT_NE(ahead.pictures.find("<svg"), std::string::npos);
+  s.report.timings_s.push_back({"export", 1.25});
+  s.report.total_s = 12.5;
+  EXPECT_EQ(render_report_html(s.report, ahead), render_report_html(s.report, s.pictures));
+  const ReportPictureSections none = render_report_picture_sections(s.report, ReportPictures{});
+  EXPECT_FALSE(none.has_pictures);
+  EXPECT_EQ(render_report_html(s.report, none), render_report_html(s.report, ReportPictures{}));
+}
+
 TEST(HtmlText, FormatNumber) {
   EXPECT_EQ(html::format_number(0.54321), "0.543");
   EXPECT_EQ(html::format_number(7.52), "7.52");

@@ -120,6 +120,30 @@ TEST(CliRun, FailedRunKeepsEarlierResults) {
   EXPECT_NE(r.err.find("padded"), std::string::npos) << r.err;
 }
 
+TEST(CliRun, AWriterThatFailsLeavesTheFolderAsItWas) {
+  // The files are written concurrently (and the report's pictures beside
+  // them): with a file-size limit the larger files fail (EFBIG; SIGXFSZ
+  // ignored) while the small ones are written. Exit 6, one line naming a
+  // file, and the output folder holds only what it held before.
+  test::CliSandbox box("run_writer_fails");
+  fs::create_directories(box.dir / "out");
+  box.write("out/hex.mesh", "earlier");
+  const std::string cmd = "cd '" + box.dir.string() + "' && bash -c \"trap '' XFSZ; ulimit -f 1000; exec '" +
+                          std::string(HEXSWEEP_BINARY) + "' --quiet run -o out\" > stdout 2> stderr";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string err = test::slurp(box.dir / "stderr");
+  EXPECT_EQ(WEXITSTATUS(status), 6) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("write failed"), std::string::npos) << err;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(box.dir / "out")) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"hex.mesh"});
+  EXPECT_EQ(test::slurp(box.dir / "out" / "hex.mesh"), "earlier");
+  for (const auto& e : fs::directory_iterator(box.dir))  // no staging folder left behind
+    EXPECT_EQ(e.path().filename().string().find(".out.partial"), std::string::npos) << e.path();
+}
+
 TEST(CliRun, CoarseMeshThatMissesTheShapeIsAQualityFailure) {
   // 2 x 2 cells across the U-tube's round section: a square of hexes inside a
   // circle loses about a sixth of the volume. Valid hexes, certified patches,
