@@ -419,6 +419,13 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     rep.time_limit->stopped = r.time_limit_notes;
     rep.time_limit->reached = !r.time_limit_notes.empty();
   }
+  // What the limit cut short after the hex mesh: report, stderr and warnings.
+  auto note_time_limit = [&](const std::string& n) {
+    rep.time_limit->stopped.push_back(n);
+    rep.time_limit->reached = true;
+    say("warning: time limit: " + n);
+    rep.warnings.push_back("time limit: " + n);
+  };
 
   // Fit one patch per block; certification and deviation happen inside.
   progress("fit + certify");
@@ -432,12 +439,8 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   rep.timings_s.push_back({"certify", fit_report.seconds_certify + fit_report.seconds_measure});
   rep.patches = patches_section(mp, fit_report, rc.degree);
   if (fit_report.stopped_at_deadline) {
-    const std::string n = "the fit's remedies for uncertified patches stopped at the time limit (after " +
-                          std::to_string(fit_report.remedy_rounds) + " rounds)";
-    rep.time_limit->stopped.push_back(n);
-    rep.time_limit->reached = true;
-    say("warning: time limit: " + n);
-    rep.warnings.push_back("time limit: " + n);
+    note_time_limit("the fit's remedies for uncertified patches stopped at the time limit (after " +
+                    std::to_string(fit_report.remedy_rounds) + " rounds)");
   }
 
   progress("export");
@@ -534,10 +537,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     std::ostringstream n;
     n << "the run took " << std::lround(*rep.total_s) << " s, over its " << whole_limit.limit()
       << " s time limit: the fit, certification and export do not stop at it";
-    rep.time_limit->stopped.push_back(n.str());
-    rep.time_limit->reached = true;
-    say("warning: time limit: " + n.str());
-    rep.warnings.push_back("time limit: " + n.str());
+    note_time_limit(n.str());
   }
   // Stage peaks reset the kernel's high-water mark: the run's peak is the
   // largest of them (or, where resets are refused, the process's own figure).

@@ -583,9 +583,6 @@ void write_report_html(const std::string& path, const RunReport& report, const R
 
 void write_report_files(const std::string& dir, const RunReport& report, const ReportPictures& pictures,
                         const ReportHtmlOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw OutputError(dir, "output folder does not exist");
   write_report_files(dir, report, render_report_picture_sections(report, pictures, options));
 }
 

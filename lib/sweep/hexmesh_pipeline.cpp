@@ -298,7 +298,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   double other_seconds = 0;
   bool good_enough = false;
   size_t skipped = 0;
-  std::string skip_reason;  // why the last `skipped` candidates were not tried
+  bool skipped_at_limit = false;  // the last `skipped` candidates were not tried: time limit (else: budget)
   const auto search_started = Clock::now();
   auto seconds_since = [](Clock::time_point from) {
     return std::chrono::duration<double>(Clock::now() - from).count();
@@ -307,12 +307,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     if (best && config.automatic_budget_seconds > 0 &&
         seconds_since(search_started) >= config.automatic_budget_seconds) {
       skipped = candidates.size() - i;
-      skip_reason = "the search budget was used up";
       break;
     }
     if (best && deadline.expired()) {
       skipped = candidates.size() - i;
-      skip_reason = "the time limit was reached";
+      skipped_at_limit = true;
       break;
     }
     const SweepConfig& sweep = candidates[i].sweep;
@@ -337,7 +336,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         tried << "stopped by the time limit";
         other_seconds += seconds_since(started);
         skipped = candidates.size() - i - 1;
-        skip_reason = "the time limit was reached";
+        skipped_at_limit = true;
         r.time_limit_notes.push_back("automatic search: candidate " + candidates[i].label +
                                      " stopped by the time limit and dropped");
         break;
@@ -390,8 +389,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     }
   }
   for (size_t k = candidates.size() - skipped; k < candidates.size(); ++k)
-    search.candidates.push_back({candidates[k].label, "not tried", skip_reason});
-  if (skipped > 0 && skip_reason == "the time limit was reached")
+    search.candidates.push_back({candidates[k].label, "not tried",
+                                 skipped_at_limit ? "the time limit was reached" : "the search budget was used up"});
+  if (skipped > 0 && skipped_at_limit)
     r.time_limit_notes.push_back("automatic search: " + std::to_string(skipped) + " of " +
                                  std::to_string(candidates.size()) +
                                  " candidates not tried, the best of those ranked is kept");
@@ -408,7 +408,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     kept << "the only one that gave a hex mesh";
   if (skipped > 0) {
     kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: ";
-    if (skip_reason == "the time limit was reached")
+    if (skipped_at_limit)
       kept << "the time limit of " << deadline.limit() << " s was reached";
     else
       kept << "the search budget of " << config.automatic_budget_seconds << " s was used up";
