@@ -302,7 +302,7 @@ std::vector<SliceLayout> layouts_from_corners(const std::vector<SliceComponent>&
     if (!failure[i].empty()) continue;
     const auto& r = st.chains.rule[i];
     st.two_ends += r == "two-ends";
-    st.pca_box += r == "pca-box";
+    st.pca_box += r == "pca-box" || r == "arc-spread";
     st.matched_previous += r == "matched-previous";
     st.contour_lowered += lowered[i];
     st.folded_quads += st.slices[i].folded_quads;

@@ -73,7 +73,7 @@ struct LayoutStats {
   std::vector<SliceCorners> corners;   // per-slice Algorithm 1 output
   std::vector<MedialAxis> medial;      // per-slice medial axes (if keep_diagnostics)
   std::vector<SliceLayoutInfo> slices; // per-slice layout checks
-  int two_ends = 0, pca_box = 0, matched_previous = 0;
+  int two_ends = 0, pca_box = 0, matched_previous = 0;  // pca_box counts "arc-spread" too
   int contour_lowered = 0;
   int folded_quads = 0, degenerate_quads_3d = 0, flipped_map_triangles = 0;
   double min_quad_area_uv = 0;

@@ -114,7 +114,12 @@ CornerChains match_corner_chains(const std::vector<BoundaryCurve>& curves,
     const auto& prev = out.matched[i - 1];
     out.raw[i] = best_shift(corners[i].p, prev);
     bool done = false;
-    if (corners[i].lambda < cfg.epsilon) {
+    // Round slices have no corners of their own; elongated ones whose box
+    // corners folded only have the arc-length spread, which on a thin lens
+    // puts two corners mid-side (a diamond that shears every cell). Both
+    // follow the previous slice instead. (Box corners that hold are kept: on
+    // a CAD block's rectangular sections they are the section's corners.)
+    if (corners[i].lambda < cfg.epsilon || corners[i].rule == "arc-spread") {
       std::array<BoundaryPoint, 4> q;
       for (int j = 0; j < 4; ++j) q[size_t(j)] = closest_point_3d(c, prev[size_t(j)].xyz);
       if (cyclic_order_ok(c, params(q), cfg.min_gap_ratio * c.length())) {

@@ -4,9 +4,12 @@
 // Matching is sequential over the slices of one sweep (ordered by u):
 // - slice 0: its own corners; if long_side_first, cyclically shifted by one when
 //   needed so that pieces p0->p1 and p2->p3 are the longer pair (they get n_u cells).
-// - slice i > 0 with lambda_i < epsilon: the boundary points (3D) closest to the
-//   previous slice's corners (rule "matched-previous"), if they keep a valid CCW
-//   cyclic order; otherwise as below.
+// - slice i > 0 with lambda_i < epsilon, or whose own corners are the
+//   arc-length spread ("arc-spread": the two-ends trace failed and the box
+//   corners folded): the boundary points (3D) closest to the previous slice's
+//   corners (rule "matched-previous"), if they keep a valid CCW cyclic order;
+//   otherwise as below. (On a thin lens the spread puts two corners mid-side,
+//   a diamond that shears every cell.)
 // - otherwise: its own corners, cyclically shifted to minimise the total 3D
 //   distance to the previous corners (orientation is fixed by CCW, so a shift is
 //   the only freedom: no swaps, no twist jumps beyond the nearest shift).
@@ -48,7 +51,7 @@ struct CornerChains {
   std::vector<std::array<BoundaryPoint, 4>> raw;       // per-slice extraction, after the cyclic shift
   std::vector<std::array<BoundaryPoint, 4>> matched;   // after matching
   std::vector<std::array<BoundaryPoint, 4>> smoothed;  // after SVDSA
-  std::vector<std::string> rule;  // "two-ends", "pca-box" or "matched-previous"
+  std::vector<std::string> rule;      // "two-ends", "pca-box", "arc-spread" or "matched-previous"
   double total_variation_before = 0;  // sum over chains of sum_i |P_{i+1} - P_i| (3D), matched
   double total_variation_after = 0;   // the same after smoothing
   double roughness_before = 0;        // sum over chains of sum_i |P_{i+1} - 2 P_i + P_{i-1}|

@@ -41,10 +41,12 @@ bool shared_feet(const MedialAxis& m, int u, int w, int& f0, int& f1) {
 // Trace along `path` (from its first vertex) until the separation angle of the
 // feet of the current medial vertex exceeds `angle`; returns the index in path
 // and the two feet, or -1.
-int trace(const MedialAxis& m, const std::vector<int>& path, double angle, int& f0, int& f1) {
+int trace(const MedialAxis& m, const std::vector<int>& path, double angle, double min_radius, int& f0,
+          int& f1) {
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     int a, b;
     if (!shared_feet(m, path[i], path[i + 1], a, b)) return -1;
+    if (m.radius(path[i]) < min_radius) continue;
     const Vec2 c = m.centre.row(path[i]).transpose();
     const Vec2 da = m.samples.row(a).transpose() - c, db = m.samples.row(b).transpose() - c;
     const double ang = std::atan2(std::abs(cross2(da, db)), da.dot(db));
@@ -99,8 +101,9 @@ SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& cfg
     const std::vector<int> path = path_between(m, m.end_points[0], m.end_points[1]);
     std::vector<int> rev(path.rbegin(), path.rend());
     int a0, a1, b0, b1;
-    const int ia = path.empty() ? -1 : trace(m, path, angle, a0, a1);
-    const int ib = path.empty() ? -1 : trace(m, rev, angle, b0, b1);
+    const double rmin = cfg.min_radius_fraction * out.max_radius;
+    const int ia = path.empty() ? -1 : trace(m, path, angle, rmin, a0, a1);
+    const int ib = path.empty() ? -1 : trace(m, rev, angle, rmin, b0, b1);
     if (ia >= 0 && ib >= 0 && ia < int(path.size()) - 1 - ib) {
       const int f[4] = {a0, a1, b0, b1};
       for (int k = 0; k < 4; ++k) out.p[size_t(k)] = point_at_arc(curve, m.sample_s(f[k]));
@@ -134,8 +137,10 @@ SliceCorners extract_corners(const BoundaryCurve& curve, const CornerConfig& cfg
       const double s0 = out.p[0].s;
       for (int k = 0; k < 4; ++k) out.p[size_t(k)] = point_at_arc(curve, s0 + k * curve.length() / 4);
       sort_ccw(out.p);
+      out.rule = "arc-spread";
+    } else {
+      out.rule = "pca-box";
     }
-    out.rule = "pca-box";
   }
   if (axis_out) *axis_out = std::move(m);
   return out;

@@ -141,6 +141,82 @@ double loop_gap(double L, double a, double b) {
   return d < 0 ? d + L : d;
 }
 
+// Largest total turning (radians) of an open polyline within any window of a
+// quarter of its length: a V's tip turns by more than 90 degrees in a short
+// stretch, a rounded end spreads its turn over the whole side.
+double sharpest_turn(const Eigen::MatrixX2d& P) {
+  const Eigen::Index n = P.rows();
+  if (n < 3) return 0;
+  const Eigen::VectorXd arc = polyline_arc(P, false);
+  const double window = 0.25 * arc(n - 1);
+  std::vector<double> turn(size_t(n), 0.0);
+  for (Eigen::Index k = 1; k + 1 < n; ++k) {
+    const Vec2 a = (P.row(k) - P.row(k - 1)).transpose(), b = (P.row(k + 1) - P.row(k)).transpose();
+    if (a.norm() > 0 && b.norm() > 0) turn[size_t(k)] = std::abs(std::atan2(cross2(a, b), a.dot(b)));
+  }
+  double best = 0, sum = 0;
+  Eigen::Index lo = 1;
+  for (Eigen::Index hi = 1; hi + 1 < n; ++hi) {
+    sum += turn[size_t(hi)];
+    while (arc(hi) - arc(lo) > window) sum -= turn[size_t(lo++)];
+    best = std::max(best, sum);
+  }
+  return best;
+}
+
+// A side tip turning by more than this within a quarter of the side is a V.
+constexpr double kPointedTurn = 0.5 * M_PI;
+
+// Replaces each side of Q that bulges out like a V (sagitta above
+// max_sagitta x its chord, every point on the outer side of the chord, and a
+// tip that turns by more than 90 degrees within a quarter of the side) by
+// its chord. On a thin lens the offset contour ends in a V whose arms leave
+// the long sides almost straight on, so Q's corner quads there open to nearly
+// 180 degrees; with the chord they are right-angled, and the V's area goes
+// to the ring patch, whose inner side is the same chord. The chord lies
+// inside the contour's region (the side is convex outward), so inside the
+// slice. Quarter arcs of a round slice (sagitta 0.21 x chord) stay.
+void straighten_pointed_sides(InnerStructure& in, double max_sagitta) {
+  const double Lc = in.contour_arc(in.contour_arc.size() - 1);
+  const double spacing = Lc / double(std::max<Eigen::Index>(1, in.contour.rows()));
+  std::array<Eigen::MatrixX2d, 4> side;
+  bool any = false;
+  for (int j = 0; j < 4; ++j) {
+    side[size_t(j)] = loop_piece(in.contour, in.contour_arc, in.q_s[size_t(j)], in.q_s[size_t((j + 1) % 4)]);
+    const Vec2 a = in.q[size_t(j)], b = in.q[size_t((j + 1) % 4)];
+    const double len = (b - a).norm();
+    if (!(len > 0)) continue;
+    const Vec2 t = (b - a) / len;
+    double outward = 0, inward = 0;
+    for (Eigen::Index k = 0; k < side[size_t(j)].rows(); ++k) {
+      const double off = -cross2(t, side[size_t(j)].row(k).transpose() - a);  // > 0: right of a->b, outside
+      outward = std::max(outward, off);
+      inward = std::max(inward, -off);
+    }
+    if (outward > max_sagitta * len && inward <= 1e-3 * len &&
+        sharpest_turn(side[size_t(j)]) > kPointedTurn) {
+      const int n = std::max(2, int(std::ceil(len / spacing)));
+      Eigen::MatrixX2d chord(n + 1, 2);
+      for (int k = 0; k <= n; ++k) chord.row(k) = (a + (double(k) / n) * (b - a)).transpose();
+      side[size_t(j)] = chord;
+      ++in.straightened_sides;
+      any = true;
+    }
+  }
+  if (!any) return;
+  std::vector<Vec2> pts;
+  std::array<size_t, 4> start{};
+  for (int j = 0; j < 4; ++j) {
+    start[size_t(j)] = pts.size();
+    for (Eigen::Index k = 0; k + 1 < side[size_t(j)].rows(); ++k)
+      pts.push_back(side[size_t(j)].row(k).transpose());
+  }
+  in.contour.resize(Eigen::Index(pts.size()), 2);
+  for (size_t i = 0; i < pts.size(); ++i) in.contour.row(Eigen::Index(i)) = pts[i].transpose();
+  in.contour_arc = polyline_arc(in.contour, true);
+  for (int j = 0; j < 4; ++j) in.q_s[size_t(j)] = in.contour_arc(Eigen::Index(start[size_t(j)]));
+}
+
 }  // namespace
 
 Vec2 loop_point(const Eigen::MatrixX2d& P, const Eigen::VectorXd& arc, double s) {
@@ -269,6 +345,7 @@ InnerStructure inner_structure(const BoundaryCurve& c, const std::array<Boundary
       out.connector[size_t(j)].row(1) = out.q[size_t(j)].transpose();
     }
   }
+  if (cfg.max_side_sagitta > 0) straighten_pointed_sides(out, cfg.max_side_sagitta);
   return out;
 }
 

@@ -15,6 +15,11 @@
 //   The traced path is the connector p_j -> q_j. If the q_j do not keep the p_j's
 //   cyclic order, they are replaced by the contour points at the same
 //   arc-length fractions as the p_j (q_rule "fraction").
+// - Pointed sides: a side of Q (the contour between consecutive q_j) that
+//   bulges out like a V, as the offset of a thin lens tip does, is replaced by
+//   its chord (InnerConfig::max_side_sagitta); `contour` and `q_s` then
+//   describe the straightened loop. (A rounded end, e.g. of a 2:1 ellipse,
+//   stays: straightening it made the twisted bar's cap hexes worse.)
 //
 //   InnerStructure inner_structure(curve, corners, config)
 //   Precondition: corners CCW on curve (as from match_corner_chains).
@@ -29,6 +34,12 @@ struct InnerConfig {
   double ratio = 1.0 / 3.0;   // d = ratio * d_m (paper: 1/3)
   double lower_factor = 0.85; // d <- d * lower_factor while the contour splits
   int grid = 64;              // grid cells along the longer side of the bounding box
+  // A side of Q (contour piece between two inner corners) that bulges out
+  // more than this x its chord, and turns by more than 90 degrees within a
+  // quarter of its length (a V, not a rounded end), is replaced by the chord
+  // (0: never). Thin lens tips give V-shaped sides (sagitta 0.5-3); quarter
+  // arcs of round slices have 0.21.
+  double max_side_sagitta = 0.35;
 };
 
 struct InnerStructure {
@@ -40,6 +51,7 @@ struct InnerStructure {
   std::array<Vec2, 4> q;        // q_j (uv)
   std::array<Eigen::MatrixX2d, 4> connector;  // polyline p_j -> q_j (uv)
   std::string q_rule = "gradient";  // or "fraction"
+  int straightened_sides = 0;       // sides of Q replaced by their chord (max_side_sagitta)
 };
 
 InnerStructure inner_structure(const BoundaryCurve& curve, const std::array<BoundaryPoint, 4>& corners,

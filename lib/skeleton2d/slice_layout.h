@@ -21,7 +21,7 @@ struct SliceLayout {
   std::array<Vec3, 4> boundary_corners;  // p_c in 3D (also V rows of boundary_corner)
   std::array<Vec3, 4> inner_corners;     // q_c in 3D
   double lambda = 0;   // sqrt(lambda1 / lambda2) of the medial-axis PCA (Algorithm 1)
-  std::string corner_rule;  // "two-ends" or "pca-box" or "matched-previous"
+  std::string corner_rule;       // "two-ends", "pca-box", "arc-spread" or "matched-previous"
   bool contour_lowered = false;  // the d_m/3 contour split and d was lowered
 };
 

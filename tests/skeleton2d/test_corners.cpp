@@ -75,3 +75,38 @@ TEST(Corners, NotADiskIsATopologyError) {
   s.boundary_loops.push_back({1, 2, 3});
   EXPECT_THROW(boundary_curve(s), Error);
 }
+
+// A thin 15:1 lens (the end of a fin): the paper's 120-degree trace stops a
+// hair from each tip, where the slice is thinner than the inner structure's
+// ring; the corners must sit where the inscribed circle is still at least
+// CornerConfig::min_radius_fraction of the largest, two per end and mirror
+// images across the long axis, so the tip ring's connectors cross the lens
+// instead of running along it.
+TEST(Corners, ThinLensCornersStayWhereTheSliceIsThickEnough) {
+  const double a = 1.5, b = 0.1;
+  const SliceComponent s = test::ellipse_slice(a, b, 400);
+  const BoundaryCurve c = boundary_curve(s);
+  const SliceCorners k = extract_corners(c, CornerConfig{});
+  ASSERT_EQ(k.rule, "two-ends");
+  for (const auto& p : k.p) {
+    const double x = std::abs(p.uv.x());
+    // Half-thickness there at least 0.6 b: |x| <= a sqrt(1 - 0.36) = 0.8 a (sampling slack).
+    EXPECT_LT(x, 0.85 * a) << p.uv.transpose();
+    EXPECT_GT(x, 0.5 * a) << p.uv.transpose();
+  }
+  // Mirror pairs: each corner has one across the long axis at the same x.
+  for (const auto& p : k.p) {
+    double best = 1e9;
+    for (const auto& q : k.p)
+      if (p.uv.y() * q.uv.y() < 0) best = std::min(best, std::abs(p.uv.x() - q.uv.x()));
+    EXPECT_LT(best, 0.02 * a);
+  }
+  // The paper's rule alone (no radius floor) ends within a few percent of the tips.
+  CornerConfig paper;
+  paper.min_radius_fraction = 0;
+  MedialAxis m;
+  const SliceCorners k0 = extract_corners(c, paper, &m);
+  if (k0.rule == "two-ends") {
+    for (const auto& p : k0.p) EXPECT_GT(std::abs(p.uv.x()), 0.9 * a);
+  }
+}

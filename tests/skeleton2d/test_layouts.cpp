@@ -166,3 +166,66 @@ TEST(BuildLayouts, FailedSlicesAreLeftOutOnlyWhenFewAndScattered) {
 
 }  // namespace
 }  // namespace hexsweep
+
+// The offset contour of a thin lens ends in V-shaped sides of Q whose arms
+// continue the long sides: Q's corner quads there open to almost 180 degrees.
+// Those sides are replaced by their chords (InnerConfig::max_side_sagitta);
+// a circle's quarter arcs and a 2:1 ellipse's rounded ends are left alone.
+TEST(Layouts, ThinLensSidesOfTheInnerPatchAreStraightened) {
+  auto straightened = [](double a, double b) {
+    const SliceComponent s = test::ellipse_slice(a, b, 400);
+    const BoundaryCurve c = boundary_curve(s);
+    const SliceCorners k = extract_corners(c, CornerConfig{});
+    return inner_structure(c, k.p, InnerConfig{});
+  };
+  EXPECT_EQ(straightened(1.0, 1.0).straightened_sides, 0);
+  EXPECT_EQ(straightened(2.0, 1.0).straightened_sides, 0);
+  const InnerStructure thin = straightened(1.5, 0.1);
+  EXPECT_EQ(thin.straightened_sides, 2);
+  // The loop is still one closed CCW polyline through the four inner corners in order.
+  double area = 0;
+  const Eigen::Index n = thin.contour.rows();
+  for (Eigen::Index i = 0; i < n; ++i)
+    area += cross2(thin.contour.row(i).transpose(), thin.contour.row((i + 1) % n).transpose());
+  EXPECT_GT(area, 0);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_LT((loop_point(thin.contour, thin.contour_arc, thin.q_s[size_t(j)]) - thin.q[size_t(j)]).norm(),
+              1e-9);
+    EXPECT_LT(thin.q_s[size_t(j)], thin.q_s[size_t((j + 1) % 4)] + (j == 3 ? thin.contour_arc(n) : 0));
+  }
+  // Q's short sides are now straight: the end pieces lie on their chords.
+  for (int j = 0; j < 4; ++j) {
+    const Eigen::MatrixX2d side =
+        loop_piece(thin.contour, thin.contour_arc, thin.q_s[size_t(j)], thin.q_s[size_t((j + 1) % 4)]);
+    const Vec2 q0 = thin.q[size_t(j)], q1 = thin.q[size_t((j + 1) % 4)];
+    if ((q1 - q0).norm() > 0.3) continue;  // a long side
+    for (Eigen::Index k = 0; k < side.rows(); ++k)
+      EXPECT_LT(std::abs(cross2((q1 - q0).normalized(), side.row(k).transpose() - q0)), 1e-9);
+  }
+}
+
+// A sweep from a round section into a 15:1 lens: where a slice's own corners
+// come from the box fallback (the two-ends trace failed), the chains follow
+// the previous slice instead of jumping to a diamond with two corners at the
+// tips and two mid-side (which shears every cell of the layout).
+TEST(Layouts, FlatteningSweepKeepsCornerPairsAcrossTheLens) {
+  std::vector<SliceComponent> sweep;
+  const int N = 24;
+  for (int i = 0; i < N; ++i) {
+    const double t = double(i) / (N - 1);
+    sweep.push_back(test::ellipse_slice(0.5 + t, 0.5 - 0.4 * t, 300, 12, 0.1 * i, i));
+  }
+  LayoutConfig cfg;
+  const SweepCorners corners = match_sweep_corners(sweep, cfg);
+  for (size_t i = 0; i < sweep.size(); ++i) {
+    const auto& p = corners.stats.chains.smoothed[i];
+    int above = 0;
+    for (const auto& c : p) above += c.xyz.y() > 0;
+    EXPECT_EQ(above, 2) << "slice " << i;  // a diamond has one above, one below and two on the axis
+    const double a = 0.5 + double(i) / (N - 1), b = 0.5 - 0.4 * double(i) / (N - 1);
+    if (a < 4 * b) continue;  // round enough for corners anywhere
+    for (const auto& c : p) {
+      EXPECT_LT(std::abs(c.xyz.x()), 0.9 * a) << "slice " << i << " corner " << c.xyz.transpose();
+    }
+  }
+}
