@@ -54,6 +54,16 @@ VtkUnstructuredGrid vtk_bezier_grid(const Multipatch& mp) {
   g.points.resize(points, 3);
   Eigen::MatrixXd weights(points, 1), det(points, 1), degrees(Eigen::Index(cells), 3), patch_id(Eigen::Index(cells), 1);
   g.offsets.reserve(cells);
+  size_t corners = 0;  // connectivity length, reserved: no regrowth copies of ~70 MB at 1M hexes
+  for (size_t p = 0; p < nets.size(); ++p) {
+    size_t e = 1, n = 1;
+    for (int d = 0; d < 3; ++d) {
+      e *= breaks(mp.patches[p].basis[size_t(d)]).size() - 1;
+      n *= size_t(nets[p].basis[size_t(d)].degree + 1);
+    }
+    corners += e * n;
+  }
+  g.connectivity.reserve(corners);
   g.types.assign(cells, vtk_bezier_hexahedron);
   Eigen::Index point_base = 0, cell = 0;
   for (size_t p = 0; p < mp.patches.size(); ++p) {
@@ -84,23 +94,26 @@ VtkUnstructuredGrid vtk_bezier_grid(const Multipatch& mp) {
           const Eigen::Index r = net.index(i, j, k), at = point_base + r;
           g.points.row(at) = net.control_points.row(r);
           weights(at, 0) = net.rational() ? net.weights[r] : 1.0;
-          Eigen::Matrix3d J;
-          evaluate_jacobian(v, basis[0][size_t(i)], basis[1][size_t(j)], basis[2][size_t(k)], J);
-          // 0 instead of -0: the same bytes for the same geometry.
-          const double dj = J.determinant();
-          det(at, 0) = dj == 0 ? 0.0 : dj;
         }
     });
+    evaluate_jacobian_grid(v, basis, [&](int i, int j, int k, const Eigen::Matrix3d& J) {
+      // 0 instead of -0: the same bytes for the same geometry.
+      const double dj = J.determinant();
+      det(point_base + net.index(i, j, k), 0) = dj == 0 ? 0.0 : dj;
+    });
     const int P = net.basis[0].degree, Q = net.basis[1].degree, R = net.basis[2].degree;
-    std::vector<std::int64_t> local(size_t((P + 1) * (Q + 1) * (R + 1)));
+    // VTK's node order, once per patch: local[vtk index] = lattice offset in the net.
+    std::vector<std::int64_t> order(size_t((P + 1) * (Q + 1) * (R + 1)));
+    for (int c = 0; c <= R; ++c)
+      for (int b = 0; b <= Q; ++b)
+        for (int a = 0; a <= P; ++a)
+          order[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] = net.index(a, b, c);
+    std::vector<std::int64_t> local(order.size());
     for (int e2 = 0; e2 < elements[2]; ++e2)
       for (int e1 = 0; e1 < elements[1]; ++e1)
         for (int e0 = 0; e0 < elements[0]; ++e0) {
-          for (int c = 0; c <= R; ++c)
-            for (int b = 0; b <= Q; ++b)
-              for (int a = 0; a <= P; ++a)
-                local[size_t(vtk_hex_point_index(a, b, c, P, Q, R))] =
-                    point_base + net.index(e0 * P + a, e1 * Q + b, e2 * R + c);
+          const std::int64_t first = point_base + net.index(e0 * P, e1 * Q, e2 * R);
+          for (size_t n = 0; n < order.size(); ++n) local[n] = first + order[n];
           g.connectivity.insert(g.connectivity.end(), local.begin(), local.end());
           g.offsets.push_back(std::int64_t(g.connectivity.size()));
           degrees.row(cell) << P, Q, R;
@@ -109,8 +122,13 @@ VtkUnstructuredGrid vtk_bezier_grid(const Multipatch& mp) {
         }
     point_base += net.control_points.rows();
   }
-  g.point_data = {{"RationalWeights", std::move(weights), false}, {"DetJ", std::move(det), false}};
-  g.cell_data = {{"HigherOrderDegrees", std::move(degrees), true}, {"PatchId", std::move(patch_id), true}};
+  // Moved in one by one (an initializer list would copy the arrays).
+  g.point_data.resize(2);
+  g.point_data[0] = {"RationalWeights", std::move(weights), false};
+  g.point_data[1] = {"DetJ", std::move(det), false};
+  g.cell_data.resize(2);
+  g.cell_data[0] = {"HigherOrderDegrees", std::move(degrees), true};
+  g.cell_data[1] = {"PatchId", std::move(patch_id), true};
   return g;
 }
 

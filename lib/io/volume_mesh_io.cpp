@@ -32,25 +32,6 @@ Eigen::VectorXi cell_refs(const std::vector<VtkArray>& cell_data, Eigen::Index n
   return Eigen::VectorXi::Zero(n);
 }
 
-template <class Cells>
-void write_vtu_cells(const std::string& path, const Eigen::MatrixX3d& V, const Cells& C, VtkCellType type,
-                     const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
-                     VtkEncoding encoding) {
-  VtkUnstructuredGrid g;
-  g.points = V;
-  const Eigen::Index k = C.cols();
-  g.connectivity.resize(size_t(C.rows() * k));
-  g.offsets.resize(size_t(C.rows()));
-  g.types.assign(size_t(C.rows()), type);
-  for (Eigen::Index c = 0; c < C.rows(); ++c) {
-    for (Eigen::Index j = 0; j < k; ++j) g.connectivity[size_t(c * k + j)] = C(c, j);
-    g.offsets[size_t(c)] = (c + 1) * k;
-  }
-  g.point_data = point_data;
-  g.cell_data = cell_data;
-  write_vtu(path, g, encoding);
-}
-
 // Numbers are formatted with std::to_chars into one buffer per line: the same
 // text as `ostream << setprecision(17)` (printf "%.17g"), several times faster.
 void append_number(std::string& line, double v) {
@@ -103,7 +84,7 @@ void check_cells(const std::string& path, Eigen::Index nv, const Eigen::MatrixXi
 void write_tet_mesh(const std::string& path, const TetMesh& m, const std::vector<VtkArray>& point_data,
                     const std::vector<VtkArray>& cell_data, VtkEncoding encoding) {
   const std::string ext = extension(path);
-  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.T, vtk_tetra, point_data, cell_data, encoding);
+  if (ext == ".vtu") return write_vtu(path, m.V, m.T, vtk_tetra, point_data, cell_data, encoding);
   if (ext != ".mesh") throw OutputError(path, "unknown tet mesh extension '" + ext + "' (use .mesh or .vtu)");
   check_cells(path, m.V.rows(), m.T);
   check_cells(path, m.V.rows(), m.boundary_faces);
@@ -125,7 +106,7 @@ void write_tet_mesh(const std::string& path, const TetMesh& m, const std::vector
 void write_hex_mesh(const std::string& path, const HexMesh& m, const std::vector<VtkArray>& point_data,
                     const std::vector<VtkArray>& cell_data, VtkEncoding encoding) {
   const std::string ext = extension(path);
-  if (ext == ".vtu") return write_vtu_cells(path, m.V, m.H, vtk_hexahedron, point_data, cell_data, encoding);
+  if (ext == ".vtu") return write_vtu(path, m.V, m.H, vtk_hexahedron, point_data, cell_data, encoding);
   if (ext != ".mesh") throw OutputError(path, "unknown hex mesh extension '" + ext + "' (use .mesh or .vtu)");
   check_cells(path, m.V.rows(), m.H);
   const Eigen::VectorXi href = cell_refs(cell_data, m.H.rows());

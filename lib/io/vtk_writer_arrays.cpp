@@ -29,21 +29,24 @@ constexpr ZlibSetting kIntegerZlib{3, Z_DEFAULT_STRATEGY};
 constexpr ZlibSetting kFloatZlib{1, Z_HUFFMAN_ONLY};
 
 // One block with deflate (the zlib format `uncompress` reads), like compress2
-// but with a strategy.
+// but with a strategy. Compresses into a per-thread scratch buffer of the
+// worst-case size and keeps only the exact bytes (no zero-filled bound per block).
 void deflate_block(const Bytef* in, std::size_t n, ZlibSetting z, std::string& out) {
   z_stream s{};
   if (deflateInit2(&s, z.level, Z_DEFLATED, 15, 8, z.strategy) != Z_OK)
     throw InternalError("zlib: deflateInit failed");
-  out.resize(deflateBound(&s, uLong(n)));
+  thread_local std::vector<Bytef> scratch;
+  const std::size_t bound = deflateBound(&s, uLong(n));
+  if (scratch.size() < bound) scratch.resize(bound);
   s.next_in = const_cast<Bytef*>(in);
   s.avail_in = uInt(n);
-  s.next_out = reinterpret_cast<Bytef*>(&out[0]);
-  s.avail_out = uInt(out.size());
+  s.next_out = scratch.data();
+  s.avail_out = uInt(bound);
   const int rc = deflate(&s, Z_FINISH);
   const std::size_t len = s.total_out;
   deflateEnd(&s);
   if (rc != Z_STREAM_END) throw InternalError("zlib compression failed");
-  out.resize(len);
+  out.assign(reinterpret_cast<const char*>(scratch.data()), len);
 }
 
 bool host_little_endian() {
@@ -60,32 +63,58 @@ void append_u64(std::string& s, std::uint64_t v) {
 }
 
 // Header + (compressed) payload of one array, in the appended-data layout.
-std::string encode(const void* data, std::size_t bytes, bool compress, ZlibSetting z) {
-  std::string out;
+// `fill(first, count, out)` gives elements of `element_bytes`; `data`, when
+// not null, holds them all contiguously (compressed in place, no copy).
+VtkArrayWriter::Encoded encode(const void* data, std::size_t element_bytes, std::size_t elements,
+                               const VtkArrayWriter::Fill& fill, bool compress, ZlibSetting z) {
+  VtkArrayWriter::Encoded out;
+  const std::size_t bytes = element_bytes * elements;
   if (!compress) {
-    out.reserve(8 + bytes);
-    append_u64(out, bytes);
-    out.append(static_cast<const char*>(data), bytes);
+    out.head.resize(8 + bytes);
+    std::memcpy(&out.head[0], &bytes, 8);
+    if (data)
+      std::memcpy(&out.head[8], data, bytes);
+    else if (bytes)
+      fill(0, elements, &out.head[8]);
     return out;
   }
   const std::size_t blocks = bytes == 0 ? 0 : (bytes + kBlockBytes - 1) / kBlockBytes;
-  std::vector<std::string> packed(blocks);
+  out.blocks.resize(blocks);
   tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
     const std::size_t at = b * kBlockBytes, n = std::min(kBlockBytes, bytes - at);
-    deflate_block(static_cast<const Bytef*>(data) + at, n, z, packed[b]);
+    const Bytef* in = static_cast<const Bytef*>(data) + at;
+    if (!data) {
+      // kBlockBytes is a multiple of every element size: blocks hold whole elements.
+      thread_local std::vector<Bytef> values;
+      values.resize(kBlockBytes);
+      fill(at / element_bytes, n / element_bytes, values.data());
+      in = values.data();
+    }
+    deflate_block(in, n, z, out.blocks[b]);
   });
-  std::size_t total = 8 * (3 + blocks);
-  for (const std::string& p : packed) total += p.size();
-  out.reserve(total);
-  append_u64(out, blocks);
-  append_u64(out, kBlockBytes);
-  append_u64(out, blocks == 0 ? 0 : bytes - (blocks - 1) * kBlockBytes);
-  for (const std::string& p : packed) append_u64(out, p.size());
-  for (std::string& p : packed) {
-    out += p;
-    std::string().swap(p);
-  }
+  out.head.reserve(8 * (3 + blocks));
+  append_u64(out.head, blocks);
+  append_u64(out.head, kBlockBytes);
+  append_u64(out.head, blocks == 0 ? 0 : bytes - (blocks - 1) * kBlockBytes);
+  for (const std::string& p : out.blocks) append_u64(out.head, p.size());
   return out;
+}
+
+// The value written for one matrix entry (shared by the copies and the fills).
+inline float to_float(double x) {
+  float f = static_cast<float>(x);
+  // A value below the smallest float keeps its sign (a quality of 1e-50
+  // must not read back as 0, i.e. as a degenerate cell).
+  if (f == 0.0f && x != 0.0)
+    f = x > 0 ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+  return f;
+}
+inline bool fits_int32(double x) { return std::abs(x) <= double(std::numeric_limits<std::int32_t>::max()); }
+void check_int32(const Eigen::MatrixXd& m, const std::string& what) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!fits_int32(m(i, j)))
+        throw InternalError(what + ": value " + std::to_string(m(i, j)) + " does not fit an Int32 array");
 }
 
 void format(std::string& s, double v) {
@@ -154,14 +183,38 @@ std::string VtkArrayWriter::file_attributes() const {
   return s;
 }
 
-void VtkArrayWriter::add_bytes(std::ostream& xml, int indent, const char* type, const std::string& name,
-                               int components, const void* data, std::size_t bytes) {
+std::uint64_t VtkArrayWriter::Encoded::size() const {
+  std::uint64_t n = head.size();
+  for (const std::string& b : blocks) n += b.size();
+  return n;
+}
+
+void VtkArrayWriter::append(std::ostream& xml, int indent, const char* type, const std::string& name,
+                            int components, Encoded encoded) {
   open_tag(xml, indent, type, name, components, "appended");
   xml << " offset=\"" << appended_size_ << "\"/>\n";
-  const bool floating = std::string(type).rfind("Float", 0) == 0;
-  appended_.push_back(
-      encode(data, bytes, encoding_ == VtkEncoding::zlib, floating ? kFloatZlib : kIntegerZlib));
-  appended_size_ += appended_.back().size();
+  appended_size_ += encoded.size();
+  appended_.push_back(std::move(encoded));
+}
+
+namespace {
+ZlibSetting zlib_setting(const char* type) {
+  return std::string(type).rfind("Float", 0) == 0 ? kFloatZlib : kIntegerZlib;
+}
+}  // namespace
+
+void VtkArrayWriter::add_bytes(std::ostream& xml, int indent, const char* type, const std::string& name,
+                               int components, const void* data, std::size_t bytes) {
+  append(xml, indent, type, name, components,
+         encode(data, 1, bytes, {}, encoding_ == VtkEncoding::zlib, zlib_setting(type)));
+}
+
+void VtkArrayWriter::add_filled(std::ostream& xml, int indent, const char* type, const std::string& name,
+                                int components, std::size_t element_bytes, std::size_t elements,
+                                const Fill& fill) {
+  if (encoding_ == VtkEncoding::ascii) throw InternalError("VtkArrayWriter::add_filled: ASCII encoding");
+  append(xml, indent, type, name, components,
+         encode(nullptr, element_bytes, elements, fill, encoding_ == VtkEncoding::zlib, zlib_setting(type)));
 }
 
 #define HEXSWEEP_ADD(T, TYPE)                                                                             \
@@ -180,9 +233,13 @@ HEXSWEEP_ADD(std::uint8_t, "UInt8")
 void VtkArrayWriter::finish(std::ostream& out) {
   if (encoding_ == VtkEncoding::ascii) return;
   out << "  <AppendedData encoding=\"raw\">\n   _";
-  for (std::string& a : appended_) {
-    out.write(a.data(), std::streamsize(a.size()));
-    std::string().swap(a);
+  for (Encoded& a : appended_) {
+    out.write(a.head.data(), std::streamsize(a.head.size()));
+    for (std::string& b : a.blocks) {
+      out.write(b.data(), std::streamsize(b.size()));
+      std::string().swap(b);
+    }
+    a = Encoded();
   }
   out << "\n  </AppendedData>\n";
   appended_.clear();
@@ -207,14 +264,7 @@ std::vector<float> row_major_float(const Eigen::MatrixXd& m) {
   std::vector<float> v(std::size_t(m.size()));
   const Eigen::Index c = m.cols();
   for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < c; ++j) {
-      const double x = m(i, j);
-      float f = static_cast<float>(x);
-      // A value below the smallest float keeps its sign (a quality of 1e-50
-      // must not read back as 0, i.e. as a degenerate cell).
-      if (f == 0.0f && x != 0.0) f = x > 0 ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
-      v[std::size_t(i * c + j)] = f;
-    }
+    for (Eigen::Index j = 0; j < c; ++j) v[std::size_t(i * c + j)] = to_float(m(i, j));
   return v;
 }
 
@@ -224,7 +274,7 @@ std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::s
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < c; ++j) {
       const double x = m(i, j);
-      if (!(std::abs(x) <= double(std::numeric_limits<std::int32_t>::max())))
+      if (!fits_int32(x))
         throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
       v[std::size_t(i * c + j)] = std::int32_t(std::llround(x));
     }
@@ -237,8 +287,56 @@ void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
     return i >= 0 && i <= std::int64_t(std::numeric_limits<std::int32_t>::max());
   });
   if (!small || w.ascii()) return w.add(xml, indent, name, 1, ids, 16);
-  const std::vector<std::int32_t> narrow(ids.begin(), ids.end());
-  w.add(xml, indent, name, 1, narrow, 16);
+  w.add_filled(xml, indent, "Int32", name, 1, 4, ids.size(), [&](std::size_t first, std::size_t n, void* out) {
+    auto* o = static_cast<std::int32_t*>(out);
+    for (std::size_t i = 0; i < n; ++i) o[i] = std::int32_t(ids[first + i]);
+  });
+}
+
+void add_matrix(VtkArrayWriter& w, std::ostream& xml, int indent, const std::string& name,
+                const Eigen::MatrixXd& m, MatrixAs as, const std::string& what) {
+  const int nc = int(m.cols());
+  if (w.ascii()) {
+    if (as == MatrixAs::int32) return w.add(xml, indent, name, nc, row_major_int32(m, what), nc);
+    if (as == MatrixAs::float32) return w.add(xml, indent, name, nc, row_major_float(m), nc);
+    return w.add(xml, indent, name, nc, row_major(m), nc);
+  }
+  if (as == MatrixAs::int32) check_int32(m, what);
+  const std::size_t c = std::size_t(nc);
+  // Element e of the row-major order is m(e / c, e % c).
+  auto fill = [&m, c, as](std::size_t first, std::size_t n, void* out) {
+    std::size_t i = first / c, j = first % c;
+    for (std::size_t e = 0; e < n; ++e) {
+      const double x = m(Eigen::Index(i), Eigen::Index(j));
+      if (as == MatrixAs::int32)
+        static_cast<std::int32_t*>(out)[e] = std::int32_t(std::llround(x));
+      else if (as == MatrixAs::float32)
+        static_cast<float*>(out)[e] = to_float(x);
+      else
+        static_cast<double*>(out)[e] = x;
+      if (++j == c) j = 0, ++i;
+    }
+  };
+  const char* type = as == MatrixAs::int32 ? "Int32" : as == MatrixAs::float32 ? "Float32" : "Float64";
+  const std::size_t bytes = as == MatrixAs::float64 ? 8 : 4;
+  if (c == 1 && as == MatrixAs::float64)  // one column: already in file order
+    return w.add_filled(xml, indent, type, name, nc, 8, std::size_t(m.size()),
+                        [&m](std::size_t first, std::size_t n, void* out) {
+                          std::memcpy(out, m.data() + first, n * 8);
+                        });
+  w.add_filled(xml, indent, type, name, nc, bytes, std::size_t(m.size()), fill);
+}
+
+void add_points(VtkArrayWriter& w, std::ostream& xml, int indent, const Eigen::MatrixX3d& P) {
+  if (w.ascii()) return w.add(xml, indent, "", 3, row_major(P), 3);
+  w.add_filled(xml, indent, "Float64", "", 3, 8, std::size_t(P.size()), [&P](std::size_t first, std::size_t n, void* out) {
+    auto* o = static_cast<double*>(out);
+    std::size_t i = first / 3, j = first % 3;
+    for (std::size_t e = 0; e < n; ++e) {
+      o[e] = P(Eigen::Index(i), Eigen::Index(j));
+      if (++j == 3) j = 0, ++i;
+    }
+  });
 }
 
 }  // namespace hexsweep::detail

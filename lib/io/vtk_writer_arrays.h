@@ -43,15 +43,34 @@ class VtkArrayWriter {
   void add(std::ostream& xml, int indent, const std::string& name, int components,
            const std::vector<std::uint8_t>& values, int per_line);
 
+  // Binary encodings only: one <DataArray> of `elements` values of
+  // `element_bytes` each whose bytes `fill(first, count, out)` produces on
+  // demand (values first .. first+count-1 into `out`), so the writers encode
+  // matrices block by block without a full row-major copy. `fill` may run
+  // concurrently on disjoint ranges and must not throw.
+  using Fill = std::function<void(std::size_t first, std::size_t count, void* out)>;
+  void add_filled(std::ostream& xml, int indent, const char* type, const std::string& name, int components,
+                  std::size_t element_bytes, std::size_t elements, const Fill& fill);
+
   // Writes the <AppendedData> section (nothing for ASCII). Call once, after
   // the closing tag of the data set element and before </VTKFile>.
   void finish(std::ostream& out);
 
+  // One encoded array: its header and its (compressed) blocks, written one
+  // after another (never concatenated: a copy of the whole file saved).
+  struct Encoded {
+    std::string head;
+    std::vector<std::string> blocks;
+    std::uint64_t size() const;
+  };
+
  private:
   void add_bytes(std::ostream& xml, int indent, const char* type, const std::string& name, int components,
                  const void* data, std::size_t bytes);
+  void append(std::ostream& xml, int indent, const char* type, const std::string& name, int components,
+              Encoded encoded);
   VtkEncoding encoding_;
-  std::vector<std::string> appended_;  // encoded arrays in file order
+  std::vector<Encoded> appended_;  // encoded arrays in file order
   std::uint64_t appended_size_ = 0;
 };
 
@@ -68,5 +87,16 @@ std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::s
 // Writes the array through `w`.
 void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
              const std::vector<std::int64_t>& ids);
+
+// How a matrix is stored: Float64, Float32 (row_major_float) or Int32
+// (row_major_int32, which throws InternalError naming `what` before anything
+// is encoded).
+enum class MatrixAs { float64, float32, int32 };
+// A matrix as one <DataArray> of cols() components: in the binary encodings
+// converted block by block (the same bytes as the row_major* copies), in ASCII
+// through them.
+void add_matrix(VtkArrayWriter& w, std::ostream& xml, int indent, const std::string& name,
+                const Eigen::MatrixXd& m, MatrixAs as, const std::string& what);
+void add_points(VtkArrayWriter& w, std::ostream& xml, int indent, const Eigen::MatrixX3d& points);
 
 }  // namespace hexsweep::detail

@@ -1,5 +1,7 @@
 #include "spline/spline_eval.h"
 
+#include <tbb/parallel_for.h>
+
 #include <vector>
 
 #include "mesh/error.h"
@@ -69,6 +71,63 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const BasisAt& u, const BasisAt&
   const double* N[3] = {u.value.data(), v.value.data(), w.value.data()};
   const double* dN[3] = {u.derivative.data(), v.derivative.data(), w.derivative.data()};
   return jacobian_sum(vol, s, N, dN, J);
+}
+
+void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vector<BasisAt>, 3>& basis,
+                            const std::function<void(int, int, int, const Eigen::Matrix3d&)>& visit) {
+  const int p0 = vol.basis[0].degree, p1 = vol.basis[1].degree, p2 = vol.basis[2].degree;
+  const bool rat = vol.rational();
+  // c = (w x, w) per control point, as jacobian_sum forms it (1.0 * x == x).
+  const Eigen::Index n = vol.control_points.rows();
+  std::vector<Eigen::Vector4d> C(static_cast<size_t>(n));
+  for (Eigen::Index id = 0; id < n; ++id) {
+    const double wt = rat ? vol.weights[id] : 1.0;
+    C[size_t(id)] << wt * vol.control_points.row(id).transpose(), wt;
+  }
+  const int ni = int(basis[0].size()), nj = int(basis[1].size()), nk = int(basis[2].size());
+  const int m0 = p0 + 1, m01 = (p0 + 1) * (p1 + 1);
+  const int stride_j = vol.count(0), stride_k = vol.count(0) * vol.count(1);
+  tbb::parallel_for(0, ni * nj, [&](int column) {
+    const int i = column % ni, j = column / ni;
+    const BasisAt &u = basis[0][size_t(i)], &v = basis[1][size_t(j)];
+    // jacobian_sum's weights are (a * b) * c left to right: the products of
+    // the first two factors are the same for every k.
+    std::vector<double> nn(static_cast<size_t>(m01)), dn(nn), nd(nn);
+    for (int b = 0; b <= p1; ++b)
+      for (int a = 0; a <= p0; ++a) {
+        const size_t t = size_t(a + m0 * b);
+        nn[t] = u.value[size_t(a)] * v.value[size_t(b)];
+        dn[t] = u.derivative[size_t(a)] * v.value[size_t(b)];
+        nd[t] = u.value[size_t(a)] * v.derivative[size_t(b)];
+      }
+    for (int k = 0; k < nk; ++k) {
+      const BasisAt& w = basis[2][size_t(k)];
+      const int base = vol.index(u.span - p0, v.span - p1, w.span - p2);
+      Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
+      for (int c = 0; c <= p2; ++c) {
+        const double n2 = w.value[size_t(c)], d2 = w.derivative[size_t(c)];
+        for (int b = 0; b <= p1; ++b) {
+          const Eigen::Vector4d* row = &C[size_t(base + c * stride_k + b * stride_j)];
+          const size_t t0 = size_t(m0 * b);
+          for (int a = 0; a <= p0; ++a) {
+            const Eigen::Vector4d& cp = row[a];
+            const size_t t = t0 + size_t(a);
+            A += (nn[t] * n2) * cp;
+            Au += (dn[t] * n2) * cp;
+            Av += (nd[t] * n2) * cp;
+            Aw += (nn[t] * d2) * cp;
+          }
+        }
+      }
+      const double wsum = A[3];
+      const Vec3 x = A.head<3>() / wsum;
+      Eigen::Matrix3d J;
+      J.col(0) = (Au.head<3>() - Au[3] * x) / wsum;
+      J.col(1) = (Av.head<3>() - Av[3] * x) / wsum;
+      J.col(2) = (Aw.head<3>() - Aw[3] * x) / wsum;
+      visit(i, j, k, J);
+    }
+  });
 }
 
 Vec3 evaluate(const SplineVolume& vol, const Vec3& uvw) {

@@ -1,6 +1,8 @@
 #pragma once
 // Evaluation of tensor-product B-spline / NURBS volumes (multipatch.h):
 // points, first derivatives and the Jacobian matrix.
+#include <array>
+#include <functional>
 #include <vector>
 
 #include "spline/multipatch.h"
@@ -26,6 +28,15 @@ BasisAt basis_at(const KnotVector& basis, double t);
 // arithmetic, so the same bits as evaluate_jacobian at (u, v, w).
 Vec3 evaluate_jacobian(const SplineVolume& volume, const BasisAt& u, const BasisAt& v, const BasisAt& w,
                        Eigen::Matrix3d& J);
+
+// J at every point (i, j, k) of a tensor grid whose bases per direction are
+// tabulated (basis[d][i]): the same bits as evaluate_jacobian at each point, at
+// a fraction of the work (homogeneous control points gathered once, the basis
+// products of the first two directions formed once per (i, j) column).
+// `visit(i, j, k, J)` is called exactly once per point, concurrently (TBB) for
+// different points.
+void evaluate_jacobian_grid(const SplineVolume& volume, const std::array<std::vector<BasisAt>, 3>& basis,
+                            const std::function<void(int i, int j, int k, const Eigen::Matrix3d& J)>& visit);
 
 // Parameter domain [lo, hi] of direction d.
 inline double domain_lo(const SplineVolume& v, int d) {

@@ -159,6 +159,23 @@ TEST(VtkBinary, SameBytesForAnyRunAndDeterministic) {
   EXPECT_EQ(slurp(dir.file("a.vtu")), slurp(dir.file("b.vtu")));
 }
 
+TEST(VtkBinary, MeshWriterWritesTheBytesOfTheGridWriter) {
+  // write_vtu from a cell matrix (hex.vtu, tet meshes) encodes the ids block
+  // by block from the matrix: the same file as through a grid.
+  test::TempDir dir("vtkmat");
+  const VtkUnstructuredGrid g = hex_grid(24);  // several zlib blocks of connectivity
+  Eigen::MatrixXi H(Eigen::Index(g.types.size()), 8);
+  for (Eigen::Index c = 0; c < H.rows(); ++c)
+    for (int k = 0; k < 8; ++k) H(c, k) = int(g.connectivity[size_t(8 * c + k)]);
+  for (VtkEncoding e : kAll) {
+    write_vtu(dir.file("grid.vtu"), g, e);
+    write_vtu(dir.file("matrix.vtu"), g.points, H, vtk_hexahedron, g.point_data, g.cell_data, e);
+    EXPECT_EQ(slurp(dir.file("grid.vtu")), slurp(dir.file("matrix.vtu"))) << name(e);
+  }
+  H(3, 2) = int(g.points.rows());
+  EXPECT_THROW(write_vtu(dir.file("bad.vtu"), g.points, H, vtk_hexahedron, {}, {}), InternalError);
+}
+
 TEST(VtkBinary, VtkReadsEveryEncodingAsTheAsciiForm) {
   const std::string py = test::vtk_python();
   if (py.empty()) GTEST_SKIP() << "python3-vtk9 not available";

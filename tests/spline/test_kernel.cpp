@@ -2,6 +2,9 @@
 // derivatives vs finite differences, refinement and Bezier extraction keep the geometry.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <mutex>
+
 #include <random>
 
 #include "knot_fixture.h"
@@ -127,6 +130,31 @@ TEST(Volume, JacobianMatchesFiniteDifferences) {
         EXPECT_LT((J.col(d) - fd).norm(), 1e-4 * (1 + J.col(d).norm())) << "rational=" << rat << " d=" << d;
       }
     }
+  }
+}
+
+TEST(Volume, JacobianGridHasTheBitsOfPointwiseEvaluation) {
+  // vtk_bezier's DetJ relies on it: the grid evaluator must change no bit.
+  for (bool rat : {false, true}) {
+    const SplineVolume v = random_volume(3, 2, 4, rat, 9);
+    std::array<std::vector<BasisAt>, 3> basis;
+    std::array<std::vector<double>, 3> t;
+    for (int d = 0; d < 3; ++d)
+      for (int s = 0; s <= 7 + d; ++s) {
+        t[size_t(d)].push_back(double(s) / (7 + d) * (1 - 1e-3 * d) + std::sqrt(2.0) * 1e-4 * (s % 3));
+        basis[size_t(d)].push_back(basis_at(v.basis[size_t(d)], t[size_t(d)].back()));
+      }
+    std::vector<int> seen(basis[0].size() * basis[1].size() * basis[2].size(), 0);
+    std::mutex m;
+    evaluate_jacobian_grid(v, basis, [&](int i, int j, int k, const Eigen::Matrix3d& J) {
+      Eigen::Matrix3d want;
+      evaluate_jacobian(v, Vec3(t[0][size_t(i)], t[1][size_t(j)], t[2][size_t(k)]), want);
+      const std::lock_guard<std::mutex> lock(m);
+      ++seen[size_t(i) + basis[0].size() * (size_t(j) + basis[1].size() * size_t(k))];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(J(r, c), want(r, c)) << "rational=" << rat;
+    });
+    for (int n : seen) EXPECT_EQ(n, 1);
   }
 }
 
