@@ -88,14 +88,13 @@ VtkUnstructuredGrid vtk_bezier_grid(const Multipatch& mp) {
     std::array<std::vector<BasisAt>, 3> basis;
     for (int d = 0; d < 3; ++d)
       for (double t : par[size_t(d)]) basis[size_t(d)].push_back(basis_at(v.basis[size_t(d)], t));
-    tbb::parallel_for(0, count[2], [&](int k) {
-      for (int j = 0; j < count[1]; ++j)
-        for (int i = 0; i < count[0]; ++i) {
-          const Eigen::Index r = net.index(i, j, k), at = point_base + r;
-          g.points.row(at) = net.control_points.row(r);
-          weights(at, 0) = net.rational() ? net.weights[r] : 1.0;
-        }
-    });
+    // The net's points in its own order (index(i, j, k)), one block per patch.
+    const Eigen::Index n = net.control_points.rows();
+    g.points.middleRows(point_base, n) = net.control_points;
+    if (net.rational())
+      weights.middleRows(point_base, n) = net.weights;
+    else
+      weights.middleRows(point_base, n).setOnes();
     evaluate_jacobian_grid(v, basis, [&](int i, int j, int k, const Eigen::Matrix3d& J) {
       // 0 instead of -0: the same bytes for the same geometry.
       const double dj = J.determinant();

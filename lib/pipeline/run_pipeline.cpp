@@ -491,12 +491,12 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   double seconds_export = 0;
   {
     const VtkEncoding encoding = rc.ascii ? VtkEncoding::ascii : VtkEncoding::zlib;
-    Eigen::MatrixXd block = h.base_complex.hex_block.cast<double>();
-    Eigen::MatrixXd patch = h.sweep.hex_patch.cast<double>(), layer = h.sweep.hex_layer.cast<double>();
-    const std::vector<VtkArray> cell_data = {{"scaled_jacobian", h.scaled_jacobian, false, true},
-                                             {"block", block, true},
-                                             {"layout_patch", patch, true},
-                                             {"layer", layer, true}};
+    // Built in place (an initializer list would copy each per-hex array once more).
+    std::vector<VtkArray> cell_data(4);
+    cell_data[0] = {"scaled_jacobian", h.scaled_jacobian, false, true};
+    cell_data[1] = {"block", h.base_complex.hex_block.cast<double>(), true};
+    cell_data[2] = {"layout_patch", h.sweep.hex_patch.cast<double>(), true};
+    cell_data[3] = {"layer", h.sweep.hex_layer.cast<double>(), true};
     std::mutex end_mutex;
     auto file = [&](std::function<void()> write) {
       return [&, write] {
