@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <unordered_map>
 
 #include "mesh/error.h"
@@ -17,17 +19,41 @@ using Edge = std::array<int, 2>;
 
 Edge edge_key(int a, int b) { return a < b ? Edge{a, b} : Edge{b, a}; }
 
+// Leaves elements uninitialised (they are all written before they are read):
+// no zero-fill pass over the ~150 MB item lists below.
+template <class T>
+struct DefaultInit : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInit<U>;
+  };
+  DefaultInit() = default;
+  template <class U>
+  DefaultInit(const DefaultInit<U>&) {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
 // The items that each(emit) emits, sorted by `less`, which must order by
 // key(item) (a vertex id in [0, nv)) first: a counting sort by that vertex,
 // then a sort of each vertex's few items. The same order as one full sort,
 // in linear instead of n log n time and without a second copy of the items
 // (the report's face and edge lists at 1M hexes hold 6.4M and 12.9M items).
-template <class T, class Each, class Key, class Less>
-std::vector<T> grouped_sort(Eigen::Index nv, Each&& each, Key&& key, Less&& less) {
+// each_key(emit) emits key(item) of the same items in the same order (the
+// counting pass, which needs no whole item).
+template <class T, class EachKey, class Each, class Key, class Less>
+std::vector<T, DefaultInit<T>> grouped_sort(Eigen::Index nv, EachKey&& each_key, Each&& each, Key&& key,
+                                            Less&& less) {
   std::vector<std::int64_t> start(size_t(nv) + 1, 0);
-  each([&](const T& t) { ++start[size_t(key(t)) + 1]; });
+  each_key([&](int k) { ++start[size_t(k) + 1]; });
   for (size_t v = 0; v < size_t(nv); ++v) start[v + 1] += start[v];
-  std::vector<T> out(size_t(start.back()));
+  std::vector<T, DefaultInit<T>> out(size_t(start.back()));
   std::vector<std::int64_t> at(start.begin(), start.end() - 1);
   each([&](const T& t) { out[size_t(at[size_t(key(t))]++)] = t; });
   tbb::parallel_for(tbb::blocked_range<size_t>(0, size_t(nv), 1024),
@@ -36,6 +62,14 @@ std::vector<T> grouped_sort(Eigen::Index nv, Each&& each, Key&& key, Less&& less
                         std::sort(out.begin() + start[v], out.begin() + start[v + 1], less);
                     });
   return out;
+}
+
+// Four ids in increasing order (a sorting network: the result of std::sort).
+inline void sort4(std::array<int, 4>& k) {
+  auto cs = [&](int a, int b) {
+    if (k[size_t(b)] < k[size_t(a)]) std::swap(k[size_t(a)], k[size_t(b)]);
+  };
+  cs(0, 1), cs(2, 3), cs(0, 2), cs(1, 3), cs(1, 2);
 }
 
 }  // namespace
@@ -117,12 +151,20 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
       for (int f = 0; f < 6; ++f) {
         std::array<int, 4> key;
         for (int k = 0; k < 4; ++k) key[size_t(k)] = mesh.H(h, hex_topology::faces[f][k]);
-        std::sort(key.begin(), key.end());
+        sort4(key);
         emit(FaceRef{key, int(h), f});
       }
   };
-  const std::vector<FaceRef> faces = grouped_sort<FaceRef>(
-      mesh.V.rows(), each_face, [](const FaceRef& a) { return a.key[0]; },
+  auto each_face_key = [&](auto&& emit) {
+    for (Eigen::Index h = 0; h < nh; ++h)
+      for (int f = 0; f < 6; ++f) {
+        int m = mesh.H(h, hex_topology::faces[f][0]);
+        for (int k = 1; k < 4; ++k) m = std::min(m, mesh.H(h, hex_topology::faces[f][k]));
+        emit(m);
+      }
+  };
+  const auto faces = grouped_sort<FaceRef>(
+      mesh.V.rows(), each_face_key, each_face, [](const FaceRef& a) { return a.key[0]; },
       [](const FaceRef& a, const FaceRef& b) {
         return std::tie(a.key, a.hex, a.face) < std::tie(b.key, b.hex, b.face);
       });
@@ -153,14 +195,25 @@ ReportPictures report_pictures_from_hex(const HexMesh& mesh, const Eigen::Vector
   // number of hexes around it (1: convex block edge, 3: concave; an even count
   // means the edge is inside a block or inside a flat sheet between two blocks).
   // On the mesh boundary the same rule covers edges where two blocks meet.
+  // (edge, block) records; compared as std::pair<Edge, int> would be.
+  struct EdgeBlock {
+    Edge first;
+    int second;
+    bool operator<(const EdgeBlock& o) const { return std::tie(first, second) < std::tie(o.first, o.second); }
+    bool operator==(const EdgeBlock& o) const { return first == o.first && second == o.second; }
+  };
   auto each_edge = [&](auto&& emit) {
     for (Eigen::Index h = 0; h < nh; ++h)
       for (const auto& e : hex_topology::edges)
-        emit(std::pair<Edge, int>{edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
+        emit(EdgeBlock{edge_key(mesh.H(h, e[0]), mesh.H(h, e[1])), block_of(h)});
   };
-  const std::vector<std::pair<Edge, int>> edge_blocks = grouped_sort<std::pair<Edge, int>>(  // (edge, block)
-      mesh.V.rows(), each_edge, [](const std::pair<Edge, int>& a) { return a.first[0]; },
-      [](const std::pair<Edge, int>& a, const std::pair<Edge, int>& b) { return a < b; });
+  auto each_edge_key = [&](auto&& emit) {
+    for (Eigen::Index h = 0; h < nh; ++h)
+      for (const auto& e : hex_topology::edges) emit(std::min(mesh.H(h, e[0]), mesh.H(h, e[1])));
+  };
+  const auto edge_blocks = grouped_sort<EdgeBlock>(
+      mesh.V.rows(), each_edge_key, each_edge, [](const EdgeBlock& a) { return a.first[0]; },
+      [](const EdgeBlock& a, const EdgeBlock& b) { return a < b; });
   std::vector<Edge> block_edges;
   for (size_t i = 0; i < edge_blocks.size();) {
     size_t j = i;
