@@ -2,6 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <vector>
 
 #include "mesh/error.h"
@@ -73,6 +77,77 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const BasisAt& u, const BasisAt&
   return jacobian_sum(vol, s, N, dN, J);
 }
 
+namespace {
+
+// The homogeneous sums of one grid point (jacobian_sum's loop): term (a, b, c)
+// adds (nn * n2) c, (dn * n2) c, (nd * n2) c and (nn * d2) c to A, Au, Av, Aw,
+// in the order c, b, a. Sum[0..15] = A, Au, Av, Aw.
+struct GridTerms {
+  const Eigen::Vector4d* C;  // control point (i, j, k) of the span's first corner at C[0]
+  int stride_j, stride_k, p0, p1, p2;
+  const double *nn, *dn, *nd, *n2, *d2;
+};
+
+void accumulate_plain(const GridTerms& g, double* sum) {
+  Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
+  const int m0 = g.p0 + 1;
+  for (int c = 0; c <= g.p2; ++c) {
+    const double n2 = g.n2[c], d2 = g.d2[c];
+    for (int b = 0; b <= g.p1; ++b) {
+      const Eigen::Vector4d* row = g.C + c * g.stride_k + b * g.stride_j;
+      const int t0 = m0 * b;
+      for (int a = 0; a <= g.p0; ++a) {
+        const Eigen::Vector4d& cp = row[a];
+        const int t = t0 + a;
+        A += (g.nn[t] * n2) * cp;
+        Au += (g.dn[t] * n2) * cp;
+        Av += (g.nd[t] * n2) * cp;
+        Aw += (g.nn[t] * d2) * cp;
+      }
+    }
+  }
+  for (int m = 0; m < 4; ++m) sum[m] = A[m], sum[4 + m] = Au[m], sum[8 + m] = Av[m], sum[12 + m] = Aw[m];
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same sums four lanes at a time. AVX multiplies and adds (no FMA: no
+// contraction is possible) are IEEE operations per lane: the same bits as
+// accumulate_plain, about twice as fast where the CPU has AVX.
+__attribute__((target("avx"))) void accumulate_avx(const GridTerms& g, double* sum) {
+  __m256d A = _mm256_setzero_pd(), Au = A, Av = A, Aw = A;
+  const int m0 = g.p0 + 1;
+  for (int c = 0; c <= g.p2; ++c) {
+    const double n2 = g.n2[c], d2 = g.d2[c];
+    for (int b = 0; b <= g.p1; ++b) {
+      const double* row = g.C[c * g.stride_k + b * g.stride_j].data();
+      const int t0 = m0 * b;
+      for (int a = 0; a <= g.p0; ++a) {
+        const __m256d cp = _mm256_loadu_pd(row + 4 * a);
+        const int t = t0 + a;
+        A = _mm256_add_pd(A, _mm256_mul_pd(_mm256_set1_pd(g.nn[t] * n2), cp));
+        Au = _mm256_add_pd(Au, _mm256_mul_pd(_mm256_set1_pd(g.dn[t] * n2), cp));
+        Av = _mm256_add_pd(Av, _mm256_mul_pd(_mm256_set1_pd(g.nd[t] * n2), cp));
+        Aw = _mm256_add_pd(Aw, _mm256_mul_pd(_mm256_set1_pd(g.nn[t] * d2), cp));
+      }
+    }
+  }
+  _mm256_storeu_pd(sum, A);
+  _mm256_storeu_pd(sum + 4, Au);
+  _mm256_storeu_pd(sum + 8, Av);
+  _mm256_storeu_pd(sum + 12, Aw);
+}
+#endif
+
+using Accumulate = void (*)(const GridTerms&, double*);
+Accumulate pick_accumulate() {
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) return accumulate_avx;
+#endif
+  return accumulate_plain;
+}
+
+}  // namespace
+
 void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vector<BasisAt>, 3>& basis,
                             const std::function<void(int, int, int, const Eigen::Matrix3d&)>& visit) {
   const int p0 = vol.basis[0].degree, p1 = vol.basis[1].degree, p2 = vol.basis[2].degree;
@@ -87,6 +162,7 @@ void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vecto
   const int ni = int(basis[0].size()), nj = int(basis[1].size()), nk = int(basis[2].size());
   const int m0 = p0 + 1, m01 = (p0 + 1) * (p1 + 1);
   const int stride_j = vol.count(0), stride_k = vol.count(0) * vol.count(1);
+  const Accumulate accumulate = pick_accumulate();
   tbb::parallel_for(0, ni * nj, [&](int column) {
     const int i = column % ni, j = column / ni;
     const BasisAt &u = basis[0][size_t(i)], &v = basis[1][size_t(j)];
@@ -103,22 +179,11 @@ void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vecto
     for (int k = 0; k < nk; ++k) {
       const BasisAt& w = basis[2][size_t(k)];
       const int base = vol.index(u.span - p0, v.span - p1, w.span - p2);
-      Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
-      for (int c = 0; c <= p2; ++c) {
-        const double n2 = w.value[size_t(c)], d2 = w.derivative[size_t(c)];
-        for (int b = 0; b <= p1; ++b) {
-          const Eigen::Vector4d* row = &C[size_t(base + c * stride_k + b * stride_j)];
-          const size_t t0 = size_t(m0 * b);
-          for (int a = 0; a <= p0; ++a) {
-            const Eigen::Vector4d& cp = row[a];
-            const size_t t = t0 + size_t(a);
-            A += (nn[t] * n2) * cp;
-            Au += (dn[t] * n2) * cp;
-            Av += (nd[t] * n2) * cp;
-            Aw += (nn[t] * d2) * cp;
-          }
-        }
-      }
+      const GridTerms g{&C[size_t(base)], stride_j, stride_k, p0, p1, p2, nn.data(), dn.data(), nd.data(),
+                        w.value.data(), w.derivative.data()};
+      double sum[16];
+      accumulate(g, sum);
+      const Eigen::Map<const Eigen::Vector4d> A(sum), Au(sum + 4), Av(sum + 8), Aw(sum + 12);
       const double wsum = A[3];
       const Vec3 x = A.head<3>() / wsum;
       Eigen::Matrix3d J;
