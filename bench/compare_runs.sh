@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Compares two `hexsweep run` output folders for the issue-19 rule "the
 # speed-up changes no number": every mesh and patch file byte for byte (a
-# .vtu that differs in its bytes: array by array, where a Float64 array may
-# equal a Float32 one rounded to floats, as hex.vtu's scaled_jacobian since
-# it is stored as Float32), and
+# .vtu or .vtp that differs in its bytes, e.g. written with another zlib
+# level: array by array, where a Float64 array may equal a Float32 one
+# rounded to floats, as hex.vtu's scaled_jacobian since it is stored as
+# Float32), and
 # report.json / report.html with the run's own measurements (timings_s,
 # stage_resources, peak_memory_mb, command_line; in the page the spans and
 # shares of those keys and the chart of seconds per stage) left out.
@@ -134,7 +135,7 @@ for n in names:
     else:
         with open(pa, 'rb') as fa, open(pb, 'rb') as fb:
             same = fa.read() == fb.read()
-        if not same and n.endswith('.vtu'):
+        if not same and n.endswith(('.vtu', '.vtp')):
             same, note = same_vtu(pa, pb)
     print('%-22s %s%s' % (n, 'same' if same else 'DIFFERENT', note))
     ok = ok and same

@@ -18,14 +18,15 @@ namespace {
 // Uncompressed bytes per zlib block. VTK's own writer uses 32 KiB; larger
 // blocks compress a little better and any size is read back.
 constexpr std::size_t kBlockBytes = std::size_t(1) << 18;
-// zlib settings per kind of data (measured on hex.vtu, docs/formats.md):
-// ids and labels compress 3-100x; level 3 gets nearly all of level 6's gain
-// at level 1's speed. Doubles compress by only 5-6 % with any level; Huffman
-// coding alone gets most of that at 2-3x the speed of level 1.
+// zlib settings per kind of data (measured on the 1.07M-hex hex.vtu and
+// patches.vtu, docs/formats.md): ids and labels compress 3-100x; level 1 is
+// 1.6-2.6x faster than level 3 and as small on hex.vtu (1 % larger on
+// patches.vtu's Bezier connectivity). Doubles compress by only 5-6 % with
+// any level; Huffman coding alone gets most of that at 2-3x the speed of level 1.
 struct ZlibSetting {
   int level, strategy;
 };
-constexpr ZlibSetting kIntegerZlib{3, Z_DEFAULT_STRATEGY};
+constexpr ZlibSetting kIntegerZlib{1, Z_DEFAULT_STRATEGY};
 constexpr ZlibSetting kFloatZlib{1, Z_HUFFMAN_ONLY};
 
 // One block with deflate (the zlib format `uncompress` reads), like compress2
