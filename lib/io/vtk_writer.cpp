@@ -43,7 +43,9 @@ void write_arrays(VtkArrayWriter& w, std::ostream& out, const char* tag, const s
   using detail::MatrixAs;
   for (const VtkArray& a : arrays)
     detail::add_matrix(w, out, 8, a.name, a.values,
-                       a.integer ? MatrixAs::int32 : a.single ? MatrixAs::float32 : MatrixAs::float64,
+                       a.integer  ? MatrixAs::int32
+                       : a.single ? MatrixAs::float32
+                                  : MatrixAs::float64,
                        path + ": array '" + a.name + "'");
   out << "      </" << tag << ">\n";
 }
@@ -80,8 +82,8 @@ void write_vtu_file(const std::string& path, const Eigen::MatrixX3d& points, Eig
                     const std::string& version, const std::vector<VtkArray>& point_data,
                     const std::vector<VtkArray>& cell_data,
                     const std::vector<std::pair<std::string, std::string>>& point_attributes,
-                    const std::vector<std::pair<std::string, std::string>>& cell_attributes, VtkEncoding encoding,
-                    const std::function<void(VtkArrayWriter&, std::ostream&)>& cells) {
+                    const std::vector<std::pair<std::string, std::string>>& cell_attributes,
+                    VtkEncoding encoding, const std::function<void(VtkArrayWriter&, std::ostream&)>& cells) {
   const Eigen::Index np = points.rows();
   for (const VtkArray& a : point_data) check_array(path, a, np, "point");
   for (const VtkArray& a : cell_data) check_array(path, a, nc, "cell");
@@ -119,8 +121,9 @@ void write_vtu(const std::string& path, const VtkUnstructuredGrid& g, VtkEncodin
                  });
 }
 
-void write_vtu(const std::string& path, const Eigen::MatrixX3d& points, const Eigen::Ref<const Eigen::MatrixXi>& cells,
-               VtkCellType type, const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
+void write_vtu(const std::string& path, const Eigen::MatrixX3d& points,
+               const Eigen::Ref<const Eigen::MatrixXi>& cells, VtkCellType type,
+               const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
                VtkEncoding encoding) {
   const Eigen::Index np = points.rows(), nc = cells.rows(), k = cells.cols();
   if (cells.size() > 0 && (cells.minCoeff() < 0 || cells.maxCoeff() >= np))
@@ -157,13 +160,14 @@ void write_vtu(const std::string& path, const Eigen::MatrixX3d& points, const Ei
                                     if (++j == k) j = 0, ++c;
                                   }
                                 });
-                   w.add_filled(out, 8, "Int32", "offsets", 1, 4, size_t(nc), [&](size_t first, size_t n, void* o) {
-                     auto* v = static_cast<std::int32_t*>(o);
-                     for (size_t e = 0; e < n; ++e) v[e] = std::int32_t((Eigen::Index(first + e) + 1) * k);
-                   });
-                   w.add_filled(out, 8, "UInt8", "types", 1, 1, size_t(nc), [&](size_t, size_t n, void* o) {
-                     std::memset(o, type, n);
-                   });
+                   w.add_filled(out, 8, "Int32", "offsets", 1, 4, size_t(nc),
+                                [&](size_t first, size_t n, void* o) {
+                                  auto* v = static_cast<std::int32_t*>(o);
+                                  for (size_t e = 0; e < n; ++e)
+                                    v[e] = std::int32_t((Eigen::Index(first + e) + 1) * k);
+                                });
+                   w.add_filled(out, 8, "UInt8", "types", 1, 1, size_t(nc),
+                                [&](size_t, size_t n, void* o) { std::memset(o, type, n); });
                  });
 }
 

@@ -75,8 +75,9 @@ void write_vtu(const std::string& path, const VtkUnstructuredGrid& grid,
 // `cells` (each a cell of `type` with cells.cols() points, version 1.0, no
 // attribute designations), written without building that grid: no copy of
 // the points, ids or arrays (the hex and tet mesh writers).
-void write_vtu(const std::string& path, const Eigen::MatrixX3d& points, const Eigen::Ref<const Eigen::MatrixXi>& cells,
-               VtkCellType type, const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
+void write_vtu(const std::string& path, const Eigen::MatrixX3d& points,
+               const Eigen::Ref<const Eigen::MatrixXi>& cells, VtkCellType type,
+               const std::vector<VtkArray>& point_data, const std::vector<VtkArray>& cell_data,
                VtkEncoding encoding = VtkEncoding::zlib);
 void write_vtp(const std::string& path, const VtkPolyData& poly, VtkEncoding encoding = VtkEncoding::zlib);
 

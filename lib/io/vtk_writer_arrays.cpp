@@ -288,10 +288,11 @@ void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
     return i >= 0 && i <= std::int64_t(std::numeric_limits<std::int32_t>::max());
   });
   if (!small || w.ascii()) return w.add(xml, indent, name, 1, ids, 16);
-  w.add_filled(xml, indent, "Int32", name, 1, 4, ids.size(), [&](std::size_t first, std::size_t n, void* out) {
-    auto* o = static_cast<std::int32_t*>(out);
-    for (std::size_t i = 0; i < n; ++i) o[i] = std::int32_t(ids[first + i]);
-  });
+  w.add_filled(xml, indent, "Int32", name, 1, 4, ids.size(),
+               [&](std::size_t first, std::size_t n, void* out) {
+                 auto* o = static_cast<std::int32_t*>(out);
+                 for (std::size_t i = 0; i < n; ++i) o[i] = std::int32_t(ids[first + i]);
+               });
 }
 
 void add_matrix(VtkArrayWriter& w, std::ostream& xml, int indent, const std::string& name,
@@ -321,23 +322,23 @@ void add_matrix(VtkArrayWriter& w, std::ostream& xml, int indent, const std::str
   const char* type = as == MatrixAs::int32 ? "Int32" : as == MatrixAs::float32 ? "Float32" : "Float64";
   const std::size_t bytes = as == MatrixAs::float64 ? 8 : 4;
   if (c == 1 && as == MatrixAs::float64)  // one column: already in file order
-    return w.add_filled(xml, indent, type, name, nc, 8, std::size_t(m.size()),
-                        [&m](std::size_t first, std::size_t n, void* out) {
-                          std::memcpy(out, m.data() + first, n * 8);
-                        });
+    return w.add_filled(
+        xml, indent, type, name, nc, 8, std::size_t(m.size()),
+        [&m](std::size_t first, std::size_t n, void* out) { std::memcpy(out, m.data() + first, n * 8); });
   w.add_filled(xml, indent, type, name, nc, bytes, std::size_t(m.size()), fill);
 }
 
 void add_points(VtkArrayWriter& w, std::ostream& xml, int indent, const Eigen::MatrixX3d& P) {
   if (w.ascii()) return w.add(xml, indent, "", 3, row_major(P), 3);
-  w.add_filled(xml, indent, "Float64", "", 3, 8, std::size_t(P.size()), [&P](std::size_t first, std::size_t n, void* out) {
-    auto* o = static_cast<double*>(out);
-    std::size_t i = first / 3, j = first % 3;
-    for (std::size_t e = 0; e < n; ++e) {
-      o[e] = P(Eigen::Index(i), Eigen::Index(j));
-      if (++j == 3) j = 0, ++i;
-    }
-  });
+  w.add_filled(xml, indent, "Float64", "", 3, 8, std::size_t(P.size()),
+               [&P](std::size_t first, std::size_t n, void* out) {
+                 auto* o = static_cast<double*>(out);
+                 std::size_t i = first / 3, j = first % 3;
+                 for (std::size_t e = 0; e < n; ++e) {
+                   o[e] = P(Eigen::Index(i), Eigen::Index(j));
+                   if (++j == 3) j = 0, ++i;
+                 }
+               });
 }
 
 }  // namespace hexsweep::detail

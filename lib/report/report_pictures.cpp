@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <tuple>
 #include <type_traits>
-#include <utility>
 #include <unordered_map>
+#include <utility>
 
 #include "mesh/error.h"
 

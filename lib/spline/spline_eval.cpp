@@ -179,8 +179,9 @@ void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vecto
     for (int k = 0; k < nk; ++k) {
       const BasisAt& w = basis[2][size_t(k)];
       const int base = vol.index(u.span - p0, v.span - p1, w.span - p2);
-      const GridTerms g{&C[size_t(base)], stride_j, stride_k, p0, p1, p2, nn.data(), dn.data(), nd.data(),
-                        w.value.data(), w.derivative.data()};
+      const GridTerms g{
+          &C[size_t(base)], stride_j,       stride_k,           p0, p1, p2, nn.data(), dn.data(),
+          nd.data(),        w.value.data(), w.derivative.data()};
       double sum[16];
       accumulate(g, sum);
       const Eigen::Map<const Eigen::Vector4d> A(sum), Au(sum + 4), Av(sum + 8), Aw(sum + 12);

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <mutex>
-
 #include <random>
 
 #include "knot_fixture.h"
