@@ -1,5 +1,11 @@
 #include "spline/spline_eval.h"
 
+#include <tbb/parallel_for.h>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <vector>
 
 #include "mesh/error.h"
@@ -69,6 +75,125 @@ Vec3 evaluate_jacobian(const SplineVolume& vol, const BasisAt& u, const BasisAt&
   const double* N[3] = {u.value.data(), v.value.data(), w.value.data()};
   const double* dN[3] = {u.derivative.data(), v.derivative.data(), w.derivative.data()};
   return jacobian_sum(vol, s, N, dN, J);
+}
+
+namespace {
+
+// The homogeneous sums of one grid point (jacobian_sum's loop): term (a, b, c)
+// adds (nn * n2) c, (dn * n2) c, (nd * n2) c and (nn * d2) c to A, Au, Av, Aw,
+// in the order c, b, a. Sum[0..15] = A, Au, Av, Aw.
+struct GridTerms {
+  const Eigen::Vector4d* C;  // control point (i, j, k) of the span's first corner at C[0]
+  int stride_j, stride_k, p0, p1, p2;
+  const double *nn, *dn, *nd, *n2, *d2;
+};
+
+void accumulate_plain(const GridTerms& g, double* sum) {
+  Eigen::Vector4d A = Eigen::Vector4d::Zero(), Au = A, Av = A, Aw = A;
+  const int m0 = g.p0 + 1;
+  for (int c = 0; c <= g.p2; ++c) {
+    const double n2 = g.n2[c], d2 = g.d2[c];
+    for (int b = 0; b <= g.p1; ++b) {
+      const Eigen::Vector4d* row = g.C + c * g.stride_k + b * g.stride_j;
+      const int t0 = m0 * b;
+      for (int a = 0; a <= g.p0; ++a) {
+        const Eigen::Vector4d& cp = row[a];
+        const int t = t0 + a;
+        A += (g.nn[t] * n2) * cp;
+        Au += (g.dn[t] * n2) * cp;
+        Av += (g.nd[t] * n2) * cp;
+        Aw += (g.nn[t] * d2) * cp;
+      }
+    }
+  }
+  for (int m = 0; m < 4; ++m) sum[m] = A[m], sum[4 + m] = Au[m], sum[8 + m] = Av[m], sum[12 + m] = Aw[m];
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same sums four lanes at a time. AVX multiplies and adds (no FMA: no
+// contraction is possible) are IEEE operations per lane: the same bits as
+// accumulate_plain, about twice as fast where the CPU has AVX.
+__attribute__((target("avx"))) void accumulate_avx(const GridTerms& g, double* sum) {
+  __m256d A = _mm256_setzero_pd(), Au = A, Av = A, Aw = A;
+  const int m0 = g.p0 + 1;
+  for (int c = 0; c <= g.p2; ++c) {
+    const double n2 = g.n2[c], d2 = g.d2[c];
+    for (int b = 0; b <= g.p1; ++b) {
+      const double* row = g.C[c * g.stride_k + b * g.stride_j].data();
+      const int t0 = m0 * b;
+      for (int a = 0; a <= g.p0; ++a) {
+        const __m256d cp = _mm256_loadu_pd(row + 4 * a);
+        const int t = t0 + a;
+        A = _mm256_add_pd(A, _mm256_mul_pd(_mm256_set1_pd(g.nn[t] * n2), cp));
+        Au = _mm256_add_pd(Au, _mm256_mul_pd(_mm256_set1_pd(g.dn[t] * n2), cp));
+        Av = _mm256_add_pd(Av, _mm256_mul_pd(_mm256_set1_pd(g.nd[t] * n2), cp));
+        Aw = _mm256_add_pd(Aw, _mm256_mul_pd(_mm256_set1_pd(g.nn[t] * d2), cp));
+      }
+    }
+  }
+  _mm256_storeu_pd(sum, A);
+  _mm256_storeu_pd(sum + 4, Au);
+  _mm256_storeu_pd(sum + 8, Av);
+  _mm256_storeu_pd(sum + 12, Aw);
+}
+#endif
+
+using Accumulate = void (*)(const GridTerms&, double*);
+Accumulate pick_accumulate() {
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (__builtin_cpu_supports("avx")) return accumulate_avx;
+#endif
+  return accumulate_plain;
+}
+
+}  // namespace
+
+void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vector<BasisAt>, 3>& basis,
+                            const std::function<void(int, int, int, const Eigen::Matrix3d&)>& visit) {
+  const int p0 = vol.basis[0].degree, p1 = vol.basis[1].degree, p2 = vol.basis[2].degree;
+  const bool rat = vol.rational();
+  // c = (w x, w) per control point, as jacobian_sum forms it (1.0 * x == x).
+  const Eigen::Index n = vol.control_points.rows();
+  std::vector<Eigen::Vector4d> C(static_cast<size_t>(n));
+  for (Eigen::Index id = 0; id < n; ++id) {
+    const double wt = rat ? vol.weights[id] : 1.0;
+    C[size_t(id)] << wt * vol.control_points.row(id).transpose(), wt;
+  }
+  const int ni = int(basis[0].size()), nj = int(basis[1].size()), nk = int(basis[2].size());
+  const int m0 = p0 + 1, m01 = (p0 + 1) * (p1 + 1);
+  const int stride_j = vol.count(0), stride_k = vol.count(0) * vol.count(1);
+  const Accumulate accumulate = pick_accumulate();
+  tbb::parallel_for(0, ni * nj, [&](int column) {
+    const int i = column % ni, j = column / ni;
+    const BasisAt &u = basis[0][size_t(i)], &v = basis[1][size_t(j)];
+    // jacobian_sum's weights are (a * b) * c left to right: the products of
+    // the first two factors are the same for every k.
+    std::vector<double> nn(static_cast<size_t>(m01)), dn(nn), nd(nn);
+    for (int b = 0; b <= p1; ++b)
+      for (int a = 0; a <= p0; ++a) {
+        const size_t t = size_t(a + m0 * b);
+        nn[t] = u.value[size_t(a)] * v.value[size_t(b)];
+        dn[t] = u.derivative[size_t(a)] * v.value[size_t(b)];
+        nd[t] = u.value[size_t(a)] * v.derivative[size_t(b)];
+      }
+    for (int k = 0; k < nk; ++k) {
+      const BasisAt& w = basis[2][size_t(k)];
+      const int base = vol.index(u.span - p0, v.span - p1, w.span - p2);
+      const GridTerms g{
+          &C[size_t(base)], stride_j,       stride_k,           p0, p1, p2, nn.data(), dn.data(),
+          nd.data(),        w.value.data(), w.derivative.data()};
+      double sum[16];
+      accumulate(g, sum);
+      const Eigen::Map<const Eigen::Vector4d> A(sum), Au(sum + 4), Av(sum + 8), Aw(sum + 12);
+      const double wsum = A[3];
+      const Vec3 x = A.head<3>() / wsum;
+      Eigen::Matrix3d J;
+      J.col(0) = (Au.head<3>() - Au[3] * x) / wsum;
+      J.col(1) = (Av.head<3>() - Av[3] * x) / wsum;
+      J.col(2) = (Aw.head<3>() - Aw[3] * x) / wsum;
+      visit(i, j, k, J);
+    }
+  });
 }
 
 Vec3 evaluate(const SplineVolume& vol, const Vec3& uvw) {
