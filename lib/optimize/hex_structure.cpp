@@ -1,5 +1,8 @@
 #include "optimize/hex_structure.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -16,18 +19,21 @@ HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, co
     std::array<int, 4> key;
     int hex, face;
   };
-  std::vector<FaceKey> faces;
-  faces.reserve(size_t(nh) * 6);
-  for (int h = 0; h < nh; ++h)
+  // The keys are filled and sorted in parallel: the result does not depend on
+  // the thread count (edge keys are unique after sorting; of two equal face
+  // keys, an interior face, neither is kept).
+  std::vector<FaceKey> faces(size_t(nh) * 6);
+  tbb::parallel_for(0, nh, [&](int h) {
     for (int f = 0; f < 6; ++f) {
-      FaceKey k;
+      FaceKey& k = faces[size_t(h) * 6 + size_t(f)];
       for (int c = 0; c < 4; ++c) k.key[size_t(c)] = mesh.H(h, hex_topology::faces[f][c]);
       std::sort(k.key.begin(), k.key.end());
       k.hex = h;
       k.face = f;
-      faces.push_back(k);
     }
-  std::sort(faces.begin(), faces.end(), [](const FaceKey& a, const FaceKey& b) { return a.key < b.key; });
+  });
+  tbb::parallel_sort(faces.begin(), faces.end(),
+                     [](const FaceKey& a, const FaceKey& b) { return a.key < b.key; });
   std::vector<std::array<int, 4>> bq;
   std::vector<int> bqh;
   for (size_t i = 0; i < faces.size();) {
@@ -50,15 +56,17 @@ HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, co
   }
 
   // Edges with valence.
-  std::vector<std::uint64_t> keys;
-  keys.reserve(size_t(nh) * 12);
   auto key = [](int a, int b) {
     if (a > b) std::swap(a, b);
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
   };
-  for (int h = 0; h < nh; ++h)
-    for (const auto& e : hex_topology::edges) keys.push_back(key(mesh.H(h, e[0]), mesh.H(h, e[1])));
-  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint64_t> keys(size_t(nh) * 12);
+  tbb::parallel_for(0, nh, [&](int h) {
+    for (size_t e = 0; e < 12; ++e)
+      keys[size_t(h) * 12 + e] =
+          key(mesh.H(h, hex_topology::edges[e][0]), mesh.H(h, hex_topology::edges[e][1]));
+  });
+  tbb::parallel_sort(keys.begin(), keys.end());
   for (size_t i = 0; i < keys.size();) {
     size_t j = i;
     while (j < keys.size() && keys[j] == keys[i]) ++j;
