@@ -1,13 +1,15 @@
 #include "sweep/assemble_hexes.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "mesh/error.h"
-#include "sweep/padded_end.h"
 #include "sweep/layer_sampling.h"
+#include "sweep/padded_end.h"
 #include "sweep/smooth_layout.h"
 #include "sweep/sweep_caps.h"
 
@@ -193,7 +195,9 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   const int n_w = config.n_w > 0 ? config.n_w : default_layer_count(chain, config.layer_scale);
   std::vector<SliceLayout> layers = resample_layouts(chain, n_w);
   if (config.layout_smoothing > 0) {
-    for (size_t l = 0; l < layers.size(); ++l) smooth_layout(layers[l], config.layout_smoothing);
+    // Each layer is smoothed on its own (Jacobi sweeps): in parallel, the same result.
+    tbb::parallel_for(size_t(0), layers.size(),
+                      [&](size_t l) { smooth_layout(layers[l], config.layout_smoothing); });
     // Cap layers lie on the surface: put their interior back onto it.
     if (projector) {
       const LayoutTopology topo = layout_topology(layers.front().resolution);
