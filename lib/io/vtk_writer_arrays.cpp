@@ -72,7 +72,8 @@ VtkArrayWriter::Encoded encode(const void* data, std::size_t element_bytes, std:
   const std::size_t bytes = element_bytes * elements;
   if (!compress) {
     out.head.resize(8 + bytes);
-    std::memcpy(&out.head[0], &bytes, 8);
+    const std::uint64_t header = bytes;  // the header is 64-bit whatever size_t is
+    std::memcpy(&out.head[0], &header, 8);
     if (data)
       std::memcpy(&out.head[8], data, bytes);
     else if (bytes)
@@ -110,6 +111,21 @@ inline float to_float(double x) {
     f = x > 0 ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
   return f;
 }
+// Elements first .. first+n-1 of m's row-major order (element e is
+// m(e / cols, e % cols)), each through `convert`, into out[0 .. n-1]: the one
+// walk behind the full copies (ASCII) and the block fills (binary).
+template <class Matrix, class T, class Convert>
+void copy_row_major(const Matrix& m, std::size_t first, std::size_t n, T* out, Convert convert) {
+  if (n == 0) return;  // also a matrix without columns
+  const std::size_t c = std::size_t(m.cols());
+  std::size_t i = first / c, j = first % c;
+  for (std::size_t e = 0; e < n; ++e) {
+    out[e] = convert(m(Eigen::Index(i), Eigen::Index(j)));
+    if (++j == c) j = 0, ++i;
+  }
+}
+inline double same(double x) { return x; }
+inline std::int32_t to_int32(double x) { return std::int32_t(std::llround(x)); }
 inline bool fits_int32(double x) { return std::abs(x) <= double(std::numeric_limits<std::int32_t>::max()); }
 void check_int32(const Eigen::MatrixXd& m, const std::string& what) {
   for (Eigen::Index j = 0; j < m.cols(); ++j)
@@ -248,37 +264,28 @@ void VtkArrayWriter::finish(std::ostream& out) {
 
 std::vector<double> row_major(const Eigen::MatrixXd& m) {
   std::vector<double> v(std::size_t(m.size()));
-  const Eigen::Index c = m.cols();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < c; ++j) v[std::size_t(i * c + j)] = m(i, j);
+  copy_row_major(m, 0, v.size(), v.data(), same);
   return v;
 }
 
 std::vector<double> row_major(const Eigen::MatrixX3d& m) {
   std::vector<double> v(std::size_t(m.size()));
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < 3; ++j) v[std::size_t(i * 3 + j)] = m(i, j);
+  copy_row_major(m, 0, v.size(), v.data(), same);
   return v;
 }
 
 std::vector<float> row_major_float(const Eigen::MatrixXd& m) {
   std::vector<float> v(std::size_t(m.size()));
-  const Eigen::Index c = m.cols();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < c; ++j) v[std::size_t(i * c + j)] = to_float(m(i, j));
+  copy_row_major(m, 0, v.size(), v.data(), to_float);
   return v;
 }
 
 std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::string& what) {
   std::vector<std::int32_t> v(std::size_t(m.size()));
-  const Eigen::Index c = m.cols();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < c; ++j) {
-      const double x = m(i, j);
-      if (!fits_int32(x))
-        throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
-      v[std::size_t(i * c + j)] = std::int32_t(std::llround(x));
-    }
+  copy_row_major(m, 0, v.size(), v.data(), [&what](double x) {
+    if (!fits_int32(x)) throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
+    return to_int32(x);
+  });
   return v;
 }
 
@@ -304,24 +311,17 @@ void add_matrix(VtkArrayWriter& w, std::ostream& xml, int indent, const std::str
     return w.add(xml, indent, name, nc, row_major(m), nc);
   }
   if (as == MatrixAs::int32) check_int32(m, what);
-  const std::size_t c = std::size_t(nc);
-  // Element e of the row-major order is m(e / c, e % c).
-  auto fill = [&m, c, as](std::size_t first, std::size_t n, void* out) {
-    std::size_t i = first / c, j = first % c;
-    for (std::size_t e = 0; e < n; ++e) {
-      const double x = m(Eigen::Index(i), Eigen::Index(j));
-      if (as == MatrixAs::int32)
-        static_cast<std::int32_t*>(out)[e] = std::int32_t(std::llround(x));
-      else if (as == MatrixAs::float32)
-        static_cast<float*>(out)[e] = to_float(x);
-      else
-        static_cast<double*>(out)[e] = x;
-      if (++j == c) j = 0, ++i;
-    }
+  auto fill = [&m, as](std::size_t first, std::size_t n, void* out) {
+    if (as == MatrixAs::int32)
+      copy_row_major(m, first, n, static_cast<std::int32_t*>(out), to_int32);
+    else if (as == MatrixAs::float32)
+      copy_row_major(m, first, n, static_cast<float*>(out), to_float);
+    else
+      copy_row_major(m, first, n, static_cast<double*>(out), same);
   };
   const char* type = as == MatrixAs::int32 ? "Int32" : as == MatrixAs::float32 ? "Float32" : "Float64";
   const std::size_t bytes = as == MatrixAs::float64 ? 8 : 4;
-  if (c == 1 && as == MatrixAs::float64)  // one column: already in file order
+  if (nc == 1 && as == MatrixAs::float64)  // one column: already in file order
     return w.add_filled(
         xml, indent, type, name, nc, 8, std::size_t(m.size()),
         [&m](std::size_t first, std::size_t n, void* out) { std::memcpy(out, m.data() + first, n * 8); });
@@ -332,12 +332,7 @@ void add_points(VtkArrayWriter& w, std::ostream& xml, int indent, const Eigen::M
   if (w.ascii()) return w.add(xml, indent, "", 3, row_major(P), 3);
   w.add_filled(xml, indent, "Float64", "", 3, 8, std::size_t(P.size()),
                [&P](std::size_t first, std::size_t n, void* out) {
-                 auto* o = static_cast<double*>(out);
-                 std::size_t i = first / 3, j = first % 3;
-                 for (std::size_t e = 0; e < n; ++e) {
-                   o[e] = P(Eigen::Index(i), Eigen::Index(j));
-                   if (++j == 3) j = 0, ++i;
-                 }
+                 copy_row_major(P, first, n, static_cast<double*>(out), same);
                });
 }
 
