@@ -153,12 +153,8 @@ void write_vtu(const std::string& path, const Eigen::MatrixX3d& points,
                  [&](VtkArrayWriter& w, std::ostream& out) {
                    w.add_filled(out, 8, "Int32", "connectivity", 1, 4, size_t(nc * k),
                                 [&](size_t first, size_t n, void* o) {
-                                  auto* v = static_cast<std::int32_t*>(o);
-                                  Eigen::Index c = Eigen::Index(first) / k, j = Eigen::Index(first) % k;
-                                  for (size_t e = 0; e < n; ++e) {
-                                    v[e] = cells(c, j);
-                                    if (++j == k) j = 0, ++c;
-                                  }
+                                  detail::copy_row_major(cells, first, n, static_cast<std::int32_t*>(o),
+                                                         [](int id) { return std::int32_t(id); });
                                 });
                    w.add_filled(out, 8, "Int32", "offsets", 1, 4, size_t(nc),
                                 [&](size_t first, size_t n, void* o) {

@@ -111,19 +111,6 @@ inline float to_float(double x) {
     f = x > 0 ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
   return f;
 }
-// Elements first .. first+n-1 of m's row-major order (element e is
-// m(e / cols, e % cols)), each through `convert`, into out[0 .. n-1]: the one
-// walk behind the full copies (ASCII) and the block fills (binary).
-template <class Matrix, class T, class Convert>
-void copy_row_major(const Matrix& m, std::size_t first, std::size_t n, T* out, Convert convert) {
-  if (n == 0) return;  // also a matrix without columns
-  const std::size_t c = std::size_t(m.cols());
-  std::size_t i = first / c, j = first % c;
-  for (std::size_t e = 0; e < n; ++e) {
-    out[e] = convert(m(Eigen::Index(i), Eigen::Index(j)));
-    if (++j == c) j = 0, ++i;
-  }
-}
 inline double same(double x) { return x; }
 inline std::int32_t to_int32(double x) { return std::int32_t(std::llround(x)); }
 inline bool fits_int32(double x) { return std::abs(x) <= double(std::numeric_limits<std::int32_t>::max()); }
@@ -283,7 +270,8 @@ std::vector<float> row_major_float(const Eigen::MatrixXd& m) {
 std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::string& what) {
   std::vector<std::int32_t> v(std::size_t(m.size()));
   copy_row_major(m, 0, v.size(), v.data(), [&what](double x) {
-    if (!fits_int32(x)) throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
+    if (!fits_int32(x))
+      throw InternalError(what + ": value " + std::to_string(x) + " does not fit an Int32 array");
     return to_int32(x);
   });
   return v;

@@ -88,6 +88,20 @@ std::vector<std::int32_t> row_major_int32(const Eigen::MatrixXd& m, const std::s
 void add_ids(VtkArrayWriter& w, std::ostream& xml, int indent, const char* name,
              const std::vector<std::int64_t>& ids);
 
+// Elements first .. first+n-1 of m's row-major order (element e is
+// m(e / cols, e % cols)), each through `convert`, into out[0 .. n-1]: the one
+// walk behind the full copies (ASCII) and the block fills (binary).
+template <class Matrix, class T, class Convert>
+void copy_row_major(const Matrix& m, std::size_t first, std::size_t n, T* out, Convert convert) {
+  if (n == 0) return;  // also a matrix without columns
+  const std::size_t c = std::size_t(m.cols());
+  std::size_t i = first / c, j = first % c;
+  for (std::size_t e = 0; e < n; ++e) {
+    out[e] = convert(m(Eigen::Index(i), Eigen::Index(j)));
+    if (++j == c) j = 0, ++i;
+  }
+}
+
 // How a matrix is stored: Float64, Float32 (row_major_float) or Int32
 // (row_major_int32, which throws InternalError naming `what` before anything
 // is encoded).
