@@ -24,6 +24,17 @@ BasisAt basis_at(const KnotVector& basis, double t) {
 
 namespace {
 
+// x and J from the homogeneous sums (value and first derivatives of (w x, w)).
+Vec3 jacobian_from_sums(const Eigen::Vector4d& A, const Eigen::Vector4d& Au, const Eigen::Vector4d& Av,
+                        const Eigen::Vector4d& Aw, Eigen::Matrix3d& J) {
+  const double w = A[3];
+  const Vec3 x = A.head<3>() / w;
+  J.col(0) = (Au.head<3>() - Au[3] * x) / w;
+  J.col(1) = (Av.head<3>() - Av[3] * x) / w;
+  J.col(2) = (Aw.head<3>() - Aw[3] * x) / w;
+  return x;
+}
+
 // The Jacobian sum over the (p+1)^3 control points of the spans; N[d] / dN[d]
 // point at degree+1 basis values / derivatives of direction d.
 Vec3 jacobian_sum(const SplineVolume& vol, const int s[3], const double* const N[3], const double* const dN[3],
@@ -47,12 +58,7 @@ Vec3 jacobian_sum(const SplineVolume& vol, const int s[3], const double* const N
         Av += (n0 * d1 * n2) * c;
         Aw += (n0 * n1 * d2) * c;
       }
-  const double w = A[3];
-  const Vec3 x = A.head<3>() / w;
-  J.col(0) = (Au.head<3>() - Au[3] * x) / w;
-  J.col(1) = (Av.head<3>() - Av[3] * x) / w;
-  J.col(2) = (Aw.head<3>() - Aw[3] * x) / w;
-  return x;
+  return jacobian_from_sums(A, Au, Av, Aw, J);
 }
 
 }  // namespace
@@ -184,13 +190,9 @@ void evaluate_jacobian_grid(const SplineVolume& vol, const std::array<std::vecto
           nd.data(),        w.value.data(), w.derivative.data()};
       double sum[16];
       accumulate(g, sum);
-      const Eigen::Map<const Eigen::Vector4d> A(sum), Au(sum + 4), Av(sum + 8), Aw(sum + 12);
-      const double wsum = A[3];
-      const Vec3 x = A.head<3>() / wsum;
       Eigen::Matrix3d J;
-      J.col(0) = (Au.head<3>() - Au[3] * x) / wsum;
-      J.col(1) = (Av.head<3>() - Av[3] * x) / wsum;
-      J.col(2) = (Aw.head<3>() - Aw[3] * x) / wsum;
+      jacobian_from_sums(Eigen::Vector4d(sum), Eigen::Vector4d(sum + 4), Eigen::Vector4d(sum + 8),
+                         Eigen::Vector4d(sum + 12), J);
       visit(i, j, k, J);
     }
   });
