@@ -204,10 +204,11 @@ TEST(Layouts, ThinLensSidesOfTheInnerPatchAreStraightened) {
   }
 }
 
-// A sweep from a round section into a 15:1 lens: where a slice's own corners
-// come from the box fallback (the two-ends trace failed), the chains follow
-// the previous slice instead of jumping to a diamond with two corners at the
-// tips and two mid-side (which shears every cell of the layout).
+// A sweep from a round section into a 15:1 lens: the corners stay in pairs
+// across the lens instead of jumping to a diamond with two corners at the
+// tips and two mid-side (which shears every cell of the layout). Either the
+// radius floor of the two-ends trace or following the previous slice where
+// the box corners fold ("arc-spread") keeps them; with neither it fails.
 TEST(Layouts, FlatteningSweepKeepsCornerPairsAcrossTheLens) {
   std::vector<SliceComponent> sweep;
   const int N = 24;
