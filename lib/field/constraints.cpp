@@ -8,6 +8,7 @@
 #include <queue>
 #include <sstream>
 
+#include "field/crease_faces.h"
 #include "field/trim_regions.h"
 #include "mesh/error.h"
 
@@ -150,6 +151,35 @@ std::vector<int> select_tet_vertices(const Selector& s, const SurfaceMesh& surfa
       const std::vector<double> d = dijkstra(g, {start});
       for (int v = 0; v < int(d.size()); ++v)
         if (d[size_t(v)] <= s.radius) out.push_back(v);
+      break;
+    }
+    case Selector::Kind::face: {
+      // The face's input vertices, and the tet-mesh boundary vertices (TetGen's
+      // surface Steiner points) that lie on one of its triangles.
+      const int f0 = nearest_triangle(surface, s.center);
+      if (f0 < 0) break;
+      const std::vector<int> face = crease_face(surface, f0, s.feature_angle);
+      std::vector<char> in_face(size_t(surface.F.rows()), 0);
+      for (int f : face) {
+        in_face[size_t(f)] = 1;
+        for (int k = 0; k < 3; ++k) out.push_back(tet.input_vertex(surface.F(f, k)));
+      }
+      // A Steiner point on one of the face's creases may be filed under the
+      // triangle across it: it is on the face if it lies on a face triangle
+      // that shares a vertex with its own.
+      std::vector<std::vector<int>> face_triangles_at(static_cast<size_t>(nv));
+      for (int f : face)
+        for (int k = 0; k < 3; ++k) face_triangles_at[size_t(surface.F(f, k))].push_back(f);
+      const double tol = 1e-9 * (surface.V.colwise().maxCoeff() - surface.V.colwise().minCoeff()).norm();
+      for (int v = 0; v < int(tet.V.rows()); ++v) {
+        const int f = tet.vertex_surface_triangle(v);
+        if (f < 0 || f >= int(in_face.size())) continue;
+        bool on = in_face[size_t(f)];
+        for (int k = 0; k < 3 && !on; ++k)
+          for (int g : face_triangles_at[size_t(surface.F(f, k))])
+            on = on || distance_to_triangle(surface, g, tet.V.row(v).transpose()) <= tol;
+        if (on) out.push_back(v);
+      }
       break;
     }
     case Selector::Kind::all: {

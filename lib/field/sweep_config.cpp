@@ -49,8 +49,8 @@ struct Parser {
   Selector selector(const json& j, const std::string& where) const {
     if (!j.is_object() || j.size() != 1)
       fail(where,
-           "a selector is an object with exactly one key: vertices, ball, halfspace, nearest, geodesic or all");
-    only_keys(j, where, {"vertices", "ball", "halfspace", "nearest", "all", "geodesic"});
+           "a selector is an object with exactly one key: vertices, ball, halfspace, nearest, geodesic, face or all");
+    only_keys(j, where, {"vertices", "ball", "halfspace", "nearest", "all", "geodesic", "face"});
     Selector s;
     s.where = where;
     const std::string key = j.begin().key();
@@ -83,6 +83,14 @@ struct Parser {
       // n.x <= c is invariant under scaling both by 1/|n|.
       s.normal = n / len;
       s.offset = number(member(v, "offset", w), w + ".offset") / len;
+    } else if (key == "face") {
+      s.kind = Selector::Kind::face;
+      if (!v.is_object()) fail(w, "expected {\"point\": [x, y, z], \"feature_angle\": degrees}");
+      only_keys(v, w, {"point", "feature_angle"});
+      s.center = point(member(v, "point", w), w + ".point");
+      if (v.contains("feature_angle")) s.feature_angle = number(v["feature_angle"], w + ".feature_angle");
+      if (!(s.feature_angle > 0 && s.feature_angle < 180))
+        fail(w + ".feature_angle", "the feature angle must be between 0 and 180 degrees");
     } else if (key == "nearest") {
       s.kind = Selector::Kind::nearest;
       s.center = point(v, w);
@@ -196,6 +204,14 @@ Selector geodesic_selector(const Vec3& center, double radius) {
   s.kind = Selector::Kind::geodesic;
   s.center = center;
   s.radius = radius;
+  return s;
+}
+
+Selector face_selector(const Vec3& point, double feature_angle) {
+  Selector s;
+  s.kind = Selector::Kind::face;
+  s.center = point;
+  s.feature_angle = feature_angle;
   return s;
 }
 

@@ -27,13 +27,14 @@
 namespace hexsweep {
 
 struct Selector {
-  enum class Kind { vertices, ball, halfspace, nearest, all, geodesic };
+  enum class Kind { vertices, ball, halfspace, nearest, all, geodesic, face };
   Kind kind = Kind::vertices;
   std::vector<int> vertices;  // Kind::vertices
-  Vec3 center = Vec3::Zero();  // ball, nearest, geodesic
+  Vec3 center = Vec3::Zero();  // ball, nearest, geodesic, face (a point on the face)
   double radius = 0;           // ball, geodesic
   Vec3 normal = Vec3::UnitZ();  // halfspace (normalised)
   double offset = 0;            // halfspace
+  double feature_angle = 45;    // face: degrees; edges bending more are the face's creases
   std::vector<Selector> children;  // all
   std::string where;  // JSON path for messages, e.g. "max[1].all[0]"
 };
@@ -41,6 +42,11 @@ struct Selector {
 // The selector {"geodesic": {"center": center, "radius": radius}}: how the
 // automatic designs write their regions (sweep.json, automatic candidates).
 Selector geodesic_selector(const Vec3& center, double radius);
+
+// The selector {"face": {"point": point, "feature_angle": angle}}: the
+// crease-bounded face (field/crease_faces.h) of the input triangle nearest
+// to `point`, as the automatic "end faces" design writes its regions.
+Selector face_selector(const Vec3& point, double feature_angle);
 
 // A cut (docs/config.md, "cuts"): the part of the plane through `point` with
 // unit normal `normal` that lies inside the shape within distance `radius` of

@@ -24,6 +24,8 @@ json selector_json(const Selector& s) {
       return {{"halfspace", {{"normal", point(s.normal)}, {"offset", s.offset}}}};
     case Selector::Kind::nearest:
       return {{"nearest", point(s.center)}};
+    case Selector::Kind::face:
+      return {{"face", {{"point", point(s.center)}, {"feature_angle", s.feature_angle}}}};
     case Selector::Kind::all: {
       json children = json::array();
       for (const Selector& c : s.children) children.push_back(selector_json(c));

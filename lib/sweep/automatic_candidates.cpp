@@ -3,10 +3,14 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
+#include "field/constraints.h"
+#include "field/crease_faces.h"
 #include "field/extremities.h"
 #include "field/selectors.h"
 #include "sweep/hexmesh_pipeline.h"
@@ -45,7 +49,8 @@ std::string point_text(const Vec3& p) {
 
 // Min on one extremity, max on all the others, for the first
 // config.automatic_extremity_mins extremities as the min.
-std::vector<AutomaticCandidate> extremity_candidates(const Extremities& e, const HexmeshPipelineConfig& config) {
+std::vector<AutomaticCandidate> extremity_candidates(const Extremities& e,
+                                                     const HexmeshPipelineConfig& config) {
   std::vector<AutomaticCandidate> out;
   const size_t n = e.tips.size();
   for (size_t i = 0; i < n && int(i) < config.automatic_extremity_mins; ++i) {
@@ -55,11 +60,100 @@ std::vector<AutomaticCandidate> extremity_candidates(const Extremities& e, const
     for (size_t j = 0; j < n; ++j)
       if (j != i) c.sweep.max.push_back(geodesic_selector(e.tips[j].tip, e.tips[j].radius));
     std::ostringstream l;
-    l << "extremities: min on " << i + 1 << " of " << n << " " << point_text(e.tips[i].tip) << ", max on the other "
-      << n - 1;
+    l << "extremities: min on " << i + 1 << " of " << n << " " << point_text(e.tips[i].tip)
+      << ", max on the other " << n - 1;
     c.label = l.str();
     out.push_back(c);
   }
+  return out;
+}
+
+// A point strictly inside the face: the centroid of its triangle nearest to
+// the face's area-weighted centroid (so nearest_triangle finds that triangle
+// again and the selector reproduces the face).
+Vec3 point_inside(const SurfaceMesh& s, const std::vector<int>& face) {
+  Vec3 centre = Vec3::Zero();
+  double total = 0;
+  auto centroid = [&](int f) {
+    return Vec3((s.V.row(s.F(f, 0)) + s.V.row(s.F(f, 1)) + s.V.row(s.F(f, 2))).transpose() / 3.0);
+  };
+  for (int f : face) {
+    const double a = triangles_area(s, {f});
+    centre += a * centroid(f);
+    total += a;
+  }
+  if (total > 0) centre /= total;
+  int best = face.front();
+  for (int f : face)
+    if ((centroid(f) - centre).squaredNorm() < (centroid(best) - centre).squaredNorm()) best = f;
+  return centroid(best);
+}
+
+// Crease-bounded end faces at the two ends of the input surface's geodesic
+// diameter (a beam's or a CAD part's end faces). At each end vertex, the
+// crease faces around it (three at a box corner) of at most
+// config.automatic_face_area x the surface area are ranked by how far their
+// vertices lie from the other end on average (a beam's end face before its
+// long sides); the first two at each end are paired (at most four
+// candidates, disjoint pairs only), since on a squat part the face the sweep
+// should end on and a side wall can be alike by any such measure (CGAL's u
+// block: its arm's bottom and outer wall) and the hex meshes tell them
+// apart. A smooth surface has no crease there (its "face" is everything):
+// no candidate.
+std::vector<AutomaticCandidate> end_face_candidates(const SurfaceMesh& surface,
+                                                    const HexmeshPipelineConfig& config) {
+  const int nv = int(surface.V.rows()), nf = int(surface.F.rows());
+  if (nv == 0 || nf == 0) return {};
+  auto farthest = [&](const std::vector<double>& d, int from) {
+    int best = from;
+    for (int v = 0; v < nv; ++v)
+      if (std::isfinite(d[size_t(v)]) && d[size_t(v)] > d[size_t(best)]) best = v;
+    return best;
+  };
+  const int a = farthest(surface_edge_distances(surface, {surface.F(0, 0)}), surface.F(0, 0));
+  const std::vector<double> from_a = surface_edge_distances(surface, {a});
+  const int b = farthest(from_a, a);
+  if (a == b) return {};
+  const std::vector<double> from_b = surface_edge_distances(surface, {b});
+  const double angle = config.hex.feature_angle > 0 ? config.hex.feature_angle : 45.0;
+  std::vector<int> everything(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) everything[size_t(f)] = f;
+  const double total = triangles_area(surface, everything);
+  auto end_faces = [&](int vertex, const std::vector<double>& from_other) {
+    std::vector<std::pair<double, std::vector<int>>> ranked;
+    for (std::vector<int>& face : crease_faces_at(surface, vertex, angle)) {
+      if (triangles_area(surface, face) > config.automatic_face_area * total) continue;
+      double sum = 0;
+      int count = 0;
+      for (int f : face)
+        for (int k = 0; k < 3; ++k)
+          if (std::isfinite(from_other[size_t(surface.F(f, k))]))
+            sum += from_other[size_t(surface.F(f, k))], ++count;
+      ranked.push_back({count > 0 ? sum / count : -1.0, std::move(face)});
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (ranked.size() > 2) ranked.resize(2);
+    return ranked;
+  };
+  const auto fa = end_faces(a, from_b), fb = end_faces(b, from_a);
+  std::vector<AutomaticCandidate> out;
+  for (size_t i = 0; i < fa.size(); ++i)
+    for (size_t j = 0; j < fb.size(); ++j) {
+      std::vector<int> common;
+      std::set_intersection(fa[i].second.begin(), fa[i].second.end(), fb[j].second.begin(),
+                            fb[j].second.end(), std::back_inserter(common));
+      if (!common.empty()) continue;
+      AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::end_faces};
+      const Vec3 pa = point_inside(surface, fa[i].second), pb = point_inside(surface, fb[j].second);
+      c.sweep.min = {face_selector(pa, angle)};
+      c.sweep.max = {face_selector(pb, angle)};
+      std::ostringstream l;
+      l << "end faces (creases over " << angle << " deg) through " << point_text(pa) << " and "
+        << point_text(pb);
+      c.label = l.str();
+      out.push_back(std::move(c));
+    }
   return out;
 }
 
@@ -76,7 +170,8 @@ std::string describe_extremities(const Extremities& e) {
 }
 
 std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
-                                                     const HexmeshPipelineConfig& config, Extremities* found) {
+                                                     const HexmeshPipelineConfig& config,
+                                                     Extremities* found) {
   std::vector<AutomaticCandidate> candidates;
   // More than two extremities: the end-region and slab designs leave the
   // other protrusions as dead-end bulges (holes in the slices, missed
@@ -86,6 +181,11 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
   if (config.automatic_extremities) e = find_extremities(surface, config.extremity_options);
   if (found) *found = e;
   if (e.tips.size() > 2) candidates = extremity_candidates(e, config);
+  // Crease-bounded end faces: the design a CAD part with flat end faces
+  // wants (a cap on each face), before the geodesic end regions, which cut
+  // across such faces and its creases.
+  if (config.automatic_faces)
+    for (AutomaticCandidate& f : end_face_candidates(surface, config)) candidates.push_back(std::move(f));
   for (double radius : config.automatic_radii) {
     AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::end_regions};
     c.sweep.automatic_radius = radius;
@@ -140,11 +240,12 @@ std::string why_better(const HexStageResult& a, const HexStageResult& b, double 
     s << "it fills the shape (volume error and input->hex distance within " << 100 * limit
       << "%), the other does not";
   else if (!fa)
-    s << "it misses less of the shape (volume error, input->hex distance " << 100 * a.fidelity.volume_error << "%, "
-      << 100 * a.fidelity.input_to_hex << "% against " << 100 * b.fidelity.volume_error << "%, "
+    s << "it misses less of the shape (volume error, input->hex distance " << 100 * a.fidelity.volume_error
+      << "%, " << 100 * a.fidelity.input_to_hex << "% against " << 100 * b.fidelity.volume_error << "%, "
       << 100 * b.fidelity.input_to_hex << "%)";
   else if (a.base_complex.blocks.size() != b.base_complex.blocks.size())
-    s << "fewer blocks (" << a.base_complex.blocks.size() << " against " << b.base_complex.blocks.size() << ")";
+    s << "fewer blocks (" << a.base_complex.blocks.size() << " against " << b.base_complex.blocks.size()
+      << ")";
   else
     s << "a higher minimum scaled Jacobian (" << a.quality.min << " against " << b.quality.min << ")";
   return s.str();

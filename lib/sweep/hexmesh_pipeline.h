@@ -57,6 +57,11 @@ struct HexmeshPipelineConfig {
   // persistence).
   bool automatic_extremities = true;
   int automatic_extremity_mins = 3;
+  // Then (automatic_faces) the crease-bounded end faces at the geodesic
+  // diameter's ends, when each is at most automatic_face_area x the surface
+  // area (sweep/automatic_candidates.h): a CAD part's flat end faces.
+  bool automatic_faces = true;
+  double automatic_face_area = 0.25;
   ExtremityOptions extremity_options;
   double automatic_good_enough = 0.3;
   // The search ranks candidates on a screening run of the hex stage without

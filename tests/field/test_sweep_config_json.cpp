@@ -27,7 +27,8 @@ TetMesh tets(const SurfaceMesh& s, double size) {
 TEST(SweepConfigJson, EverySelectorKindRoundTrips) {
   const std::string text =
       R"({"min": [{"vertices": [3, 1]}, {"ball": {"center": [0.1, 0.2, 0.3], "radius": 0.4}},
-                                       {"geodesic": {"center": [1e-17, -2.5, 3.0000000000000004], "radius": 0.125}}],
+                                       {"geodesic": {"center": [1e-17, -2.5, 3.0000000000000004], "radius": 0.125}},
+                                       {"face": {"point": [0.5, 0.25, -1], "feature_angle": 30}}],
                                "max": [{"all": [{"halfspace": {"normal": [0, 0, 2], "offset": 3}},
                                                 {"nearest": [1, 2, 3]}]}],
                                "slices": 77, "tet_size": 0.05, "repair": true, "trim_regions": false,
@@ -43,8 +44,11 @@ TEST(SweepConfigJson, EverySelectorKindRoundTrips) {
   EXPECT_TRUE(b.repair);
   EXPECT_FALSE(b.trim_regions);
   EXPECT_EQ(b.bifurcation, "valence5");
-  ASSERT_EQ(b.min.size(), 3u);
+  ASSERT_EQ(b.min.size(), 4u);
   EXPECT_EQ(b.min[0].vertices, (std::vector<int>{3, 1}));
+  EXPECT_EQ(b.min[3].kind, Selector::Kind::face);
+  EXPECT_EQ(b.min[3].center, Vec3(0.5, 0.25, -1));
+  EXPECT_EQ(b.min[3].feature_angle, 30);
   EXPECT_EQ(b.min[2].center, Vec3(1e-17, -2.5, 3.0000000000000004));
   EXPECT_EQ(b.min[2].radius, 0.125);
   EXPECT_EQ(b.max[0].children[0].normal, Vec3(0, 0, 1));

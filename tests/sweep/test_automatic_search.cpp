@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "field/sweep_config.h"
 #include "field/sweep_config_json.h"
 #include "shapes/branching.h"
 #include "shapes/procedural.h"
@@ -43,6 +44,7 @@ HexmeshPipelineResult run_directly(const SurfaceMesh& surface, const HexmeshPipe
       direct.sweep = c.sweep;
       direct.automatic_radii = {c.sweep.automatic_radius};
       direct.automatic_axes = false;
+      direct.automatic_faces = false;
       return run_hexmesh_pipeline(surface, "direct", direct);
     }
   ADD_FAILURE() << "no candidate is called " << searched.constraints.description;
@@ -67,6 +69,7 @@ TEST(AutomaticSearch, WinnerIsWhatItsConstraintsGiveDirectly) {
   const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
   HexmeshPipelineConfig config = coarse();
   config.automatic_radii = {0.02};  // then the three slabs; the first is good enough
+  config.automatic_faces = false;   // (EndFacesOfABeam below)
   const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
   const std::string& why = r.warnings.back();
   std::cout << why << "\n";
@@ -92,6 +95,7 @@ TEST(AutomaticSearch, WinnerWithInvertedHexesIsUntangledAndReproducible) {
   config.hex.optimize.smoothing_iterations = 0;
   config.automatic_radii = {0.05, 0.08};
   config.automatic_axes = false;
+  config.automatic_faces = false;  // its flat caps would be the end faces
   // A short untangler (the path matters here, not how far it gets).
   config.hex.optimize.untangle_config.max_steps = 8;
   config.hex.optimize.untangle_config.max_region_growths = 0;
@@ -106,7 +110,8 @@ TEST(AutomaticSearch, WinnerWithInvertedHexesIsUntangledAndReproducible) {
 TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
   const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
   HexmeshPipelineConfig config = coarse();
-  config.automatic_radii = {};       // the three slabs only
+  config.automatic_radii = {};  // the three slabs only
+  config.automatic_faces = false;
   config.automatic_good_enough = 2;  // unreachable: without a budget, all three run
   config.automatic_budget_seconds = 1e-6;
   const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
@@ -125,7 +130,8 @@ TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
 TEST(AutomaticSearch, TimeLimitKeepsTheBestSoFarAndStartsNoMoreCandidates) {
   const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
   HexmeshPipelineConfig config = coarse();
-  config.automatic_radii = {};       // the three slabs only
+  config.automatic_radii = {};  // the three slabs only
+  config.automatic_faces = false;
   config.automatic_good_enough = 2;  // unreachable: without a limit, all three run
   config.deadline = Deadline::in_seconds(3);
   const Deadline limit = config.deadline;
@@ -175,10 +181,10 @@ TEST(AutomaticSearch, TimeLimitBeforeAnyHexMeshIsATypedError) {
   } catch (const TimeLimitError& e) {
     const std::string m = e.what();
     EXPECT_EQ(e.code(), ExitCode::time_limit);
-    EXPECT_EQ(
-        m.rfind("time limit of 3 s reached after stage slices (before layouts) before a hex mesh existed; raise --time-limit",
-                0),
-        0u)
+    EXPECT_EQ(m.rfind("time limit of 3 s reached after stage slices (before layouts) before a hex mesh "
+                      "existed; raise --time-limit",
+                      0),
+              0u)
         << m;
     EXPECT_NE(m.find("sweep config (-c"), std::string::npos) << m;
   }
@@ -191,6 +197,7 @@ TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerEx
   config.automatic_radii = {0.05};
   config.automatic_axes = false;
   config.automatic_extremity_mins = 1;
+  config.automatic_faces = false;    // its flat arm ends would add end-face designs
   config.automatic_good_enough = 2;  // unreachable: every candidate runs and is ranked
   const HexmeshPipelineResult r = run_hexmesh_pipeline(y, "y", config);
   std::cout << r.warnings.back() << "\n";
@@ -202,7 +209,8 @@ TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerEx
   EXPECT_EQ(candidates[0].sweep.max.size(), 2u);
   EXPECT_EQ(candidates[1].kind, AutomaticCandidate::Kind::end_regions);
   bool listed = false;
-  for (const std::string& w : r.warnings) listed = listed || w.rfind("automatic search: 3 extremities", 0) == 0;
+  for (const std::string& w : r.warnings)
+    listed = listed || w.rfind("automatic search: 3 extremities", 0) == 0;
   EXPECT_TRUE(listed);
   // Every candidate recorded with its figures; the winner is the best by candidate_rank.
   ASSERT_TRUE(r.search);
@@ -228,6 +236,39 @@ TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerEx
   EXPECT_TRUE(again.hex.mesh.H == r.hex.mesh.H);
   EXPECT_TRUE(again.hex.mesh.V == r.hex.mesh.V);
   EXPECT_EQ(again.hex.quality.inverted, r.hex.quality.inverted);
+}
+
+// A beam is a CAD part whose geodesic diameter runs corner to corner: the
+// end-face design puts min and max on its two small end faces (not on the
+// geodesic discs around the corners, which straddle three faces and their
+// creases), comes before the end regions, and is the one kept.
+TEST(AutomaticSearch, EndFacesOfABeamComeFirstAndWin) {
+  const auto threads = one_thread();
+  const SurfaceMesh beam = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  const std::vector<AutomaticCandidate> candidates = automatic_candidates(beam, config);
+  ASSERT_FALSE(candidates.empty());
+  int faces = 0;
+  for (const AutomaticCandidate& c : candidates) faces += c.kind == AutomaticCandidate::Kind::end_faces;
+  EXPECT_GE(faces, 1);
+  EXPECT_LE(faces, 4);
+  const AutomaticCandidate& first = candidates.front();
+  ASSERT_EQ(first.kind, AutomaticCandidate::Kind::end_faces);
+  ASSERT_EQ(first.sweep.min.size(), 1u);
+  ASSERT_EQ(first.sweep.max.size(), 1u);
+  EXPECT_EQ(first.sweep.min[0].kind, Selector::Kind::face);
+  const double x0 = first.sweep.min[0].center.x(), x1 = first.sweep.max[0].center.x();
+  EXPECT_NEAR(std::min(x0, x1), 0.0, 1e-12);
+  EXPECT_NEAR(std::max(x0, x1), 3.0, 1e-12);
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(beam, "beam", config);
+  std::cout << r.warnings.back() << "\n";
+  EXPECT_EQ(r.constraints.description, "automatic: " + first.label);
+  EXPECT_EQ(r.hex.quality.inverted, 0);
+  EXPECT_GT(r.hex.quality.min, 0.5);
+  EXPECT_LT(r.hex.fidelity.volume_error, 0.01);
+  // A smooth surface has no crease-bounded end face.
+  for (const AutomaticCandidate& c : automatic_candidates(shapes::torus(3.0, 1.0, 24), config))
+    EXPECT_NE(c.kind, AutomaticCandidate::Kind::end_faces) << c.label;
 }
 
 }  // namespace

@@ -1,0 +1,112 @@
+#include "field/crease_faces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+namespace hexsweep {
+namespace {
+
+Vec3 triangle_normal(const SurfaceMesh& s, int f) {
+  const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
+  return (b - a).cross(c - a);
+}
+
+// Closest point to p on triangle abc (Ericson, "Real-Time Collision
+// Detection", 5.1.5: Voronoi regions of the vertices, edges and face).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double den = va + vb + vc;
+  if (!(den > 0)) return a;  // degenerate triangle
+  return a + (vb / den) * ab + (vc / den) * ac;
+}
+
+}  // namespace
+
+std::vector<int> crease_face(const SurfaceMesh& s, int triangle, double feature_angle_deg) {
+  const int nf = int(s.F.rows());
+  if (triangle < 0 || triangle >= nf) return {};
+  // Triangles across each undirected edge.
+  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.F(f, k), b = s.F(f, (k + 1) % 3);
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  std::vector<Vec3> normal(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    const Vec3 n = triangle_normal(s, f);
+    normal[size_t(f)] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+  }
+  const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
+  std::vector<char> in(size_t(nf), 0);
+  std::vector<int> face{triangle}, stack{triangle};
+  in[size_t(triangle)] = 1;
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    if (normal[size_t(f)].isZero()) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.F(f, k), b = s.F(f, (k + 1) % 3);
+      for (int g : edge_faces[{std::min(a, b), std::max(a, b)}]) {
+        if (in[size_t(g)] || normal[size_t(g)].isZero()) continue;
+        if (normal[size_t(f)].dot(normal[size_t(g)]) < cos_limit) continue;  // a crease
+        in[size_t(g)] = 1;
+        face.push_back(g);
+        stack.push_back(g);
+      }
+    }
+  }
+  std::sort(face.begin(), face.end());
+  return face;
+}
+
+double distance_to_triangle(const SurfaceMesh& s, int f, const Vec3& p) {
+  return (closest_on_triangle(p, s.V.row(s.F(f, 0)), s.V.row(s.F(f, 1)), s.V.row(s.F(f, 2))) - p).norm();
+}
+
+int nearest_triangle(const SurfaceMesh& s, const Vec3& p) {
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < int(s.F.rows()); ++f) {
+    const Vec3 q = closest_on_triangle(p, s.V.row(s.F(f, 0)), s.V.row(s.F(f, 1)), s.V.row(s.F(f, 2)));
+    const double d = (q - p).squaredNorm();
+    if (d < bd) bd = d, best = f;
+  }
+  return best;
+}
+
+double triangles_area(const SurfaceMesh& s, const std::vector<int>& triangles) {
+  double a = 0;
+  for (int f : triangles) a += 0.5 * triangle_normal(s, f).norm();
+  return a;
+}
+
+std::vector<std::vector<int>> crease_faces_at(const SurfaceMesh& s, int vertex, double feature_angle_deg) {
+  std::vector<std::vector<int>> faces;
+  std::vector<char> seen(size_t(s.F.rows()), 0);
+  for (int f = 0; f < int(s.F.rows()); ++f) {
+    if (seen[size_t(f)] || (s.F(f, 0) != vertex && s.F(f, 1) != vertex && s.F(f, 2) != vertex)) continue;
+    faces.push_back(crease_face(s, f, feature_angle_deg));
+    for (int g : faces.back()) seen[size_t(g)] = 1;
+  }
+  return faces;
+}
+
+}  // namespace hexsweep
