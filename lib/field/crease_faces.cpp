@@ -1,6 +1,7 @@
 #include "field/crease_faces.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -37,44 +38,62 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return a + (vb / den) * ab + (vc / den) * ac;
 }
 
-}  // namespace
+// Triangles across each edge and unit normals, built once per query.
+struct Adjacency {
+  std::vector<std::array<int, 3>> across;  // per triangle and edge k (k, k+1): the other triangle, -1: none
+  std::vector<Vec3> normal;                // zero for degenerate triangles
+};
 
-std::vector<int> crease_face(const SurfaceMesh& s, int triangle, double feature_angle_deg) {
+Adjacency adjacency(const SurfaceMesh& s) {
   const int nf = int(s.F.rows());
-  if (triangle < 0 || triangle >= nf) return {};
-  // Triangles across each undirected edge.
-  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = s.F(f, k), b = s.F(f, (k + 1) % 3);
-      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
-    }
-  std::vector<Vec3> normal(static_cast<size_t>(nf));
+  Adjacency a;
+  a.across.assign(static_cast<size_t>(nf), {-1, -1, -1});
+  a.normal.resize(static_cast<size_t>(nf));
+  std::map<std::pair<int, int>, std::pair<int, int>> first;  // edge -> (triangle, k) that saw it first
   for (int f = 0; f < nf; ++f) {
     const Vec3 n = triangle_normal(s, f);
-    normal[size_t(f)] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+    a.normal[size_t(f)] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const int u = s.F(f, k), v = s.F(f, (k + 1) % 3);
+      const auto key = std::make_pair(std::min(u, v), std::max(u, v));
+      auto it = first.find(key);
+      if (it == first.end()) {
+        first.emplace(key, std::make_pair(f, k));
+      } else {
+        a.across[size_t(f)][size_t(k)] = it->second.first;
+        a.across[size_t(it->second.first)][size_t(it->second.second)] = f;
+      }
+    }
   }
+  return a;
+}
+
+std::vector<int> flood(const Adjacency& a, int triangle, double feature_angle_deg) {
   const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
-  std::vector<char> in(size_t(nf), 0);
+  std::vector<char> in(a.across.size(), 0);
   std::vector<int> face{triangle}, stack{triangle};
   in[size_t(triangle)] = 1;
   while (!stack.empty()) {
     const int f = stack.back();
     stack.pop_back();
-    if (normal[size_t(f)].isZero()) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int a = s.F(f, k), b = s.F(f, (k + 1) % 3);
-      for (int g : edge_faces[{std::min(a, b), std::max(a, b)}]) {
-        if (in[size_t(g)] || normal[size_t(g)].isZero()) continue;
-        if (normal[size_t(f)].dot(normal[size_t(g)]) < cos_limit) continue;  // a crease
-        in[size_t(g)] = 1;
-        face.push_back(g);
-        stack.push_back(g);
-      }
+    if (a.normal[size_t(f)].isZero()) continue;
+    for (int g : a.across[size_t(f)]) {
+      if (g < 0 || in[size_t(g)] || a.normal[size_t(g)].isZero()) continue;
+      if (a.normal[size_t(f)].dot(a.normal[size_t(g)]) < cos_limit) continue;  // a crease
+      in[size_t(g)] = 1;
+      face.push_back(g);
+      stack.push_back(g);
     }
   }
   std::sort(face.begin(), face.end());
   return face;
+}
+
+}  // namespace
+
+std::vector<int> crease_face(const SurfaceMesh& s, int triangle, double feature_angle_deg) {
+  if (triangle < 0 || triangle >= int(s.F.rows())) return {};
+  return flood(adjacency(s), triangle, feature_angle_deg);
 }
 
 double distance_to_triangle(const SurfaceMesh& s, int f, const Vec3& p) {
@@ -101,9 +120,10 @@ double triangles_area(const SurfaceMesh& s, const std::vector<int>& triangles) {
 std::vector<std::vector<int>> crease_faces_at(const SurfaceMesh& s, int vertex, double feature_angle_deg) {
   std::vector<std::vector<int>> faces;
   std::vector<char> seen(size_t(s.F.rows()), 0);
+  const Adjacency a = adjacency(s);
   for (int f = 0; f < int(s.F.rows()); ++f) {
     if (seen[size_t(f)] || (s.F(f, 0) != vertex && s.F(f, 1) != vertex && s.F(f, 2) != vertex)) continue;
-    faces.push_back(crease_face(s, f, feature_angle_deg));
+    faces.push_back(flood(a, f, feature_angle_deg));
     for (int g : faces.back()) seen[size_t(g)] = 1;
   }
   return faces;
