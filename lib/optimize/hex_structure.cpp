@@ -1,7 +1,8 @@
 #include "optimize/hex_structure.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
+#include <tbb/parallel_scan.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,80 +11,200 @@
 #include "mesh/error.h"
 
 namespace hexsweep {
+namespace {
 
+// Exclusive prefix sum of count[0..n) into off[0..n] (off[n] = total), in
+// parallel; integer sums, so the result does not depend on the split.
+void prefix_offsets(const std::vector<int>& count, std::vector<int>& off) {
+  const int n = int(count.size());
+  off.assign(size_t(n) + 1, 0);
+  tbb::parallel_scan(
+      tbb::blocked_range<int>(0, n), 0,
+      [&](const tbb::blocked_range<int>& r, int sum, bool final) {
+        for (int i = r.begin(); i < r.end(); ++i) {
+          sum += count[size_t(i)];
+          if (final) off[size_t(i) + 1] = sum;
+        }
+        return sum;
+      },
+      [](int a, int b) { return a + b; });
+}
+
+// The hexes of vertex v without repeats (vertex_hexes lists a hex once per
+// corner at v, so a degenerate hex may come twice, next to itself).
+template <class F>
+void for_each_hex_once(const std::vector<int>& hexes, F&& f) {
+  for (size_t i = 0; i < hexes.size(); ++i)
+    if (i == 0 || hexes[i] != hexes[i - 1]) f(hexes[i]);
+}
+
+// corner_faces[c]: bit f set if local face f (hex_topology::faces) has corner c.
+struct CornerFaces {
+  unsigned mask[8];
+};
+constexpr CornerFaces make_corner_faces() {
+  CornerFaces t{};
+  for (int f = 0; f < 6; ++f)
+    for (int k = 0; k < 4; ++k) t.mask[hex_topology::faces[f][k]] |= 1u << f;
+  return t;
+}
+constexpr CornerFaces corner_face_table = make_corner_faces();
+constexpr const unsigned* corner_faces = corner_face_table.mask;
+
+struct FaceEntry {
+  std::array<int, 4> key;  // sorted vertex ids
+  int hex, face;
+};
+
+}  // namespace
+
+// Every multiset below is gathered per vertex from the hexes around it (a
+// face or an edge is filed under its smallest vertex id), so the work is
+// parallel over vertices and needs no global sort; filed by smallest id and
+// sorted within a vertex, the lists come out in the order of one global sort
+// of all keys (the order this function always had: boundary quads by sorted
+// corner ids, edges by (smaller id, larger id)), whatever the thread count.
 HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, const std::vector<char>* locked) {
   HexStructure s;
   const int nv = int(mesh.V.rows()), nh = int(mesh.H.rows());
-  // Faces: sort by their sorted vertex ids; unmatched faces are the boundary.
-  struct FaceKey {
-    std::array<int, 4> key;
-    int hex, face;
-  };
-  // The keys are filled and sorted in parallel: the result does not depend on
-  // the thread count (edge keys are unique after sorting; of two equal face
-  // keys, an interior face, neither is kept).
-  std::vector<FaceKey> faces(size_t(nh) * 6);
-  tbb::parallel_for(0, nh, [&](int h) {
-    for (int f = 0; f < 6; ++f) {
-      FaceKey& k = faces[size_t(h) * 6 + size_t(f)];
-      for (int c = 0; c < 4; ++c) k.key[size_t(c)] = mesh.H(h, hex_topology::faces[f][c]);
-      std::sort(k.key.begin(), k.key.end());
-      k.hex = h;
-      k.face = f;
-    }
-  });
-  tbb::parallel_sort(faces.begin(), faces.end(),
-                     [](const FaceKey& a, const FaceKey& b) { return a.key < b.key; });
-  std::vector<std::array<int, 4>> bq;
-  std::vector<int> bqh;
-  for (size_t i = 0; i < faces.size();) {
-    size_t j = i;
-    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
-    if (j - i > 2) throw InputError("mesh", "a quad face is shared by more than two hexes (non-conforming mesh)");
-    if (j - i == 1) {
-      std::array<int, 4> q;
-      for (int c = 0; c < 4; ++c) q[size_t(c)] = mesh.H(faces[i].hex, hex_topology::faces[faces[i].face][c]);
-      bq.push_back(q);
-      bqh.push_back(faces[i].hex);
-    }
-    i = j;
-  }
-  s.boundary_quads.resize(Eigen::Index(bq.size()), 4);
-  s.boundary_quad_hex.resize(Eigen::Index(bq.size()));
-  for (size_t i = 0; i < bq.size(); ++i) {
-    for (int c = 0; c < 4; ++c) s.boundary_quads(Eigen::Index(i), c) = bq[i][size_t(c)];
-    s.boundary_quad_hex[Eigen::Index(i)] = bqh[i];
+
+  // Incident hexes per vertex, in hex order (once per corner, as always).
+  {
+    std::vector<int> count(size_t(nv), 0);
+    for (int h = 0; h < nh; ++h)
+      for (int c = 0; c < 8; ++c) ++count[size_t(mesh.H(h, c))];
+    std::vector<int> off;
+    prefix_offsets(count, off);
+    std::vector<int> vh(size_t(nh) * 8);
+    std::vector<int> fill(off.begin(), off.end() - 1);
+    for (int h = 0; h < nh; ++h)
+      for (int c = 0; c < 8; ++c) vh[size_t(fill[size_t(mesh.H(h, c))]++)] = h;
+    s.vertex_hexes.resize(size_t(nv));
+    tbb::parallel_for(0, nv, [&](int v) {
+      s.vertex_hexes[size_t(v)].assign(vh.begin() + off[size_t(v)], vh.begin() + off[size_t(v) + 1]);
+    });
   }
 
-  // Edges with valence.
-  auto key = [](int a, int b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+  // Faces filed under their smallest vertex; a key seen once is a boundary quad.
+  auto faces_at = [&](int a, std::vector<FaceEntry>& out) {
+    out.clear();
+    for_each_hex_once(s.vertex_hexes[size_t(a)], [&](int h) {
+      unsigned mask = 0;  // the faces of h at a
+      for (int c = 0; c < 8; ++c)
+        if (mesh.H(h, c) == a) mask |= corner_faces[c];
+      for (int f = 0; f < 6; ++f) {
+        if (!(mask >> f & 1u)) continue;
+        FaceEntry e;
+        bool lowest = true;
+        for (int c = 0; c < 4; ++c) {
+          e.key[size_t(c)] = mesh.H(h, hex_topology::faces[f][c]);
+          lowest = lowest && e.key[size_t(c)] >= a;
+        }
+        if (!lowest) continue;
+        std::sort(e.key.begin(), e.key.end());
+        e.hex = h;
+        e.face = f;
+        out.push_back(e);
+      }
+    });
+    std::sort(out.begin(), out.end(), [](const FaceEntry& x, const FaceEntry& y) {
+      return x.key < y.key || (x.key == y.key && (x.hex < y.hex || (x.hex == y.hex && x.face < y.face)));
+    });
   };
-  std::vector<std::uint64_t> keys(size_t(nh) * 12);
-  tbb::parallel_for(0, nh, [&](int h) {
-    for (size_t e = 0; e < 12; ++e)
-      keys[size_t(h) * 12 + e] =
-          key(mesh.H(h, hex_topology::edges[e][0]), mesh.H(h, hex_topology::edges[e][1]));
-  });
-  tbb::parallel_sort(keys.begin(), keys.end());
-  for (size_t i = 0; i < keys.size();) {
-    size_t j = i;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    s.edges.push_back({int(keys[i] >> 32), int(keys[i] & 0xffffffffu)});
-    s.edge_valence.push_back(int(j - i));
-    i = j;
+  // Calls f(entry) for each key of `sorted` seen once; throws for a key seen
+  // more than twice.
+  auto for_each_single = [](const std::vector<FaceEntry>& sorted, auto&& f) {
+    for (size_t i = 0; i < sorted.size();) {
+      size_t j = i;
+      while (j < sorted.size() && sorted[j].key == sorted[i].key) ++j;
+      if (j - i > 2)
+        throw InputError("mesh", "a quad face is shared by more than two hexes (non-conforming mesh)");
+      if (j - i == 1) f(sorted[i]);
+      i = j;
+    }
+  };
+  {
+    std::vector<int> count(size_t(nv), 0);
+    tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& r) {
+      std::vector<FaceEntry> scratch;
+      for (int a = r.begin(); a < r.end(); ++a) {
+        faces_at(a, scratch);
+        for_each_single(scratch, [&](const FaceEntry&) { ++count[size_t(a)]; });
+      }
+    });
+    std::vector<int> off;
+    prefix_offsets(count, off);
+    s.boundary_quads.resize(off.back(), 4);
+    s.boundary_quad_hex.resize(off.back());
+    tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& r) {
+      std::vector<FaceEntry> scratch;
+      for (int a = r.begin(); a < r.end(); ++a) {
+        if (count[size_t(a)] == 0) continue;
+        faces_at(a, scratch);
+        int q = off[size_t(a)];
+        for_each_single(scratch, [&](const FaceEntry& e) {
+          for (int c = 0; c < 4; ++c) s.boundary_quads(q, c) = mesh.H(e.hex, hex_topology::faces[e.face][c]);
+          s.boundary_quad_hex[q] = e.hex;
+          ++q;
+        });
+      }
+    });
+  }
+
+  // Edges (a, b), a <= b, filed under a with their valence (hexes per edge).
+  auto edges_at = [&](int a, std::vector<int>& other) {
+    other.clear();
+    for_each_hex_once(s.vertex_hexes[size_t(a)], [&](int h) {
+      for (int c = 0; c < 8; ++c) {
+        if (mesh.H(h, c) != a) continue;
+        for (int n : hex_topology::corner_frames[c]) {
+          // A degenerate edge (both ends a) once, from its lower corner.
+          const int b = mesh.H(h, n);
+          if (b > a || (b == a && c < n)) other.push_back(b);
+        }
+      }
+    });
+    std::sort(other.begin(), other.end());
+  };
+  std::vector<int> edge_off;  // edges filed under vertex a: [edge_off[a], edge_off[a + 1])
+  {
+    std::vector<int> count(size_t(nv), 0);
+    tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& r) {
+      std::vector<int> scratch;
+      for (int a = r.begin(); a < r.end(); ++a) {
+        edges_at(a, scratch);
+        count[size_t(a)] = int(std::unique(scratch.begin(), scratch.end()) - scratch.begin());
+      }
+    });
+    prefix_offsets(count, edge_off);
+    const size_t ne = size_t(edge_off.back());
+    s.edges.resize(ne);
+    s.edge_valence.resize(ne);
+    tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& r) {
+      std::vector<int> scratch;
+      for (int a = r.begin(); a < r.end(); ++a) {
+        if (count[size_t(a)] == 0) continue;
+        edges_at(a, scratch);
+        size_t e = size_t(edge_off[size_t(a)]);
+        for (size_t i = 0; i < scratch.size();) {
+          size_t j = i;
+          while (j < scratch.size() && scratch[j] == scratch[i]) ++j;
+          s.edges[e] = {a, scratch[i]};
+          s.edge_valence[e] = int(j - i);
+          ++e;
+          i = j;
+        }
+      }
+    });
   }
   const size_t ne = s.edges.size();
   auto edge_index = [&](int a, int b) {
-    const std::uint64_t k = key(a, b);
-    // keys are sorted and unique after the loop above: binary search in `edges`.
-    size_t lo = 0, hi = ne;
-    while (lo < hi) {
-      const size_t mid = (lo + hi) / 2;
-      if (key(s.edges[mid][0], s.edges[mid][1]) < k) lo = mid + 1; else hi = mid;
-    }
-    return lo;
+    if (a > b) std::swap(a, b);
+    const auto first = s.edges.begin() + edge_off[size_t(a)],
+               last = s.edges.begin() + edge_off[size_t(a) + 1];
+    return size_t(
+        std::lower_bound(first, last, b, [](const std::array<int, 2>& e, int x) { return e[1] < x; }) -
+        s.edges.begin());
   };
   s.edge_on_boundary.assign(ne, 0);
   s.edge_is_curve.assign(ne, 0);
@@ -101,7 +222,7 @@ HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, co
     return Vec3((p2 - p0).cross(p3 - p1).normalized());
   };
   const double cos_feature = std::cos(feature_angle_degrees * 3.14159265358979323846 / 180.0);
-  for (size_t e = 0; e < ne; ++e) {
+  tbb::parallel_for(size_t(0), ne, [&](size_t e) {
     if (s.edge_on_boundary[e]) {
       // Geometric: a valence-1 edge on a smooth part of the surface (the rim of
       // a dome cap) is no feature and its vertices may slide on the surface.
@@ -109,49 +230,63 @@ HexStructure hex_structure(const HexMesh& mesh, double feature_angle_degrees, co
       if (edge_quads[e][1] >= 0)
         feature = quad_normal(edge_quads[e][0]).dot(quad_normal(edge_quads[e][1])) < cos_feature;
       s.edge_is_curve[e] = feature;
-      s.feature_edge_count += feature;
     } else if (s.edge_valence[e] != 4) {
       s.edge_is_curve[e] = 1;
-      ++s.singular_edge_count;
     }
+  });
+  for (size_t e = 0; e < ne; ++e) {
+    s.feature_edge_count += s.edge_on_boundary[e] && s.edge_is_curve[e];
+    s.singular_edge_count += !s.edge_on_boundary[e] && s.edge_is_curve[e];
   }
 
+  // Neighbours of v in ascending id order (the order of the edge list: first
+  // the edges (w, v), w < v, then v's own edges (v, b)); a degenerate edge
+  // (v, v) puts v in twice, once per end.
   s.neighbours.assign(size_t(nv), {});
   s.boundary_neighbours.assign(size_t(nv), {});
-  std::vector<std::vector<int>> curve_nb(static_cast<size_t>(nv));
-  for (size_t e = 0; e < ne; ++e) {
-    const int a = s.edges[e][0], b = s.edges[e][1];
-    s.neighbours[size_t(a)].push_back(b);
-    s.neighbours[size_t(b)].push_back(a);
-    if (s.edge_on_boundary[e]) {
-      s.boundary_neighbours[size_t(a)].push_back(b);
-      s.boundary_neighbours[size_t(b)].push_back(a);
-    }
-    if (s.edge_is_curve[e]) {
-      curve_nb[size_t(a)].push_back(b);
-      curve_nb[size_t(b)].push_back(a);
-    }
-  }
-  s.vertex_hexes.assign(size_t(nv), {});
-  for (int h = 0; h < nh; ++h)
-    for (int c = 0; c < 8; ++c) s.vertex_hexes[size_t(mesh.H(h, c))].push_back(h);
-
   s.mobility.assign(size_t(nv), VertexMobility::free);
   s.curve_neighbours.assign(size_t(nv), {-1, -1});
-  for (int v = 0; v < nv; ++v) {
-    const bool boundary = !s.boundary_neighbours[size_t(v)].empty();
-    const size_t nc = curve_nb[size_t(v)].size();
-    if (s.vertex_hexes[size_t(v)].empty() || (locked && (*locked)[size_t(v)])) {
-      s.mobility[size_t(v)] = VertexMobility::fixed;
-    } else if (nc == 0) {
-      s.mobility[size_t(v)] = boundary ? VertexMobility::surface : VertexMobility::free;
-    } else if (nc == 2) {
-      s.mobility[size_t(v)] = VertexMobility::curve;
-      s.curve_neighbours[size_t(v)] = {curve_nb[size_t(v)][0], curve_nb[size_t(v)][1]};
-    } else {
-      s.mobility[size_t(v)] = VertexMobility::fixed;
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& r) {
+    std::vector<int> lower, curve;
+    for (int v = r.begin(); v < r.end(); ++v) {
+      lower.clear();
+      for_each_hex_once(s.vertex_hexes[size_t(v)], [&](int h) {
+        for (int c = 0; c < 8; ++c)
+          if (mesh.H(h, c) == v)
+            for (int n : hex_topology::corner_frames[c])
+              if (mesh.H(h, n) < v) lower.push_back(mesh.H(h, n));
+      });
+      std::sort(lower.begin(), lower.end());
+      lower.erase(std::unique(lower.begin(), lower.end()), lower.end());
+      std::vector<int>& nb = s.neighbours[size_t(v)];
+      std::vector<int>& bnb = s.boundary_neighbours[size_t(v)];
+      curve.clear();
+      auto add = [&](int w, size_t e, int times) {
+        for (int k = 0; k < times; ++k) {
+          nb.push_back(w);
+          if (s.edge_on_boundary[e]) bnb.push_back(w);
+          if (s.edge_is_curve[e]) curve.push_back(w);
+        }
+      };
+      nb.reserve(lower.size() + size_t(edge_off[size_t(v) + 1] - edge_off[size_t(v)]));
+      for (int w : lower) add(w, edge_index(w, v), 1);
+      for (int e = edge_off[size_t(v)]; e < edge_off[size_t(v) + 1]; ++e)
+        add(s.edges[size_t(e)][1], size_t(e), s.edges[size_t(e)][1] == v ? 2 : 1);
+
+      const bool boundary = !bnb.empty();
+      const size_t nc = curve.size();
+      if (s.vertex_hexes[size_t(v)].empty() || (locked && (*locked)[size_t(v)])) {
+        s.mobility[size_t(v)] = VertexMobility::fixed;
+      } else if (nc == 0) {
+        s.mobility[size_t(v)] = boundary ? VertexMobility::surface : VertexMobility::free;
+      } else if (nc == 2) {
+        s.mobility[size_t(v)] = VertexMobility::curve;
+        s.curve_neighbours[size_t(v)] = {curve[0], curve[1]};
+      } else {
+        s.mobility[size_t(v)] = VertexMobility::fixed;
+      }
     }
-  }
+  });
   return s;
 }
 
