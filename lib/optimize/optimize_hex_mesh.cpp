@@ -265,7 +265,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   Context ctx{mesh, s, motion, config.free_singular_curves, {}, {}, 0};
   ctx.start = mesh.V;
   ctx.start_edge.resize(size_t(nv));
-  for (int v = 0; v < nv; ++v) ctx.start_edge[size_t(v)] = mean_edge_at(mesh, s, v);
+  tbb::parallel_for(0, nv, [&](int v) { ctx.start_edge[size_t(v)] = mean_edge_at(mesh, s, v); });
   ctx.max_travel = config.max_travel_edges;
 
   std::vector<int> movable;
@@ -297,24 +297,31 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
     for (int pass = 0; pass < config.optimization_passes && !out_of_time("optimisation"); ++pass) {
       const Eigen::VectorXd q = all_quality(mesh);
-      std::vector<char> active(size_t(nv), 0);
-      int count = 0;
-      for (int h = 0; h < nh; ++h)
-        if (q[h] < config.target)
-          for (int c = 0; c < 8; ++c) active[size_t(mesh.H(h, c))] = 1;
-      // One ring more: a bad hex next to the surface or a cap often needs its
-      // neighbours to make room before its own vertices can move.
-      {
-        std::vector<char> ring = active;
-        for (int h = 0; h < nh; ++h) {
-          bool touch = false;
-          for (int c = 0; c < 8 && !touch; ++c) touch = active[size_t(mesh.H(h, c))];
-          if (touch && q[h] < 1.5 * config.target)
-            for (int c = 0; c < 8; ++c) ring[size_t(mesh.H(h, c))] = 1;
+      // The vertices of bad hexes, and one ring more: a bad hex next to the
+      // surface or a cap often needs its neighbours to make room before its
+      // own vertices can move. Each vertex asks its own hexes (no two threads
+      // write one entry).
+      std::vector<char> bad(size_t(nv), 0), active(size_t(nv), 0);
+      tbb::parallel_for(0, nv, [&](int v) {
+        for (int h : s.vertex_hexes[size_t(v)]) bad[size_t(v)] = bad[size_t(v)] || q[h] < config.target;
+      });
+      tbb::parallel_for(0, nv, [&](int v) {
+        bool on = bad[size_t(v)];
+        for (int h : s.vertex_hexes[size_t(v)]) {
+          if (on) break;
+          if (!(q[h] < 1.5 * config.target)) continue;
+          for (int c = 0; c < 8 && !on; ++c) on = bad[size_t(mesh.H(h, c))];
         }
-        active.swap(ring);
-      }
-      for (int v = 0; v < nv; ++v) count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
+        active[size_t(v)] = on;
+      });
+      const int count = tbb::parallel_reduce(
+          tbb::blocked_range<int>(0, nv), 0,
+          [&](const tbb::blocked_range<int>& range, int n) {
+            for (int v = range.begin(); v < range.end(); ++v)
+              n += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
+            return n;
+          },
+          [](int a, int b) { return a + b; });
       if (count == 0) break;
       const double before = q.minCoeff();
       const int bad_before = int((q.array() < config.target).count());
@@ -336,8 +343,13 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   // local search again to raise the minimum it leaves.
   if (config.untangle) {
     const auto tu = Clock::now();
-    int before = 0;
-    for (int h = 0; h < nh; ++h) before += hex_quality(mesh, h) <= 0;
+    const int before = tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, nh), 0,
+        [&](const tbb::blocked_range<int>& range, int n) {
+          for (int h = range.begin(); h < range.end(); ++h) n += hex_quality(mesh, h) <= 0;
+          return n;
+        },
+        [](int a, int b) { return a + b; });
     if (before > 0 && !out_of_time("untangler")) {
       UntangleConfig uc = config.untangle_config;
       uc.deadline = config.deadline;

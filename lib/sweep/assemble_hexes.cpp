@@ -68,27 +68,35 @@ SweepHexes join_layouts(const std::vector<SliceLayout>& layers, std::array<bool,
   const Eigen::Index n_vertices = n_body + Eigen::Index(pads) * m * n_inner;
   out.mesh.V.resize(n_vertices, 3);
   out.vertex_label.resize(n_vertices, 4);
-  for (int w = 0; w <= W; ++w)
+  // Body vertices and hexes, layer by layer (each layer writes its own rows).
+  const size_t n_body_hexes = size_t(W) * size_t(nq);
+  const size_t n_end_hexes = size_t(pads) * size_t(m) * size_t(nu) * size_t(nvv);
+  std::vector<Eigen::Matrix<int, 1, 8>> hexes;
+  std::vector<int> patch, layer;
+  hexes.reserve(n_body_hexes + n_end_hexes);
+  patch.reserve(n_body_hexes + n_end_hexes);
+  layer.reserve(n_body_hexes + n_end_hexes);
+  hexes.resize(n_body_hexes);
+  patch.resize(n_body_hexes);
+  layer.resize(n_body_hexes);
+  tbb::parallel_for(0, W + 1, [&](int w) {
     for (int v = 0; v < nv; ++v) {
       const Eigen::Index id = Eigen::Index(w) * nv + v;
       const int r = topo.vertex_label(v, 0) == 0 ? 0 : topo.vertex_label(v, 2);
       out.mesh.V.row(id) = r == 0 ? Eigen::RowVector3d(layers[size_t(pad_min + w)].V.row(v)) : stack_point(ring_layer(r, w), v);
       out.vertex_label.row(id) << topo.vertex_label(v, 0), topo.vertex_label(v, 1), topo.vertex_label(v, 2), pad_min + w;
     }
-  std::vector<Eigen::Matrix<int, 1, 8>> hexes;
-  std::vector<int> patch, layer;
-  hexes.reserve(size_t(W) * size_t(nq) + size_t(pads * m * nu * nvv));
-  for (int w = 0; w < W; ++w)
+    if (w == W) return;
     for (int q = 0; q < nq; ++q) {
-      Eigen::Matrix<int, 1, 8> h;
+      const size_t k = size_t(w) * size_t(nq) + size_t(q);
       for (int c = 0; c < 4; ++c) {
-        h[c] = w * nv + topo.quads(q, c);
-        h[4 + c] = (w + 1) * nv + topo.quads(q, c);
+        hexes[k][c] = w * nv + topo.quads(q, c);
+        hexes[k][4 + c] = (w + 1) * nv + topo.quads(q, c);
       }
-      hexes.push_back(h);
-      patch.push_back(topo.quad_patch[q]);
-      layer.push_back(pad_min + w);
+      patch[k] = topo.quad_patch[q];
+      layer[k] = pad_min + w;
     }
+  });
 
   // End blocks: disk t on layer e + t (max end) or e - t (min end), perimeter
   // shared with ring t of the first / last body layer, interior new.
@@ -143,13 +151,17 @@ SweepHexes join_layouts(const std::vector<SliceLayout>& layers, std::array<bool,
   out.mesh.H.resize(nh, 8);
   out.hex_patch.resize(nh);
   out.hex_layer.resize(nh);
-  for (Eigen::Index h = 0; h < nh; ++h) {
+  tbb::parallel_for(Eigen::Index(0), nh, [&](Eigen::Index h) {
     out.mesh.H.row(h) = hexes[size_t(h)];
     out.hex_patch[h] = patch[size_t(h)];
     out.hex_layer[h] = layer[size_t(h)];
-  }
+  });
+  // Volumes in parallel, summed in hex order (the same sum on any thread count).
+  std::vector<double> volume(static_cast<size_t>(nh));
+  tbb::parallel_for(Eigen::Index(0), nh,
+                    [&](Eigen::Index h) { volume[size_t(h)] = hex_volume6(out.mesh, int(h)); });
   double total = 0;
-  for (Eigen::Index h = 0; h < nh; ++h) total += hex_volume6(out.mesh, int(h));
+  for (double v : volume) total += v;
   if (total < 0) {
     out.flipped = true;
     Eigen::MatrixX4i low = out.mesh.H.leftCols(4);
