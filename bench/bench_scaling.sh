@@ -6,8 +6,12 @@
 # plus the output file sizes. Used for the table in docs/results.md and README.
 #
 #   bench/bench_scaling.sh [--sizes LIST] [--threads LIST] [--keep] [--out FILE]
+#   bench/bench_scaling.sh --model SURFACE [--config JSON] --element-sizes LIST ...
 #
 #   --sizes LIST    comma-separated subset of 20k,100k,370k,1M (default: all)
+#   --model SURFACE a real model instead of the built-in tube, meshed at each
+#                   --element-sizes length (model units, largest first; the
+#                   size column then shows the length), with --config JSON
 #   --threads LIST  comma-separated thread counts (default: 1,2)
 #   --keep          keep the output folders (their path is printed on stderr)
 #   --out FILE      also write the table to FILE
@@ -25,13 +29,19 @@ sizes="20k,100k,370k,1M"
 threads="1,2"
 keep=0
 out=""
+model=""
+config=""
+element_sizes=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --sizes) sizes="$2"; shift ;;
     --threads) threads="$2"; shift ;;
     --keep) keep=1 ;;
     --out) out="$2"; shift ;;
-    -h | --help) sed -n '2,19p' "$0"; exit 0 ;;
+    --model) model="$2"; shift ;;
+    --config) config="$2"; shift ;;
+    --element-sizes) element_sizes="$2"; shift ;;
+    -h | --help) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "bench_scaling.sh: unknown option $1" >&2; exit 1 ;;
   esac
   shift
@@ -49,17 +59,28 @@ resolution() {
     *) echo "bench_scaling.sh: unknown size $1 (20k, 100k, 370k, 1M)" >&2; return 1 ;;
   esac
 }
+if [ -n "$model" ]; then
+  if [ ! -f "$model" ] || [ -z "$element_sizes" ]; then
+    echo "bench_scaling.sh: --model needs an existing surface file and --element-sizes" >&2
+    exit 1
+  fi
+  sizes="$element_sizes"
+fi
 work="$(mktemp -d "${TMPDIR:-/tmp}/hexsweep-scaling.XXXXXX")"
 if [ "$keep" = 1 ]; then echo "bench_scaling.sh: outputs in $work" >&2; else trap 'rm -rf "$work"' EXIT; fi
 
 status=0
 runs=()
 for s in ${sizes//,/ }; do
-  res="$(resolution "$s")" || exit 1
+  if [ -n "$model" ]; then res=""; else res="$(resolution "$s")" || exit 1; fi
   for t in ${threads//,/ }; do
     dir="$work/$s-t$t"
     args=(--quiet --threads "$t" run -o "$dir")
     [ -n "$res" ] && args+=(--resolution "$res")
+    if [ -n "$model" ]; then
+      args+=("$model" --element-size "$s")
+      [ -n "$config" ] && args+=(-c "$config")
+    fi
     echo "bench_scaling.sh: $s hexes, $t thread(s): hexsweep ${args[*]}" >&2
     if [ "$t" = 1 ]; then
       OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 "$hexsweep" "${args[@]}" > "$work/$s-t$t.log" 2>&1
@@ -76,9 +97,11 @@ for s in ${sizes//,/ }; do
   done
 done
 
-table="$("$py" - "$(nproc)" "$(uptime | sed 's/.*load average: //')" "${runs[@]}" <<'PY'
+what="built-in twisted U-tube (\`hexsweep run --resolution ...\`)"
+[ -n "$model" ] && what="$(basename "$model")${config:+ with $(basename "$config")} (\`hexsweep run --element-size ...\`; size = element size)"
+table="$("$py" - "$(nproc)" "$(uptime | sed 's/.*load average: //')" "$what" "${runs[@]}" <<'PY'
 import json, os, sys
-cores, load, runs = sys.argv[1], sys.argv[2], sys.argv[3:]
+cores, load, what, runs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 rows = []
 stage_names = []
 for r in runs:
@@ -92,7 +115,7 @@ for r in runs:
     rows.append((size, int(threads), rep, {s['stage']: s for s in st}, files))
 def f(x, nd=1):
     return '—' if x is None else ('%.*f' % (nd, x))
-print('Machine: %s cores, load average %s at the end; built-in twisted U-tube (`hexsweep run --resolution ...`).' % (cores, load))
+print('Machine: %s cores, load average %s at the end; %s.' % (cores, load, what))
 print()
 print('| size | threads | hexes | total wall (s) | total CPU (s) | peak memory (MiB) | hex.vtu (B/hex) | ' +
       ' | '.join('%s wall / CPU (s), peak (MiB)' % n for n in stage_names) + ' |')

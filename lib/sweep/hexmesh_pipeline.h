@@ -60,6 +60,11 @@ struct HexmeshPipelineConfig {
   // Then (automatic_faces) the crease-bounded end faces at the geodesic
   // diameter's ends, when each is at most automatic_face_area x the surface
   // area (sweep/automatic_candidates.h): a CAD part's flat end faces.
+  // The most hexes a run may ask for (--element-size against the shape's
+  // volume, or --resolution U x V x W): beyond it the run stops with a
+  // ConfigError before the layouts instead of running out of memory (about
+  // 1 GB per million hexes).
+  double max_hexes = 2e7;
   bool automatic_faces = true;
   double automatic_face_area = 0.25;
   ExtremityOptions extremity_options;

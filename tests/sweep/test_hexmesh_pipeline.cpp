@@ -64,6 +64,25 @@ TEST(HexmeshPipeline, TwistedUTube) {
   EXPECT_GE(r.hex.quality.mean, 0.9);
 }
 
+// An element size in the wrong units asks for billions of hexes: a clear
+// ConfigError before the layouts, not a run killed out of memory.
+TEST(HexmeshPipeline, ElementSizeThatAsksForTooManyHexesIsAConfigError) {
+  HexmeshPipelineConfig config;
+  config.layout.target_edge = 1e-3;  // the cylinder's volume is 4 pi: about 1.3e10 hexes
+  config.sweep.slices = 20;
+  try {
+    run_hexmesh_pipeline(shapes::cylinder(), "cylinder", config);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--element-size 0.001 asks for about 1.2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use an element size of at least"), std::string::npos) << e.what();
+  }
+  config.layout.target_edge = 0;
+  config.resolution_u = config.resolution_v = 1000;
+  config.resolution_w = 1000;
+  EXPECT_THROW(run_hexmesh_pipeline(shapes::cylinder(), "cylinder", config), ConfigError);
+}
+
 TEST(HexmeshPipeline, RejectsNegativeResolution) {
   HexmeshPipelineConfig config;
   config.resolution_u = -1;
