@@ -111,9 +111,11 @@ int nearest_triangle(const SurfaceMesh& s, const Vec3& p) {
   return best;
 }
 
+double triangle_area(const SurfaceMesh& s, int f) { return 0.5 * triangle_normal(s, f).norm(); }
+
 double triangles_area(const SurfaceMesh& s, const std::vector<int>& triangles) {
   double a = 0;
-  for (int f : triangles) a += 0.5 * triangle_normal(s, f).norm();
+  for (int f : triangles) a += triangle_area(s, f);
   return a;
 }
 

@@ -13,7 +13,7 @@
 //   crease_faces_at(surface, vertex, feature_angle) -> the distinct crease
 //     faces of the triangles around `vertex` (one at a smooth vertex, three at
 //     a box corner), each as sorted triangle ids.
-//   triangles_area(surface, triangles) -> their total area.
+//   triangle_area(surface, triangle), triangles_area(surface, triangles) -> area.
 //   distance_to_triangle(surface, triangle, point) -> exact distance.
 //
 // Preconditions: an edge-manifold triangle surface (validated input);
@@ -31,6 +31,8 @@ int nearest_triangle(const SurfaceMesh& surface, const Vec3& point);
 
 std::vector<std::vector<int>> crease_faces_at(const SurfaceMesh& surface, int vertex,
                                               double feature_angle_deg);
+
+double triangle_area(const SurfaceMesh& surface, int triangle);
 
 double triangles_area(const SurfaceMesh& surface, const std::vector<int>& triangles);
 

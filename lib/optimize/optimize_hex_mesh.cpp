@@ -343,13 +343,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   // local search again to raise the minimum it leaves.
   if (config.untangle) {
     const auto tu = Clock::now();
-    const int before = tbb::parallel_reduce(
-        tbb::blocked_range<int>(0, nh), 0,
-        [&](const tbb::blocked_range<int>& range, int n) {
-          for (int h = range.begin(); h < range.end(); ++h) n += hex_quality(mesh, h) <= 0;
-          return n;
-        },
-        [](int a, int b) { return a + b; });
+    const int before = int((all_quality(mesh).array() <= 0).count());
     if (before > 0 && !out_of_time("untangler")) {
       UntangleConfig uc = config.untangle_config;
       uc.deadline = config.deadline;

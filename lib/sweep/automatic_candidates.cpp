@@ -78,7 +78,7 @@ Vec3 point_inside(const SurfaceMesh& s, const std::vector<int>& face) {
     return Vec3((s.V.row(s.F(f, 0)) + s.V.row(s.F(f, 1)) + s.V.row(s.F(f, 2))).transpose() / 3.0);
   };
   for (int f : face) {
-    const double a = triangles_area(s, {f});
+    const double a = triangle_area(s, f);
     centre += a * centroid(f);
     total += a;
   }
@@ -116,9 +116,8 @@ std::vector<AutomaticCandidate> end_face_candidates(const SurfaceMesh& surface,
   if (a == b) return {};
   const std::vector<double> from_b = surface_edge_distances(surface, {b});
   const double angle = config.hex.feature_angle > 0 ? config.hex.feature_angle : 45.0;
-  std::vector<int> everything(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) everything[size_t(f)] = f;
-  const double total = triangles_area(surface, everything);
+  double total = 0;
+  for (int f = 0; f < nf; ++f) total += triangle_area(surface, f);
   auto end_faces = [&](int vertex, const std::vector<double>& from_other) {
     std::vector<std::pair<double, std::vector<int>>> ranked;
     for (std::vector<int>& face : crease_faces_at(surface, vertex, angle)) {

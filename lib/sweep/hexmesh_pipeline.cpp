@@ -44,23 +44,20 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
   return lc;
 }
 
-static void check_mesh_size(const TetMesh& tets, const HexmeshPipelineConfig& config) {
+static void check_mesh_size(const SurfaceMesh& surface, const HexmeshPipelineConfig& config) {
   // A length in the wrong units (millimetres for a model in metres) asks for
   // billions of hexes and the run dies out of memory, not with a message.
-  double volume = 0;
-  for (Eigen::Index t = 0; t < tets.T.rows(); ++t) {
-    const Vec3 a = tets.V.row(tets.T(t, 0)), b = tets.V.row(tets.T(t, 1)), c = tets.V.row(tets.T(t, 2)),
-               d = tets.V.row(tets.T(t, 3));
-    volume += std::abs((b - a).cross(c - a).dot(d - a)) / 6.0;
-  }
-  const double h = config.layout.target_edge, limit = config.max_hexes;
+  const double limit = config.max_hexes;
   std::ostringstream m;
   m.precision(3);
-  if (h > 0 && volume / (h * h * h) > limit) {
-    m << "--element-size " << h << " asks for about " << volume / (h * h * h) << " hexes (the shape's volume is "
-      << volume << " cubic model units); at most " << limit << " are allowed: use an element size of at least "
-      << std::cbrt(volume / limit);
-    throw ConfigError(m.str());
+  if (const double h = config.layout.target_edge; h > 0) {
+    const double volume = std::abs(enclosed_volume(surface));
+    if (volume / (h * h * h) > limit) {
+      m << "--element-size " << h << " asks for about " << volume / (h * h * h)
+        << " hexes (the shape's volume is " << volume << " cubic model units); at most " << limit
+        << " are allowed: use an element size of at least " << std::cbrt(volume / limit);
+      throw ConfigError(m.str());
+    }
   }
   const double u = config.resolution_u, v = config.resolution_v, w = config.resolution_w;
   if (u > 0 && v > 0 && w > 0 && u * v * w > limit) {
@@ -127,6 +124,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // Half of the time left: a mesher slower than that leaves too little for
   // the sweep anyway.
   tc.deadline = deadline.share(0.5);
+  check_mesh_size(r.surface.mesh, config);
   starting("tetrahedralize");
   try {
     r.tets = tetrahedralize_input(r.surface.mesh, tc, name);
@@ -135,7 +133,6 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   }
   lap("tetrahedralize");
   if (deadline.expired()) throw time_limit_error("tetrahedralize", deadline);
-  check_mesh_size(r.tets, config);
   if (!config.sweep.cuts.empty()) {
     CutTets cut = cut_tets(r.tets, config.sweep.cuts, config.sweep.source);
     r.tets = std::move(cut.tets);
