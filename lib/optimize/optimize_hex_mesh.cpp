@@ -79,16 +79,26 @@ struct Context {
     }
   }
 
-  // (minimum quality of v's hexes, sum of their capped frame qualities) with v at p.
-  std::pair<double, double> local_objective(int v, const Vec3& p, double cap) const {
-    double q = 1.0, soft = 0.0;
+  // What the pattern search compares for v at p, best first: fewer inverted
+  // hexes around v, then a higher minimum quality, then a higher sum of capped
+  // frame qualities (hex_soft_quality). The count comes first because raising
+  // the minimum of an inverted hex may fold a neighbour: on the femur at 393k
+  // hexes the passes after the untangler turned its 6 inverted into 14.
+  struct LocalObjective {
+    int inverted = 0;
+    double min_quality = 1, soft = 0;
+  };
+  LocalObjective local_objective(int v, const Vec3& p, double cap) const {
+    LocalObjective o;
     for (int h : s.vertex_hexes[size_t(v)]) {
       Vec3 c[8];
       moved_corners(h, v, p, c);
-      q = std::min(q, hex_quality(c));
-      soft += hex_soft_quality(c, cap);
+      const double q = hex_quality(c);
+      o.inverted += q <= 0;
+      o.min_quality = std::min(o.min_quality, q);
+      o.soft += hex_soft_quality(c, cap);
     }
-    return {q, soft};
+    return o;
   }
 
   // Minimum quality of v's hexes with v placed at p.
@@ -119,13 +129,12 @@ struct Context {
 
   double mean_edge(int v) const { return mean_edge_at(mesh, s, v); }
 
-  // Pattern search raising v's local minimum quality.
-  // Lexicographic: the minimum never drops; at an equal minimum the capped
-  // frame sum decides (see hex_soft_quality).
+  // Pattern search raising v's local minimum quality, lexicographic in
+  // LocalObjective: no move adds an inverted hex or lowers the minimum.
   void optimize_vertex(int v, double cap) const {
     if (s.mobility[size_t(v)] == VertexMobility::fixed) return;
     Vec3 cur = mesh.V.row(v).transpose();
-    std::pair<double, double> best = local_objective(v, cur, cap);
+    LocalObjective best = local_objective(v, cur, cap);
     std::vector<Vec3> dirs;
     VertexMobility mobility = s.mobility[size_t(v)];
     // Interior singular curves may move off their initial line here: the curve
@@ -160,15 +169,17 @@ struct Context {
     const double edge = mean_edge(v);
     double h = 0.2 * edge;
     for (int it = 0; it < 40 && h > 1e-3 * edge; ++it) {
-      std::pair<double, double> step_best = best;
+      LocalObjective step_best = best;
       Vec3 step_p = cur;
-      auto better = [](const std::pair<double, double>& a, const std::pair<double, double>& b) {
-        return a.first > b.first + 1e-12 || (a.first >= b.first && a.second > b.second + 1e-12);
+      auto better = [](const LocalObjective& a, const LocalObjective& b) {
+        if (a.inverted != b.inverted) return a.inverted < b.inverted;
+        return a.min_quality > b.min_quality + 1e-12 ||
+               (a.min_quality >= b.min_quality && a.soft > b.soft + 1e-12);
       };
       for (const Vec3& d : dirs) {
         const Vec3 p = mobility == VertexMobility::free ? Vec3(cur + h * d) : constrain(v, cur + h * d);
         if (!within_reach(v, p)) continue;
-        const std::pair<double, double> q = local_objective(v, p, cap);
+        const LocalObjective q = local_objective(v, p, cap);
         if (better(q, step_best)) {
           step_best = q;
           step_p = p;
@@ -354,6 +365,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       r.untangle_inverted_after = u.inverted;
       r.untangle_steps = u.steps;
       r.untangle_vertices = u.movable_vertices;
+      r.untangle_regions = u.regions;
       optimisation_passes();
     }
     r.seconds_untangle = std::chrono::duration<double>(Clock::now() - tu).count();

@@ -81,6 +81,7 @@ struct OptimizeResult {
   bool untangle_ran = false;
   int untangle_inverted_before = 0, untangle_inverted_after = 0;
   int untangle_steps = 0, untangle_vertices = 0;
+  std::vector<UntangleRegion> untangle_regions;  // one per round
   double seconds_smoothing = 0, seconds_optimization = 0, seconds_untangle = 0;
   // The phase config.deadline stopped ("smoothing", "optimisation",
   // "untangler"); empty: every phase ran to its end.

@@ -199,23 +199,28 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
   for (double& x : ref)
     if (!(x > 1e-3 * mean_ref)) x = mean_ref;
 
-  // The region: hexes within `rings` hex rings of an inverted hex; grown (x2)
-  // while inversions remain, up to the whole mesh.
+  // The region: hexes within `rings` hex rings of an inverted hex. Where
+  // inversions remain, it grows (x2) around those hexes only, and only while
+  // growing helps: on the femur at 393k hexes, 16 inverted hexes went to 6 in
+  // a region of 998 vertices, and three more growths around the whole region
+  // (to 124k vertices, 82 s) removed none.
   std::vector<char> in_region(size_t(nh), 0);
-  for (int h = 0; h < nh; ++h) in_region[size_t(h)] = hex_quality(mesh, h) <= 0;
-  auto grow = [&](int rings) {
+  auto add_ball_around_inverted = [&](int rings) {
+    std::vector<char> ball(size_t(nh), 0);
+    tbb::parallel_for(0, nh, [&](int h) { ball[size_t(h)] = hex_quality(mesh, h) <= 0; });
     for (int k = 0; k < rings; ++k) {
       std::vector<char> vmark(size_t(nv), 0);
       for (int h = 0; h < nh; ++h)
-        if (in_region[size_t(h)])
+        if (ball[size_t(h)])
           for (int n = 0; n < 8; ++n) vmark[size_t(mesh.H(h, n))] = 1;
       for (int v = 0; v < nv; ++v)
         if (vmark[size_t(v)])
-          for (int h : vertex_hexes[size_t(v)]) in_region[size_t(h)] = 1;
+          for (int h : vertex_hexes[size_t(v)]) ball[size_t(h)] = 1;
     }
+    for (int h = 0; h < nh; ++h) in_region[size_t(h)] = in_region[size_t(h)] || ball[size_t(h)];
   };
   int rings = 3;
-  grow(rings);
+  add_ball_around_inverted(rings);
   // The best state seen (fewest inverted, then the highest minimum) is what
   // the untangler returns: putting boundary vertices back onto the surface can
   // fold what a step opened, and a hopeless start must not end worse.
@@ -223,6 +228,7 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
   int best_inverted = r.initial_inverted;
   double best_min = r.initial_min_quality;
   for (int round = 0; round <= cfg.max_region_growths; ++round) {
+    const int inverted_at_start = best_inverted;
     Problem P{mesh, vertex_hexes, motion, cfg, {}, {}, {}, {}, {}, {}, std::vector<int>(size_t(nv), -1),
               {},   {},           1};
     // Movable vertices: those of region hexes that may move.
@@ -297,13 +303,18 @@ UntangleResult untangle_hex_mesh(HexMesh& mesh, const std::vector<std::vector<in
         break;
       if (r.inverted > 0 && step - last_gain >= cfg.patience) break;  // no progress at this region size
     }
+    r.regions.push_back({int(P.vars.size()), r.steps, best_inverted});
     bool whole = true;
     for (char c : in_region) whole = whole && c;
-    if (best_inverted == 0 || whole || r.stopped_at_deadline) break;
-    // Inversions left: enlarge the region around them (and what was there).
-    for (int h = 0; h < nh; ++h) in_region[size_t(h)] = in_region[size_t(h)] || hex_quality(mesh, h) <= 0;
+    // A grown region that removed no inversion is not grown again: the
+    // barrier works on the hexes near the inversions, far vertices only add
+    // cost (the femur's 12- and 24-ring balls: 77 s, no inversion removed).
+    const bool growth_failed = round > 0 && best_inverted >= inverted_at_start;
+    if (best_inverted == 0 || whole || r.stopped_at_deadline || growth_failed) break;
+    // Inversions left: grow the region around them, from the best state.
+    mesh.V = best_V;
     rings *= 2;
-    grow(rings);
+    add_ball_around_inverted(rings);
   }
   mesh.V = best_V;
   r.inverted = best_inverted;

@@ -25,10 +25,13 @@
 //     motion:       how each vertex may move (fixed vertices never move).
 //   Preconditions: conforming hex mesh in VTK node order, hexes meant to be
 //   positively oriented. Stops when no hex is inverted (scaled Jacobian <= 0)
-//   and the energy has settled; a region that makes no progress for
-//   config.patience steps is grown (at most max_region_growths times). The
-//   mesh returned is the best state seen (fewest inverted, then the highest
-//   minimum scaled Jacobian), never worse than the input.
+//   and the energy has settled. The region starts as 3 hex rings around the
+//   inverted hexes; when it makes no progress for config.patience steps, a
+//   ball twice as wide around the hexes still inverted (in the best state) is
+//   added and the next round starts from the best state, at most
+//   max_region_growths times and only while the last growth removed an
+//   inversion. The mesh returned is the best state seen (fewest inverted,
+//   then the highest minimum scaled Jacobian), never worse than the input.
 #include <vector>
 
 #include "mesh/deadline.h"
@@ -44,15 +47,22 @@ struct UntangleConfig {
   bool interior_curves_free = true;  // interior singular-curve vertices move freely
   int settle_steps = 3;              // steps kept going after the last inversion is gone
   int patience = 6;                  // steps without fewer inversions before the region grows
-  int max_region_growths = 3;        // region of 3 hex rings, then 6, 12, 24 (or the whole mesh)
+  int max_region_growths = 3;        // balls of 3 hex rings, then 6, 12, 24 (while growing helps)
   Deadline deadline;                 // no step starts after it (the best state so far is returned)
+};
+
+struct UntangleRegion {
+  int movable_vertices = 0;  // unknown vertices of this round's region
+  int steps_after = 0;       // total steps when the round ended
+  int best_inverted = 0;     // fewest inverted hexes seen by then
 };
 
 struct UntangleResult {
   int initial_inverted = 0, inverted = 0;  // hexes with scaled Jacobian <= 0, before / after
   double initial_min_quality = 0, min_quality = 0;
   int steps = 0, lbfgs_iterations = 0;
-  int movable_vertices = 0, unknowns = 0;
+  int movable_vertices = 0, unknowns = 0;  // of the last (largest) region
+  std::vector<UntangleRegion> regions;     // one per round, in order
   double seconds = 0;
   bool stopped_at_deadline = false;  // config.deadline came before it finished
 };

@@ -66,9 +66,17 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
                                     h.optimization.feature_chains_short, h.feature_corners,
                                     h.optimization.feature_corners_snapped};
   hx.shape = HexReport::Shape{h.aspect.mean, h.aspect.max, h.shear.mean_deg, h.shear.max_deg};
-  if (h.optimization.untangle_ran)
-    hx.untangle = HexReport::Untangle{h.optimization.untangle_inverted_before, h.optimization.untangle_inverted_after,
-                                      h.optimization.untangle_steps, h.optimization.untangle_vertices};
+  if (h.optimization.untangle_ran) {
+    HexReport::Untangle u{h.optimization.untangle_inverted_before,
+                          h.optimization.untangle_inverted_after,
+                          h.optimization.untangle_steps,
+                          h.optimization.untangle_vertices,
+                          {},
+                          h.optimization.seconds_untangle};
+    for (const UntangleRegion& g : h.optimization.untangle_regions)
+      u.region_vertices.push_back(g.movable_vertices);
+    hx.untangle = u;
+  }
   if (r.branching) {
     const BranchingSummary& b = *r.branching;
     HexReport::Branching xb;

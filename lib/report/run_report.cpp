@@ -193,8 +193,12 @@ nlohmann::json to_json(const RunReport& r) {
                            {"sweep_shear_mean_deg", number(sh->sweep_shear_mean_deg)},
                            {"sweep_shear_max_deg", number(sh->sweep_shear_max_deg)}};
     if (const auto& u = r.hex->untangle)
-      j["hex"]["untangle"] = {{"inverted_before", u->inverted_before}, {"inverted_after", u->inverted_after},
-                              {"steps", u->steps}, {"vertices", u->vertices}};
+      j["hex"]["untangle"] = {{"inverted_before", u->inverted_before},
+                              {"inverted_after", u->inverted_after},
+                              {"steps", u->steps},
+                              {"vertices", u->vertices},
+                              {"region_vertices", u->region_vertices},
+                              {"seconds", number(u->seconds)}};
     if (const auto& b = r.hex->branching) {
       json branches = json::array(), events = json::array();
       for (const auto& x : b->branches)
@@ -457,6 +461,15 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x_u.inverted_after = int(rd.integer(*u, "hex.untangle", "inverted_after"));
       x_u.steps = int(rd.integer(*u, "hex.untangle", "steps"));
       x_u.vertices = int(rd.integer(*u, "hex.untangle", "vertices"));
+      // Reports before 2026-12-24 have neither.
+      if (const json* rv = rd.maybe(*u, "region_vertices")) {
+        if (!rv->is_array()) rd.fail("hex.untangle.region_vertices", "must be an array");
+        for (const json& n : *rv) {
+          if (!n.is_number_integer()) rd.fail("hex.untangle.region_vertices", "must hold integers");
+          x_u.region_vertices.push_back(n.get<int>());
+        }
+      }
+      if (rd.maybe(*u, "seconds")) x_u.seconds = rd.real(*u, "hex.untangle", "seconds");
       x.untangle = x_u;
     }
     if (const json* br = rd.maybe(*h, "branching")) {

@@ -100,7 +100,9 @@ struct HexReport {
   // optimiser left inverted hexes: inverted before and after it.
   struct Untangle {
     int inverted_before = 0, inverted_after = 0;
-    int steps = 0, vertices = 0;
+    int steps = 0, vertices = 0;       // vertices: of the largest region
+    std::vector<int> region_vertices;  // per round (the region grows while it helps)
+    double seconds = 0;
   };
   std::optional<Untangle> untangle;
   // A sweep whose level sets split and merge (sweep/branching_sweep.h): its

@@ -121,6 +121,65 @@ TEST(UntangleHexMesh, OptimiserCallsItWhenTheLocalSearchLeavesInversions) {
   }
 }
 
+// An inversion no vertex can undo (the corner hex of a box whose boundary
+// and the corner hex's inner vertex are fixed, that vertex pushed outside
+// the corner): the region grows once around it, removes nothing more, and
+// stops growing instead of spreading over the mesh.
+TEST(UntangleHexMesh, RegionStopsGrowingWhenGrowingRemovesNothing) {
+  HexMesh m = test::structured_box(14, 14, 14);
+  HexStructure s = hex_structure(m);
+  const double h = 1.0 / 14;
+  int pinned = -1;
+  for (int v = 0; v < m.V.rows(); ++v)
+    if ((m.V.row(v) - Eigen::RowVector3d(h, h, h)).norm() < 1e-9) pinned = v;
+  ASSERT_GE(pinned, 0);
+  m.V.row(pinned) = Eigen::RowVector3d(-0.3 * h, -0.3 * h, -0.3 * h);
+  int free_vertices = 0;
+  for (int v = 0; v < m.V.rows(); ++v) {
+    auto& mob = s.mobility[size_t(v)];
+    if (mob != VertexMobility::free || v == pinned) mob = VertexMobility::fixed;
+    free_vertices += mob == VertexMobility::free;
+  }
+  const int before = inverted(m);
+  ASSERT_GT(before, 0);
+  const VertexMotion motion(m, s, nullptr);
+  const UntangleResult r = untangle_hex_mesh(m, s.vertex_hexes, motion);
+  ASSERT_FALSE(r.regions.empty());
+  std::cout << "unfixable corner: " << before << " inverted -> " << r.inverted << ", regions";
+  for (const UntangleRegion& g : r.regions) std::cout << " " << g.movable_vertices;
+  std::cout << " of " << free_vertices << " free vertices\n";
+  EXPECT_GE(r.inverted, 1);  // the corner hex cannot be opened
+  EXPECT_LE(r.inverted, before);
+  EXPECT_EQ(r.regions.size(), 2u);
+  EXPECT_LT(r.regions.back().movable_vertices, free_vertices / 4);
+  EXPECT_EQ(r.movable_vertices, r.regions.back().movable_vertices);
+}
+
+// The local search never adds an inverted hex around the vertex it moves,
+// even where raising an inverted hex's quality would fold a neighbour. The
+// passes after an untangler stopped early (2 short steps, many hexes left
+// barely positive) must not end with more inverted than it left: with the
+// minimum alone deciding, seed 9 went 1 -> 5.
+TEST(OptimizeHexMesh, LocalSearchNeverAddsInvertedHexes) {
+  int untangler_ran = 0;
+  for (unsigned seed = 1; seed < 30; ++seed) {
+    HexMesh m = test::structured_box(6, 6, 6);
+    const HexStructure s0 = hex_structure(m);
+    tangle(m, 1.0 / 6, 0.7, seed, [&](int v) { return s0.mobility[size_t(v)] == VertexMobility::free; });
+    OptimizeConfig cfg;
+    cfg.smoothing_iterations = 0;
+    cfg.untangle_config.max_steps = 2;
+    cfg.untangle_config.iterations_per_step = 5;
+    cfg.untangle_config.max_region_growths = 0;
+    const OptimizeResult r = optimize_hex_mesh(m, nullptr, cfg);
+    EXPECT_EQ(r.inverted, inverted(m));
+    if (!r.untangle_ran) continue;
+    ++untangler_ran;
+    EXPECT_LE(r.inverted, r.untangle_inverted_after) << "seed " << seed;
+  }
+  EXPECT_GT(untangler_ran, 20) << "the local search alone must leave inversions for this test";
+}
+
 // The time limit: no untangler step and no optimiser phase starts after it;
 // the mesh is then what they had (here: untouched), and the result says so.
 TEST(UntangleHexMesh, StopsAtTheDeadlineWithWhatItHas) {

@@ -33,6 +33,9 @@ TEST(RunReport, RoundTripIsExact) {
   EXPECT_EQ(back.hex->scaled_jacobian.min, 0.5432);
   EXPECT_EQ(back.hex->scaled_jacobian.histogram.counts, r.hex->scaled_jacobian.histogram.counts);
   EXPECT_EQ(back.input->file, "models/u_tube & <friends>.off");
+  ASSERT_TRUE(back.hex->untangle);
+  EXPECT_EQ(back.hex->untangle->region_vertices, (std::vector<int>{612, 2411}));
+  EXPECT_EQ(back.hex->untangle->seconds, 0.84);
   EXPECT_EQ(back.slices->saddles.size(), 1u);
   EXPECT_EQ(back.slices->saddles[0].position[1], 4.6);
   EXPECT_EQ(back.patches->per_patch.size(), 15u);
