@@ -215,11 +215,16 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
   return candidates;
 }
 
-std::tuple<int, bool, double, int, double> candidate_rank(const HexStageResult& h, double limit) {
-  const bool fills = fills_shape(h.fidelity, limit);
-  const double miss = std::max(h.fidelity.volume_error, h.fidelity.input_to_hex);
+namespace {
+double missed(const HexStageResult& h) { return std::max(h.fidelity.volume_error, h.fidelity.input_to_hex); }
+}  // namespace
+
+CandidateRank candidate_rank(const HexStageResult& h, const RankLimits& limits) {
+  const bool fills = fills_shape(h.fidelity, limits.fidelity);
+  const double miss = missed(h);
   const int blocks = int(h.base_complex.blocks.size());
-  return std::make_tuple(-h.quality.inverted, fills, fills ? 0.0 : -miss, fills ? -blocks : 0, h.quality.min);
+  return std::make_tuple(!(miss > limits.gross_miss), -h.quality.inverted, fills, fills ? 0.0 : -miss,
+                         fills ? -blocks : 0, h.quality.min);
 }
 
 std::string candidate_figures(const HexStageResult& h) {
@@ -230,10 +235,17 @@ std::string candidate_figures(const HexStageResult& h) {
   return s.str();
 }
 
-std::string why_better(const HexStageResult& a, const HexStageResult& b, double limit) {
+std::string why_better(const HexStageResult& a, const HexStageResult& b, const RankLimits& limits) {
   std::ostringstream s;
+  const double limit = limits.fidelity;
   const bool fa = fills_shape(a.fidelity, limit), fb = fills_shape(b.fidelity, limit);
-  if (a.quality.inverted != b.quality.inverted)
+  const bool ga = !(missed(a) > limits.gross_miss), gb = !(missed(b) > limits.gross_miss);
+  if (ga != gb)
+    s << "the other misses more than " << 100 * limits.gross_miss
+      << "% of the shape (volume error, input->hex " << 100 * b.fidelity.volume_error << "%, "
+      << 100 * b.fidelity.input_to_hex << "% against " << 100 * a.fidelity.volume_error << "%, "
+      << 100 * a.fidelity.input_to_hex << "%)";
+  else if (a.quality.inverted != b.quality.inverted)
     s << "fewer inverted hexes (" << a.quality.inverted << " against " << b.quality.inverted << ")";
   else if (fa != fb)
     s << "it fills the shape (volume error and input->hex distance within " << 100 * limit

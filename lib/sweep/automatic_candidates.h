@@ -21,15 +21,19 @@
 //     largest spread first). Each candidate's `sweep` is config.sweep with only
 //     the constraints changed, so running the pipeline with that sweep (and
 //     automatic_radii = {radius} for an end-region candidate) reproduces it.
-//   candidate_rank(hex, limit) -> a tuple ordered like "better" (docs/config.md):
+//   candidate_rank(hex, limits) -> a tuple ordered like "better" (docs/config.md):
+//     first, a mesh that misses at most limits.gross_miss of the shape (the
+//     larger of volume error and input->hex distance) beats one that misses
+//     more, whatever their inverted hexes: a mesh without two thirds of the
+//     femur is no mesh of it, one inverted hex is a local defect; then
 //     fewest inverted hexes; then fidelity: a mesh that fills the shape
-//     (fills_shape with `limit`), else the one missing least of it (the larger
+//     (fills_shape with limits.fidelity), else the one missing least of it (the larger
 //     of volume error and input->hex distance); then fewest blocks of the base
 //     complex; then the highest minimum scaled Jacobian.
 //   candidate_figures(hex) -> "3 inverted, min SJ -0.12, mean SJ 0.93, volume
 //     error 0.4%, input->hex 0.2%, 7 blocks".
 //   describe_extremities(e) -> one line: how many, where, persistence, region.
-//   why_better(winner, runner_up, limit) -> the first criterion of candidate_rank
+//   why_better(winner, runner_up, limits) -> the first criterion of candidate_rank
 //     on which they differ, in words with both figures.
 #include <string>
 #include <tuple>
@@ -56,10 +60,18 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
 
 std::string describe_extremities(const Extremities& e);
 
-std::tuple<int, bool, double, int, double> candidate_rank(const HexStageResult& hex, double fidelity_limit);
+// What candidate_rank compares fidelity with (HexmeshPipelineConfig::fidelity_limit
+// and automatic_gross_miss).
+struct RankLimits {
+  double fidelity = 0.05;
+  double gross_miss = 0.2;
+};
+using CandidateRank = std::tuple<bool, int, bool, double, int, double>;
+CandidateRank candidate_rank(const HexStageResult& hex, const RankLimits& limits);
 
 std::string candidate_figures(const HexStageResult& hex);
 
-std::string why_better(const HexStageResult& winner, const HexStageResult& runner_up, double fidelity_limit);
+std::string why_better(const HexStageResult& winner, const HexStageResult& runner_up,
+                       const RankLimits& limits);
 
 }  // namespace hexsweep

@@ -312,11 +312,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   const int base_stage = stage;
   std::optional<HexmeshPipelineResult> best, runner_up;
   size_t best_index = 0;
-  const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, config.fidelity_limit); };
+  const RankLimits rank_limits{config.fidelity_limit, config.automatic_gross_miss};
+  const auto rank = [&](const HexmeshPipelineResult& c) { return candidate_rank(c.hex, rank_limits); };
   // The best screened candidate that fills the shape (it may have lost on
   // inverted hexes the untangler would remove).
   std::optional<size_t> filling_index;
-  std::tuple<int, bool, double, int, double> filling_rank;
+  CandidateRank filling_rank;
   std::exception_ptr first_error;
   std::ostringstream tried;
   double other_seconds = 0;
@@ -427,7 +428,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   if (good_enough)
     kept << "the first with no inverted hex, min SJ >= " << config.automatic_good_enough << " and filling the shape";
   else if (runner_up)
-    kept << why_better(best->hex, runner_up->hex, config.fidelity_limit) << " than the next best";
+    kept << why_better(best->hex, runner_up->hex, rank_limits) << " than the next best";
   else
     kept << "the only one that gave a hex mesh";
   if (skipped > 0) {
@@ -491,15 +492,14 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
            << candidate_figures(full.hex);
       if (rank(full) > rank(*best)) {
-        kept << ", kept instead: " << why_better(full.hex, best->hex, config.fidelity_limit);
-        reason = "run with the global untangler, " + why_better(full.hex, best->hex, config.fidelity_limit) +
-                 " than " + best_label + ", the best screened candidate, which misses part of the shape";
+        kept << ", kept instead: " << why_better(full.hex, best->hex, rank_limits);
+        reason = "run with the global untangler, " + why_better(full.hex, best->hex, rank_limits) + " than " +
+                 best_label + ", the best screened candidate, which misses part of the shape";
         other_seconds += best->total_seconds() - base.total_seconds();
         best = std::move(full);
         kept_index = *filling_index;
       } else {
-        kept << ", not kept: " << best_label << " has "
-             << why_better(best->hex, full.hex, config.fidelity_limit);
+        kept << ", not kept: " << best_label << " has " << why_better(best->hex, full.hex, rank_limits);
         other_seconds += seconds_since(started);
       }
     }

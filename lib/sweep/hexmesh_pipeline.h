@@ -69,6 +69,12 @@ struct HexmeshPipelineConfig {
   double automatic_face_area = 0.25;
   ExtremityOptions extremity_options;
   double automatic_good_enough = 0.3;
+  // A candidate missing more than this fraction of the shape (the larger of
+  // volume error and input->hex distance) ranks below every candidate that
+  // does not, whatever their inverted hexes (candidate_rank): at defaults the
+  // femur's slabs across its width (0 inverted, 65 % of the volume missing)
+  // beat its end regions (1 inverted, 2.5 %) on the inverted count.
+  double automatic_gross_miss = 0.2;
   // The search ranks candidates on a screening run of the hex stage without
   // the global untangler (hex.optimize.untangle; the local optimiser still
   // runs), the untangler being most of the time on shapes that keep inverted

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -224,7 +225,12 @@ TEST(AutomaticSearch, ExtremityDesignsComeFirstAndSweepJsonReproducesTheWinnerEx
   // extremity design sweeps it as a branch and wins on fidelity.
   EXPECT_GT(r.search->candidates[1].volume_error, 0.1);
   EXPECT_EQ(r.search->winner, candidates[0].label);
-  EXPECT_EQ(r.search->reason.rfind("it fills the shape", 0), 0u) << r.search->reason;
+  // Why: it fills the shape, or (when the tip-to-tip design misses more
+  // than the gross-miss bound, candidate_rank) the other misses too much.
+  const bool gross = std::max(r.search->candidates[1].volume_error, r.search->candidates[1].input_to_hex) >
+                     config.automatic_gross_miss;
+  EXPECT_EQ(r.search->reason.rfind(gross ? "the other misses more than" : "it fills the shape", 0), 0u)
+      << r.search->reason;
   EXPECT_TRUE(r.branching);
   // The winner's design written as sweep.json and read back: the same mesh, bit for bit.
   const SweepConfig read = parse_sweep_config(sweep_config_json(r.sweep_used, "test"), "sweep.json");
