@@ -61,6 +61,16 @@ double slice_area(const SliceComponent& s) {
   return A;
 }
 
+double median_slice_area(const std::vector<SliceComponent>& slices) {
+  std::vector<double> all, kept;
+  for (const auto& s : slices) all.push_back(slice_area(s));
+  if (all.empty()) return 0;
+  const double largest = *std::max_element(all.begin(), all.end());
+  for (double a : all)
+    if (a >= 1e-6 * largest) kept.push_back(a);
+  return median(kept);
+}
+
 bool can_leave_out(const std::vector<char>& failed) {
   size_t count = 0, run = 0, longest = 0;
   for (char f : failed) {
@@ -173,9 +183,7 @@ SweepCorners match_sweep_corners(const std::vector<SliceComponent>& sweep, const
 
 double sweep_cell_size(const std::vector<SliceComponent>& sweep, const LayoutConfig& cfg) {
   if (cfg.target_edge > 0) return cfg.target_edge;
-  std::vector<double> areas;
-  for (const auto& s : sweep) areas.push_back(slice_area(s));
-  return std::sqrt(median(areas)) / 8;
+  return std::sqrt(median_slice_area(sweep)) / 8;
 }
 
 LayoutResolution sweep_resolution(const std::vector<SliceComponent>& sweep, const SweepCorners& corners,

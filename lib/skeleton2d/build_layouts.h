@@ -88,6 +88,15 @@ LayoutResolution choose_layout_resolution(const std::vector<SliceComponent>& sli
 // 3D area of a slice's triangles.
 double slice_area(const SliceComponent& slice);
 
+// Median slice_area over the components that are not degenerate (at least
+// 1e-6 x the largest): the default cell size is its square root over the
+// cells across. CGAL's camel (repaired, an extremity design) had three
+// branches of 125-178 components of about 1e-12 square units (sides of 1e-6,
+// against 0.03 for a leg); as part of the median they made the edge 6e-7 and
+// the layouts 22190 x 59387 cells, and the run crashed allocating them.
+// 0 for no slices.
+double median_slice_area(const std::vector<SliceComponent>& slices);
+
 //   LayoutResolution resolution_from_corners(curves, corners, target_edge)
 //     Square cells of edge target_edge from the layout's own sides: per slice
 //     the 3D arc lengths of the four boundary sides between the matched

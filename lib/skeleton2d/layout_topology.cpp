@@ -14,6 +14,12 @@ int LayoutTopology::ring_id(int r, int k) const {
 LayoutTopology layout_topology(const LayoutResolution& res) {
   if (res.n_u < 1 || res.n_v < 1 || res.n_ring < 1)
     throw ConfigError("layout resolution must be at least 1 in every direction");
+  // Vertex and quad counts must fit an int (and memory): a degenerate design
+  // that asks for more fails as a design, not by a crash.
+  if (double(res.n_u + 1) * double(res.n_v + 1) + 2.0 * res.n_ring * (double(res.n_u) + res.n_v) > 1e8)
+    throw TopologyError("a slice layout of " + std::to_string(res.n_u) + " x " + std::to_string(res.n_v) +
+                        " cells and " + std::to_string(res.n_ring) +
+                        " rings is far beyond any mesh (a degenerate sweep design)");
   LayoutTopology t;
   t.resolution = res;
   const int nu = res.n_u, nv = res.n_v, nr = res.n_ring;

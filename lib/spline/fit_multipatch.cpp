@@ -385,6 +385,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     const bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
     const auto tf = Clock::now();
     std::vector<SplineVolume> vols = make_volumes(pb, cls);
+    const auto round_started = tf;
     solve_global(pb, ps, vols, &rep);
     seconds_fit += seconds_since(tf);
     const auto tc = Clock::now();
@@ -403,6 +404,22 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
       if (cert[size_t(b)].status != "certified" && ps[size_t(b)].level < 5) bad.push_back(b);
     rep.stopped_at_deadline = !bad.empty() && cfg.remedies && round < cfg.max_remedy_rounds && last_round;
     if (bad.empty() || !cfg.remedies || last_round) break;
+    // A remedy round takes about as long as this one: none starts that the
+    // time left cannot hold (CGAL's camel: 127k hexes, 96 patches, 30 s per
+    // round, the second started 8 s before the limit). This round is then the
+    // last: the certificates it stopped at the first failure are completed.
+    if (cfg.deadline.remaining() < seconds_since(round_started)) {
+      const auto tc2 = Clock::now();
+      tbb::parallel_for(0, int(bad.size()), [&](int i) {
+        const int b = bad[size_t(i)];
+        CertifyConfig cc = cfg.certify;
+        cc.stop_at_failure = false;
+        cert[size_t(b)] = certify_jacobian(mp.patches[size_t(b)], cc);
+      });
+      seconds_certify += seconds_since(tc2);
+      rep.stopped_at_deadline = true;
+      break;
+    }
     // Next remedy for every uncertified patch; skip levels that change nothing.
     for (int b : bad) {
       PatchSetting& p = ps[size_t(b)];

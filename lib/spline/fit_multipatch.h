@@ -50,8 +50,9 @@ struct FitConfig {
   // three times that bounds the chains seen so far; rounds stop as soon as
   // every patch is certified or trilinear.
   int max_remedy_rounds = 15;
-  // The run's time limit (mesh/deadline.h): no remedy round starts after it;
-  // the round running then is the last (its certificates are complete).
+  // The run's time limit (mesh/deadline.h): no remedy round starts after it,
+  // nor one the time left is shorter than the round before took; the round
+  // running then is the last (its certificates are complete).
   Deadline deadline;
   int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
   int direct_solver_limit = 4000;  // up to this many unknowns SimplicialLDLT, above: CG + Jacobi

@@ -33,10 +33,7 @@ LayoutConfig sweep_layout_config(const std::vector<SliceComponent>& slices, cons
     // build_layouts chooses the cells from the matched corners (square cells
     // of edge h along the layout's own sides); the user's directions override.
     if (!(lc.target_edge > 0)) {
-      std::vector<double> areas;
-      for (const auto& s : slices) areas.push_back(slice_area(s));
-      std::nth_element(areas.begin(), areas.begin() + long(areas.size() / 2), areas.end());
-      lc.target_edge = std::sqrt(areas[areas.size() / 2]) / std::max(1.0, config.cells_across);
+      lc.target_edge = std::sqrt(median_slice_area(slices)) / std::max(1.0, config.cells_across);
     }
     lc.override_u = config.resolution_u;
     lc.override_v = config.resolution_v;
