@@ -318,11 +318,23 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     for (const auto& r : rhs)
       for (const auto& e : r) F.row(e.first) += e.second;
     const auto ts = Clock::now();
-    if (nfree <= pb.cfg->direct_solver_limit) {
+    auto solve_direct = [&] {
       Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K.lower());
       if (ldlt.info() != Eigen::Success)
         throw InternalError("fit: least-squares matrix is not positive definite");
       solution = ldlt.solve(F);
+    };
+    if (nfree <= pb.cfg->direct_solver_limit) {
+      solve_direct();
+    } else if (nfree <= pb.cfg->direct_fallback_limit) {
+      // CG first (fast on well-shaped blocks), the factorisation when it stalls.
+      const int cap = pb.cfg->cg_iterations_before_direct;
+      const int iters = conjugate_gradient_3(K, F, solution, 1e-10, cap);
+      if (report) report->solver_iterations = iters;
+      if (iters >= cap) {
+        solve_direct();
+        if (report) report->solver_fallback = true;
+      }
     } else {
       // Large systems: the matrix is a B-spline Gram matrix plus a small fairness
       // term (well conditioned), so Jacobi-preconditioned CG beats the fill-in of a

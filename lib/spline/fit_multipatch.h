@@ -20,7 +20,9 @@
 //    makes assembly cheap: the matrix is gathered row by row from the
 //    patches' stencils straight into compressed rows (fit_system.h, no
 //    triplet lists); SimplicialLDLT up to direct_solver_limit unknowns,
-//    Jacobi-preconditioned CG above.
+//    Jacobi-preconditioned CG above, and SimplicialLDLT after all when CG has
+//    not converged in cg_iterations_before_direct iterations (up to
+//    direct_fallback_limit unknowns).
 //  * certify_jacobian() per patch; patches that are not certified get remedies in
 //    order: fairness x10, x100, fewer spans, lower degree, and last the
 //    trilinear patch that interpolates the block's hex vertices (degree 1, knots
@@ -55,6 +57,12 @@ struct FitConfig {
   // running then is the last (its certificates are complete).
   Deadline deadline;
   int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
+  // CG converges in 20-160 iterations on well-shaped blocks (femur: 82,620
+  // unknowns, 23). Degenerate blocks make the system ill-conditioned: CGAL's
+  // camel (60k unknowns, 96 patches) ran into the 4000-iteration cap in 26 s
+  // unconverged, where SimplicialLDLT solves it in 5.6 s.
+  int cg_iterations_before_direct = 500;
+  int direct_fallback_limit = 120000;  // the factorisation's fill-in grows fast with size
   int direct_solver_limit = 4000;  // up to this many unknowns SimplicialLDLT, above: CG + Jacobi
   CertifyConfig certify;
 };
@@ -81,6 +89,7 @@ struct FitReport {
   double seconds_fit = 0, seconds_certify = 0, seconds_measure = 0;
   double seconds_solve = 0;    // part of seconds_fit spent in the sparse solver
   int solver_iterations = 0;   // CG iterations (0: direct solver)
+  bool solver_fallback = false;  // CG did not converge and SimplicialLDLT solved the system
   std::vector<FitPatchReport> patches;
 };
 

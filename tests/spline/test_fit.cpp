@@ -191,3 +191,35 @@ TEST(Fit, NonConformingBlocksAreRejected) {
   bad.degree = 0;
   EXPECT_THROW(fit_multipatch(m.mesh, m.complex, bad), ConfigError);
 }
+
+// The solver path for mid-sized systems: CG first, SimplicialLDLT when CG has
+// not converged within cg_iterations_before_direct. Forced here with a cap
+// of 2 iterations: the fallback runs and gives the direct solver's patches.
+TEST(Fit, StalledConjugateGradientFallsBackToTheDirectSolver) {
+  const MeshWithBlocks m = ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 6, 3, 40);
+  const BaseComplex cx = compute_base_complex(m.mesh);
+  FitConfig direct;
+  direct.remedies = false;
+  direct.direct_solver_limit = 1 << 30;
+  FitReport rd;
+  const Multipatch a = fit_multipatch(m.mesh, cx, direct, nullptr, &rd);
+  EXPECT_FALSE(rd.solver_fallback);
+  FitConfig stalled = direct;
+  stalled.direct_solver_limit = 0;
+  stalled.cg_iterations_before_direct = 2;
+  FitReport rs;
+  const Multipatch b = fit_multipatch(m.mesh, cx, stalled, nullptr, &rs);
+  EXPECT_TRUE(rs.solver_fallback);
+  EXPECT_EQ(rs.solver_iterations, 2);
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  for (size_t p = 0; p < a.patches.size(); ++p)
+    EXPECT_EQ((a.patches[p].control_points - b.patches[p].control_points).norm(), 0.0) << p;
+  // Without the cap CG converges on these well-shaped blocks: no fallback.
+  FitConfig cg = direct;
+  cg.direct_solver_limit = 0;
+  FitReport rc;
+  const Multipatch c = fit_multipatch(m.mesh, cx, cg, nullptr, &rc);
+  EXPECT_FALSE(rc.solver_fallback);
+  EXPECT_GT(rc.solver_iterations, 2);
+  EXPECT_LT(rc.solver_iterations, cg.cg_iterations_before_direct);
+}
