@@ -130,7 +130,8 @@ struct Context {
   double mean_edge(int v) const { return mean_edge_at(mesh, s, v); }
 
   // Pattern search raising v's local minimum quality, lexicographic in
-  // LocalObjective: no move adds an inverted hex or lowers the minimum.
+  // LocalObjective: no move adds an inverted hex around v, and none that keeps
+  // their count lowers the minimum.
   void optimize_vertex(int v, double cap) const {
     if (s.mobility[size_t(v)] == VertexMobility::fixed) return;
     Vec3 cur = mesh.V.row(v).transpose();

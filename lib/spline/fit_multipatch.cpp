@@ -397,7 +397,6 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     const bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
     const auto tf = Clock::now();
     std::vector<SplineVolume> vols = make_volumes(pb, cls);
-    const auto round_started = tf;
     solve_global(pb, ps, vols, &rep);
     seconds_fit += seconds_since(tf);
     const auto tc = Clock::now();
@@ -420,7 +419,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     // time left cannot hold (CGAL's camel: 127k hexes, 96 patches, 30 s per
     // round, the second started 8 s before the limit). This round is then the
     // last: the certificates it stopped at the first failure are completed.
-    if (cfg.deadline.remaining() < seconds_since(round_started)) {
+    if (cfg.deadline.remaining() < seconds_since(tf)) {
       const auto tc2 = Clock::now();
       tbb::parallel_for(0, int(bad.size()), [&](int i) {
         const int b = bad[size_t(i)];
