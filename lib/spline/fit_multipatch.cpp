@@ -326,22 +326,21 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     };
     if (nfree <= pb.cfg->direct_solver_limit) {
       solve_direct();
-    } else if (nfree <= pb.cfg->direct_fallback_limit) {
-      // CG first (fast on well-shaped blocks), the factorisation when it stalls.
-      const int cap = pb.cfg->cg_iterations_before_direct;
+    } else {
+      // Larger systems: the matrix is a B-spline Gram matrix plus a small
+      // fairness term, well conditioned on well-shaped blocks, so
+      // Jacobi-preconditioned CG beats the fill-in of a direct factorisation.
+      // All three coordinates at once, matrix-vector products parallel over
+      // rows. Up to direct_fallback_limit unknowns a CG that stalls (blocks of
+      // degenerate shape) hands the system to the factorisation after all.
+      const bool fallback = nfree <= pb.cfg->direct_fallback_limit;
+      const int cap = fallback ? pb.cfg->cg_iterations_before_direct : 4000;
       const int iters = conjugate_gradient_3(K, F, solution, 1e-10, cap);
       if (report) report->solver_iterations = iters;
-      if (iters >= cap) {
+      if (fallback && iters >= cap) {
         solve_direct();
         if (report) report->solver_fallback = true;
       }
-    } else {
-      // Large systems: the matrix is a B-spline Gram matrix plus a small fairness
-      // term (well conditioned), so Jacobi-preconditioned CG beats the fill-in of a
-      // direct factorisation. All three coordinates at once, matrix-vector
-      // products parallel over rows.
-      const int iters = conjugate_gradient_3(K, F, solution, 1e-10, 4000);
-      if (report) report->solver_iterations = iters;
     }
     if (report) report->seconds_solve += seconds_since(ts);
     if (!solution.allFinite()) throw InternalError("fit: least-squares solve produced non-finite values");
@@ -392,6 +391,11 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
   double seconds_certify = 0, seconds_fit = 0;
   CertifySummary sum;
   std::vector<JacobianCertificate> cert(static_cast<size_t>(nb));
+  auto certify_patch = [&](int b, const SplineVolume& patch, bool stop_at_failure) {
+    CertifyConfig cc = cfg.certify;
+    cc.stop_at_failure = stop_at_failure;
+    cert[size_t(b)] = certify_jacobian(patch, cc);
+  };
   for (int round = 0;; ++round) {
     // Decided before the round, so its certificates are complete when it is the last.
     const bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
@@ -403,9 +407,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     // A patch that will be refitted when it is not certified needs only the
     // verdict: its certification stops at the first uncertified element.
     tbb::parallel_for(0, nb, [&](int b) {
-      CertifyConfig cc = cfg.certify;
-      cc.stop_at_failure = cfg.remedies && !last_round && ps[size_t(b)].level < 5;
-      cert[size_t(b)] = certify_jacobian(vols[size_t(b)], cc);
+      certify_patch(b, vols[size_t(b)], cfg.remedies && !last_round && ps[size_t(b)].level < 5);
     });
     seconds_certify += seconds_since(tc);
     mp.patches = std::move(vols);
@@ -423,9 +425,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
       const auto tc2 = Clock::now();
       tbb::parallel_for(0, int(bad.size()), [&](int i) {
         const int b = bad[size_t(i)];
-        CertifyConfig cc = cfg.certify;
-        cc.stop_at_failure = false;
-        cert[size_t(b)] = certify_jacobian(mp.patches[size_t(b)], cc);
+        certify_patch(b, mp.patches[size_t(b)], false);
       });
       seconds_certify += seconds_since(tc2);
       rep.stopped_at_deadline = true;

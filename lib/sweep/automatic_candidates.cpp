@@ -217,13 +217,17 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
 
 namespace {
 double missed(const HexStageResult& h) { return std::max(h.fidelity.volume_error, h.fidelity.input_to_hex); }
+// Rule 1 of candidate_rank: at most limits.gross_miss of the shape missing.
+bool within_gross_miss(const HexStageResult& h, const RankLimits& limits) {
+  return !(missed(h) > limits.gross_miss);
+}
 }  // namespace
 
 CandidateRank candidate_rank(const HexStageResult& h, const RankLimits& limits) {
   const bool fills = fills_shape(h.fidelity, limits.fidelity);
   const double miss = missed(h);
   const int blocks = int(h.base_complex.blocks.size());
-  return std::make_tuple(!(miss > limits.gross_miss), -h.quality.inverted, fills, fills ? 0.0 : -miss,
+  return std::make_tuple(within_gross_miss(h, limits), -h.quality.inverted, fills, fills ? 0.0 : -miss,
                          fills ? -blocks : 0, h.quality.min);
 }
 
@@ -239,8 +243,7 @@ std::string why_better(const HexStageResult& a, const HexStageResult& b, const R
   std::ostringstream s;
   const double limit = limits.fidelity;
   const bool fa = fills_shape(a.fidelity, limit), fb = fills_shape(b.fidelity, limit);
-  const bool ga = !(missed(a) > limits.gross_miss), gb = !(missed(b) > limits.gross_miss);
-  if (ga != gb)
+  if (within_gross_miss(a, limits) != within_gross_miss(b, limits))
     s << "the other misses more than " << 100 * limits.gross_miss
       << "% of the shape (volume error, input->hex " << 100 * b.fidelity.volume_error << "%, "
       << 100 * b.fidelity.input_to_hex << "% against " << 100 * a.fidelity.volume_error << "%, "
