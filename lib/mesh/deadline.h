@@ -11,6 +11,7 @@
 //   d.expired()       true once the time has come (never for none)
 //   d.remaining()     seconds left (infinity for none, 0 once expired)
 //   d.share(0.5)      a deadline half of the remaining time from now
+//   d.earlier(3)      a deadline 3 s before this one (time kept for what follows)
 //   d.limit()         the whole limit in seconds, for messages (0: none)
 //   d.span()          the seconds this deadline gave when made (a share: its part)
 #include <algorithm>
@@ -54,6 +55,16 @@ class Deadline {
     Deadline d = *this;
     d.span_ = std::clamp(fraction, 0.0, 1.0) * remaining();
     d.at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.span_));
+    return d;
+  }
+
+  // `seconds` (>= 0) before this deadline, never before now; none stays none.
+  Deadline earlier(double seconds) const {
+    if (!set_) return *this;
+    Deadline d = *this;
+    d.span_ = std::max(0.0, remaining() - std::max(0.0, seconds));
+    d.at_ =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.span_));
     return d;
   }
 

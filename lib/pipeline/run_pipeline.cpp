@@ -440,12 +440,18 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   FitConfig fit;
   fit.degree = rc.degree;
   fit.spans = rc.spans;
-  fit.deadline = whole_limit;
+  // The fit ends early enough for certification, the deviation measure and
+  // the export, whose times follow the hex count (the built-in U-tube at 1M
+  // hexes, cubic patches: 4.5 s on 2 threads; CGAL's camel, 127k: 1.4 s).
+  fit.deadline = whole_limit.earlier(0.5 + 8e-6 * double(h.mesh.H.rows()));
   FitReport fit_report;
   Multipatch mp = fit_multipatch(h.mesh, h.base_complex, fit, &r.surface.mesh, &fit_report);
   rep.timings_s.push_back({"fit", fit_report.seconds_fit});
   rep.timings_s.push_back({"certify", fit_report.seconds_certify + fit_report.seconds_measure});
   rep.patches = patches_section(mp, fit_report, rc.degree);
+  if (fit_report.solve_stopped_at_deadline)
+    note_time_limit(
+        "no least-squares fit ended in the time left: every patch interpolates its hexes (degree 1)");
   if (fit_report.stopped_at_deadline) {
     note_time_limit("the fit's remedies for uncertified patches stopped at the time limit (after " +
                     std::to_string(fit_report.remedy_rounds) + " rounds)");

@@ -122,8 +122,26 @@ std::vector<SplineVolume> make_volumes(const Problem& pb, const std::vector<Clas
 }
 
 // Solves the global least-squares problem; fills control points of `vols`.
-void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::vector<SplineVolume>& vols,
-                  FitReport* report) {
+// SimplicialLDLT whose cost is known between its symbolic and numeric
+// factorisation: a column with c entries below the diagonal costs about c^2
+// multiply-adds (the up-looking LDLT updates it from each earlier column that
+// has an entry in its row).
+class CostedLDLT : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  double multiply_adds() const {
+    double sum = 0;
+    for (Eigen::Index j = 0; j < m_nonZerosPerCol.size(); ++j)
+      sum += double(m_nonZerosPerCol[j]) * m_nonZerosPerCol[j];
+    return sum;
+  }
+};
+
+// Solves the global least-squares system into `vols`' control points. Returns
+// false, leaving `vols` unsolved, when `deadline` stops it: CG had not
+// converged when it came, or the factorisation it needs is predicted
+// (CostedLDLT, cfg.factorization_rate) to end after it.
+bool solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::vector<SplineVolume>& vols,
+                  const Deadline& deadline, FitReport* report) {
   const int nb = int(vols.size());
   const BlockTopology& topo = *pb.topo;
   std::vector<int> offset(size_t(nb + 1), 0);
@@ -228,89 +246,94 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
   std::vector<PatchStencil> stencil(static_cast<size_t>(nb));
   std::vector<std::vector<std::pair<int, Eigen::RowVector3d>>> rhs(static_cast<size_t>(nb));
   std::vector<int> samples(size_t(nb), 0);
-  const FitConfig& cfg = *pb.cfg;
-  tbb::parallel_for(0, nb, [&](int b) {
-    const SplineVolume& V = vols[size_t(b)];
+  for (int b = 0; b < nb; ++b) {
     const auto& bl = pb.cx->blocks[size_t(b)];
-    const int n[3] = {V.count(0), V.count(1), V.count(2)};
-    const int m[3] = {bl.a + 1, bl.b + 1, bl.c + 1};
-    // Factors per direction d: G (Gram), Rlo/Rhi (first/last sample row), S (fairness), I.
-    enum { kG = 0, kRlo = 3, kRhi = 6, kS = 9, kI = 12 };
-    PatchStencil& P = stencil[size_t(b)];
-    P.matrices.resize(15);
-    Eigen::MatrixXd Bm[3];
-    for (int d = 0; d < 3; ++d) {
-      Bm[d] = collocation_matrix(V.basis[size_t(d)], block_params(topo, b, d));
-      P.matrices[size_t(kG + d)] = Bm[d].transpose() * Bm[d];
-      P.matrices[size_t(kRlo + d)] = Bm[d].row(0).transpose() * Bm[d].row(0);
-      P.matrices[size_t(kRhi + d)] = Bm[d].row(m[d] - 1).transpose() * Bm[d].row(m[d] - 1);
-      P.matrices[size_t(kI + d)] = Eigen::MatrixXd::Identity(n[d], n[d]);
-      // Second divided differences over the Greville abscissae, scaled by the
-      // squared mean spacing (dimension of a length).
-      const std::vector<double> g = greville(V.basis[size_t(d)]);
-      Eigen::MatrixXd D = Eigen::MatrixXd::Zero(std::max(0, n[d] - 2), n[d]);
-      for (int i = 1; i + 1 < n[d]; ++i) {
-        const double h0 = g[size_t(i)] - g[size_t(i - 1)], h1 = g[size_t(i + 1)] - g[size_t(i)];
-        const double h = 0.5 * (h0 + h1);
-        D(i - 1, i - 1) = h / h0;
-        D(i - 1, i) = -h / h0 - h / h1;
-        D(i - 1, i + 1) = h / h1;
+    samples[size_t(b)] = (bl.a + 1) * (bl.b + 1) * (bl.c + 1);
+  }
+  const FitConfig& cfg = *pb.cfg;
+  // With every control point fixed (all patches trilinear) there is nothing to assemble.
+  if (nfree > 0)
+    tbb::parallel_for(0, nb, [&](int b) {
+      const SplineVolume& V = vols[size_t(b)];
+      const auto& bl = pb.cx->blocks[size_t(b)];
+      const int n[3] = {V.count(0), V.count(1), V.count(2)};
+      const int m[3] = {bl.a + 1, bl.b + 1, bl.c + 1};
+      // Factors per direction d: G (Gram), Rlo/Rhi (first/last sample row), S (fairness), I.
+      enum { kG = 0, kRlo = 3, kRhi = 6, kS = 9, kI = 12 };
+      PatchStencil& P = stencil[size_t(b)];
+      P.matrices.resize(15);
+      Eigen::MatrixXd Bm[3];
+      for (int d = 0; d < 3; ++d) {
+        Bm[d] = collocation_matrix(V.basis[size_t(d)], block_params(topo, b, d));
+        P.matrices[size_t(kG + d)] = Bm[d].transpose() * Bm[d];
+        P.matrices[size_t(kRlo + d)] = Bm[d].row(0).transpose() * Bm[d].row(0);
+        P.matrices[size_t(kRhi + d)] = Bm[d].row(m[d] - 1).transpose() * Bm[d].row(m[d] - 1);
+        P.matrices[size_t(kI + d)] = Eigen::MatrixXd::Identity(n[d], n[d]);
+        // Second divided differences over the Greville abscissae, scaled by the
+        // squared mean spacing (dimension of a length).
+        const std::vector<double> g = greville(V.basis[size_t(d)]);
+        Eigen::MatrixXd D = Eigen::MatrixXd::Zero(std::max(0, n[d] - 2), n[d]);
+        for (int i = 1; i + 1 < n[d]; ++i) {
+          const double h0 = g[size_t(i)] - g[size_t(i - 1)], h1 = g[size_t(i + 1)] - g[size_t(i)];
+          const double h = 0.5 * (h0 + h1);
+          D(i - 1, i - 1) = h / h0;
+          D(i - 1, i) = -h / h0 - h / h1;
+          D(i - 1, i + 1) = h / h1;
+        }
+        P.matrices[size_t(kS + d)] = D.transpose() * D;
+        P.n[size_t(d)] = n[d];
+        P.half[size_t(d)] = std::max(V.basis[size_t(d)].degree, 2);
       }
-      P.matrices[size_t(kS + d)] = D.transpose() * D;
-      P.n[size_t(d)] = n[d];
-      P.half[size_t(d)] = std::max(V.basis[size_t(d)].degree, 2);
-    }
-    const double nctrl = double(n[0]) * n[1] * n[2], nsamp = double(m[0]) * m[1] * m[2];
-    samples[size_t(b)] = int(nsamp);
-    const double lambda =
-        ps[size_t(b)].trilinear ? 0.0 : cfg.fairness * ps[size_t(b)].fairness_factor * nsamp / nctrl;
-    P.terms.push_back({1.0, {kG, kG + 1, kG + 2}});
-    for (int s = 0; s < 6; ++s) {
-      if (!outer[size_t(b)][size_t(s)] || cfg.boundary_weight == 1.0) continue;
-      const int d = s / 2;
-      PatchStencil::Term t{cfg.boundary_weight - 1.0, {kG, kG + 1, kG + 2}};
-      t.factor[size_t(d)] = (side_is_max(s) ? kRhi : kRlo) + d;
-      P.terms.push_back(t);
-    }
-    if (lambda > 0) {
-      P.terms.push_back({lambda, {kS, kI + 1, kI + 2}});
-      P.terms.push_back({lambda, {kI, kS + 1, kI + 2}});
-      P.terms.push_back({lambda, {kI, kI + 1, kS + 2}});
-    }
-    // Weighted data tensor and its projection (B_u^T x B_v^T x B_w^T) W X.
-    Eigen::MatrixX3d X(Eigen::Index(nsamp), 3);
-    for (int k = 0; k < m[2]; ++k)
-      for (int j = 0; j < m[1]; ++j)
-        for (int i = 0; i < m[0]; ++i) {
-          int faces = 0;
-          const int ijk[3] = {i, j, k};
-          for (int s = 0; s < 6; ++s)
-            if (outer[size_t(b)][size_t(s)] && ijk[s / 2] == (side_is_max(s) ? m[s / 2] - 1 : 0)) ++faces;
-          const double w = 1.0 + (cfg.boundary_weight - 1.0) * faces;
-          X.row(i + m[0] * (j + m[1] * k)) = w * pb.mesh->V.row(bl.vertex(i, j, k));
-        }
-    std::array<int, 3> dims{m[0], m[1], m[2]};
-    for (int d = 0; d < 3; ++d) X = tensor_apply(X, dims, d, Bm[d].transpose());
-    // Right-hand side: the projection, minus the fixed neighbours' terms.
-    auto& R = rhs[size_t(b)];
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) {
-          const int lr = V.index(i, j, k);
-          const int gr = unknown[size_t(offset[size_t(b)] + lr)];
-          if (gr < 0) continue;  // fixed row: no equation
-          R.emplace_back(gr, X.row(lr));
-          if (nfixed == 0) continue;
-          for (int kk = std::max(0, k - P.half[2]); kk <= std::min(n[2] - 1, k + P.half[2]); ++kk)
-            for (int jj = std::max(0, j - P.half[1]); jj <= std::min(n[1] - 1, j + P.half[1]); ++jj)
-              for (int ii = std::max(0, i - P.half[0]); ii <= std::min(n[0] - 1, i + P.half[0]); ++ii) {
-                const int gc = unknown[size_t(offset[size_t(b)] + V.index(ii, jj, kk))];
-                if (gc >= 0) continue;
-                const double v = P.entry(i, j, k, ii, jj, kk);
-                if (v != 0.0) R.emplace_back(gr, -v * fixed_value.row(-gc - 1));
-              }
-        }
-  });
+      const double nctrl = double(n[0]) * n[1] * n[2], nsamp = double(m[0]) * m[1] * m[2];
+      const double lambda =
+          ps[size_t(b)].trilinear ? 0.0 : cfg.fairness * ps[size_t(b)].fairness_factor * nsamp / nctrl;
+      P.terms.push_back({1.0, {kG, kG + 1, kG + 2}});
+      for (int s = 0; s < 6; ++s) {
+        if (!outer[size_t(b)][size_t(s)] || cfg.boundary_weight == 1.0) continue;
+        const int d = s / 2;
+        PatchStencil::Term t{cfg.boundary_weight - 1.0, {kG, kG + 1, kG + 2}};
+        t.factor[size_t(d)] = (side_is_max(s) ? kRhi : kRlo) + d;
+        P.terms.push_back(t);
+      }
+      if (lambda > 0) {
+        P.terms.push_back({lambda, {kS, kI + 1, kI + 2}});
+        P.terms.push_back({lambda, {kI, kS + 1, kI + 2}});
+        P.terms.push_back({lambda, {kI, kI + 1, kS + 2}});
+      }
+      // Weighted data tensor and its projection (B_u^T x B_v^T x B_w^T) W X.
+      Eigen::MatrixX3d X(Eigen::Index(nsamp), 3);
+      for (int k = 0; k < m[2]; ++k)
+        for (int j = 0; j < m[1]; ++j)
+          for (int i = 0; i < m[0]; ++i) {
+            int faces = 0;
+            const int ijk[3] = {i, j, k};
+            for (int s = 0; s < 6; ++s)
+              if (outer[size_t(b)][size_t(s)] && ijk[s / 2] == (side_is_max(s) ? m[s / 2] - 1 : 0)) ++faces;
+            const double w = 1.0 + (cfg.boundary_weight - 1.0) * faces;
+            X.row(i + m[0] * (j + m[1] * k)) = w * pb.mesh->V.row(bl.vertex(i, j, k));
+          }
+      std::array<int, 3> dims{m[0], m[1], m[2]};
+      for (int d = 0; d < 3; ++d) X = tensor_apply(X, dims, d, Bm[d].transpose());
+      // Right-hand side: the projection, minus the fixed neighbours' terms.
+      auto& R = rhs[size_t(b)];
+      for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+          for (int i = 0; i < n[0]; ++i) {
+            const int lr = V.index(i, j, k);
+            const int gr = unknown[size_t(offset[size_t(b)] + lr)];
+            if (gr < 0) continue;  // fixed row: no equation
+            R.emplace_back(gr, X.row(lr));
+            if (nfixed == 0) continue;
+            for (int kk = std::max(0, k - P.half[2]); kk <= std::min(n[2] - 1, k + P.half[2]); ++kk)
+              for (int jj = std::max(0, j - P.half[1]); jj <= std::min(n[1] - 1, j + P.half[1]); ++jj)
+                for (int ii = std::max(0, i - P.half[0]); ii <= std::min(n[0] - 1, i + P.half[0]); ++ii) {
+                  const int gc = unknown[size_t(offset[size_t(b)] + V.index(ii, jj, kk))];
+                  if (gc >= 0) continue;
+                  const double v = P.entry(i, j, k, ii, jj, kk);
+                  if (v != 0.0) R.emplace_back(gr, -v * fixed_value.row(-gc - 1));
+                }
+          }
+    });
   Eigen::MatrixX3d solution;
   if (nfree > 0) {
     SymmetricRows K = assemble_normal_matrix(stencil, offset, unknown, nfree);
@@ -318,14 +341,22 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     for (const auto& r : rhs)
       for (const auto& e : r) F.row(e.first) += e.second;
     const auto ts = Clock::now();
+    // False when the factorisation is predicted not to end before the deadline.
     auto solve_direct = [&] {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K.lower());
+      const Eigen::SparseMatrix<double> lower = K.lower();
+      CostedLDLT ldlt;
+      ldlt.analyzePattern(lower);
+      if (deadline.set() && ldlt.multiply_adds() / pb.cfg->factorization_rate > deadline.remaining())
+        return false;
+      ldlt.factorize(lower);
       if (ldlt.info() != Eigen::Success)
         throw InternalError("fit: least-squares matrix is not positive definite");
       solution = ldlt.solve(F);
+      return true;
     };
+    bool solved = true;
     if (nfree <= pb.cfg->direct_solver_limit) {
-      solve_direct();
+      solved = solve_direct();
     } else {
       // Larger systems: the matrix is a B-spline Gram matrix plus a small
       // fairness term, well conditioned on well-shaped blocks, so
@@ -335,14 +366,20 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
       // degenerate shape) hands the system to the factorisation after all.
       const bool fallback = nfree <= pb.cfg->direct_fallback_limit;
       const int cap = fallback ? pb.cfg->cg_iterations_before_direct : 4000;
-      const int iters = conjugate_gradient_3(K, F, solution, 1e-10, cap);
-      if (report) report->solver_iterations = iters;
-      if (fallback && iters >= cap) {
-        solve_direct();
-        if (report) report->solver_fallback = true;
+      // Above the fallback limit an unconverged CG at the cap keeps its last
+      // iterate (certification judges the patches); one the deadline stopped
+      // does not.
+      const ConjugateGradientResult cg = conjugate_gradient_3(K, F, solution, 1e-10, cap, deadline);
+      if (report) report->solver_iterations = cg.iterations;
+      if (!cg.converged && deadline.expired()) {
+        solved = false;
+      } else if (fallback && !cg.converged) {
+        solved = solve_direct();
+        if (report) report->solver_fallback = solved;
       }
     }
     if (report) report->seconds_solve += seconds_since(ts);
+    if (!solved) return false;
     if (!solution.allFinite()) throw InternalError("fit: least-squares solve produced non-finite values");
   }
   for (int b = 0; b < nb; ++b) {
@@ -359,6 +396,7 @@ void solve_global(const Problem& pb, const std::vector<PatchSetting>& ps, std::v
     report->fixed = nfixed;
     report->samples = std::accumulate(samples.begin(), samples.end(), 0);
   }
+  return true;
 }
 
 }  // namespace
@@ -396,12 +434,57 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     cc.stop_at_failure = stop_at_failure;
     cert[size_t(b)] = certify_jacobian(patch, cc);
   };
+  // The last remedy: the patch interpolates its block's hex vertices (degree 1).
+  auto make_trilinear = [&](int b) {
+    PatchSetting& p = ps[size_t(b)];
+    p.level = 5;
+    p.trilinear = true;
+    for (int d = 0; d < 3; ++d) {
+      const int c = topo.edge_class[size_t(b)][size_t(d)];
+      ClassSetting& s = cls[size_t(c)];
+      s.interpolate = true;
+      s.degree = 1;
+      s.spans = topo.class_cells[size_t(c)];
+    }
+  };
+  auto complete_certificates = [&](const std::vector<int>& patches) {
+    const auto tc = Clock::now();
+    tbb::parallel_for(0, int(patches.size()), [&](int i) {
+      const int b = patches[size_t(i)];
+      certify_patch(b, mp.patches[size_t(b)], false);
+    });
+    seconds_certify += seconds_since(tc);
+  };
+  // The previous round's settings and uncertified patches, for a remedy
+  // round whose solve the deadline stops.
+  std::vector<ClassSetting> cls_before;
+  std::vector<PatchSetting> ps_before;
+  std::vector<int> bad_before;
   for (int round = 0;; ++round) {
     // Decided before the round, so its certificates are complete when it is the last.
-    const bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
+    bool last_round = round >= cfg.max_remedy_rounds || cfg.deadline.expired();
     const auto tf = Clock::now();
     std::vector<SplineVolume> vols = make_volumes(pb, cls);
-    solve_global(pb, ps, vols, &rep);
+    const bool solved = solve_global(pb, ps, vols, cfg.deadline, &rep);
+    if (!solved && round > 0) {
+      // A remedy round's solve did not end by the deadline: the previous
+      // round's patches stay, their certificates completed.
+      seconds_fit += seconds_since(tf);
+      cls = cls_before;
+      ps = ps_before;
+      complete_certificates(bad_before);
+      rep.stopped_at_deadline = true;
+      break;
+    }
+    if (!solved) {
+      // No least-squares fit ends by the deadline: every patch interpolates
+      // its hexes (no solve: every control point is a hex vertex).
+      for (int b = 0; b < nb; ++b) make_trilinear(b);
+      vols = make_volumes(pb, cls);
+      solve_global(pb, ps, vols, Deadline(), &rep);
+      rep.solve_stopped_at_deadline = true;
+      last_round = true;
+    }
     seconds_fit += seconds_since(tf);
     const auto tc = Clock::now();
     // A patch that will be refitted when it is not certified needs only the
@@ -422,15 +505,13 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
     // round, the second started 8 s before the limit). This round is then the
     // last: the certificates it stopped at the first failure are completed.
     if (cfg.deadline.remaining() < seconds_since(tf)) {
-      const auto tc2 = Clock::now();
-      tbb::parallel_for(0, int(bad.size()), [&](int i) {
-        const int b = bad[size_t(i)];
-        certify_patch(b, mp.patches[size_t(b)], false);
-      });
-      seconds_certify += seconds_since(tc2);
+      complete_certificates(bad);
       rep.stopped_at_deadline = true;
       break;
     }
+    cls_before = cls;
+    ps_before = ps;
+    bad_before = bad;
     // Next remedy for every uncertified patch; skip levels that change nothing.
     for (int b : bad) {
       PatchSetting& p = ps[size_t(b)];
@@ -461,13 +542,7 @@ Multipatch fit_multipatch(const HexMesh& mesh, const BaseComplex& cx, const FitC
             }
           }
         } else {
-          p.trilinear = true;
-          for (int d = 0; d < 3; ++d) {
-            ClassSetting& s = cls[size_t(topo.edge_class[size_t(b)][size_t(d)])];
-            s.interpolate = true;
-            s.degree = 1;
-            s.spans = topo.class_cells[size_t(topo.edge_class[size_t(b)][size_t(d)])];
-          }
+          make_trilinear(b);
           changed = true;
         }
       }

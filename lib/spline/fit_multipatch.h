@@ -52,10 +52,19 @@ struct FitConfig {
   // three times that bounds the chains seen so far; rounds stop as soon as
   // every patch is certified or trilinear.
   int max_remedy_rounds = 15;
-  // The run's time limit (mesh/deadline.h): no remedy round starts after it,
+  // The fit's time limit (mesh/deadline.h): no remedy round starts after it,
   // nor one the time left is shorter than the round before took; the round
-  // running then is the last (its certificates are complete).
+  // running then is the last (its certificates are complete). The solve
+  // stops at it too: CG checks it every iteration, and the factorisation
+  // starts only when its predicted time (multiply-adds / factorization_rate)
+  // fits. A first round stopped so makes every patch trilinear (no solve;
+  // FitReport::solve_stopped_at_deadline); a remedy round stopped so keeps
+  // the round before.
   Deadline deadline;
+  // Multiply-adds per second assumed for that prediction; SimplicialLDLT is
+  // serial and ran at 2.5-2.9e9 here (CGAL's camel: 1.7e10 in 5.9-6.8 s), so
+  // this errs on the side of not starting it.
+  double factorization_rate = 1.5e9;
   int deviation_samples = 4;     // samples per element edge on outer faces (deviation)
   // CG converges in 20-160 iterations on well-shaped blocks (femur: 82,620
   // unknowns, 23). Degenerate blocks make the system ill-conditioned: CGAL's
@@ -80,6 +89,7 @@ struct FitReport {
   int samples = 0;
   int remedy_rounds = 0;
   bool stopped_at_deadline = false;  // uncertified patches were left because config.deadline came
+  bool solve_stopped_at_deadline = false;  // no least-squares fit ended by it: every patch is trilinear
   double diagonal = 0;             // bounding-box diagonal of the hex mesh
   double interface_gap = 0;        // max distance between the two sides of interfaces (absolute)
   double deviation_max_rel = -1;   // two-sided surface deviation / surface bbox diagonal (-1: no surface)

@@ -182,8 +182,9 @@ SymmetricRows assemble_normal_matrix(const std::vector<PatchStencil>& patches, c
   return K;
 }
 
-int conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F, Eigen::MatrixX3d& X, double tol,
-                         int max_iter) {
+ConjugateGradientResult conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F,
+                                             Eigen::MatrixX3d& X, double tol, int max_iter,
+                                             const Deadline& deadline) {
   const Eigen::Index n = K.rows();
   const Eigen::VectorXd dinv = K.diagonal().cwiseInverse();
   auto matvec = [&](const Eigen::MatrixX3d& P, Eigen::MatrixX3d& Q) {
@@ -211,10 +212,15 @@ int conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F, Eige
   P = Z;
   Eigen::Array3d rz = (R.array() * Z.array()).colwise().sum().transpose();
   const Eigen::Array3d fn = F.colwise().norm().transpose().array().max(1e-300);
-  int it = 0;
-  for (; it < max_iter; ++it) {
+  ConjugateGradientResult result;
+  int& it = result.iterations;
+  for (;; ++it) {
     const Eigen::Array3d rn = R.colwise().norm().transpose().array();
-    if ((rn <= tol * fn).all()) break;
+    if ((rn <= tol * fn).all()) {
+      result.converged = true;
+      break;
+    }
+    if (it >= max_iter || deadline.expired()) break;
     matvec(P, Q);
     const Eigen::Array3d pq = (P.array() * Q.array()).colwise().sum().transpose();
     Eigen::Array3d alpha;
@@ -228,7 +234,7 @@ int conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F, Eige
     P = Z + P * beta.matrix().asDiagonal();
     rz = rz_new;
   }
-  return it;
+  return result;
 }
 
 }  // namespace hexsweep

@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/deadline.h"
+
 namespace hexsweep {
 
 // One patch's matrix: sum_t coef_t (A_t0 (x) A_t1 (x) A_t2) over control
@@ -88,8 +90,14 @@ SymmetricRows assemble_normal_matrix(const std::vector<PatchStencil>& patches, c
 // Jacobi-preconditioned conjugate gradients for the three right-hand sides at
 // once (the columns are independent CG runs sharing the matrix products),
 // products parallel over rows. Stops when every column's residual is below
-// tol * |F column|. Returns the iterations.
-int conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F, Eigen::MatrixX3d& X, double tol,
-                         int max_iter);
+// tol * |F column| (converged), after max_iter iterations, or when `deadline`
+// expires (checked before every iteration; X is then the last iterate).
+struct ConjugateGradientResult {
+  int iterations = 0;
+  bool converged = false;
+};
+ConjugateGradientResult conjugate_gradient_3(const SymmetricRows& K, const Eigen::MatrixX3d& F,
+                                             Eigen::MatrixX3d& X, double tol, int max_iter,
+                                             const Deadline& deadline = {});
 
 }  // namespace hexsweep

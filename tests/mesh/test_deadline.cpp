@@ -38,3 +38,18 @@ TEST(Deadline, ExpiresAndSharesTheTimeLeft) {
   EXPECT_EQ(d.remaining(), 0.0);
   EXPECT_TRUE(d.share(1).expired());
 }
+
+TEST(Deadline, EarlierKeepsTimeForWhatFollows) {
+  EXPECT_FALSE(Deadline().earlier(5).set());
+  const Deadline d = Deadline::in_seconds(100);
+  const Deadline e = d.earlier(30);
+  EXPECT_EQ(e.limit(), 100);
+  EXPECT_LE(e.remaining(), 70 + 1e-6);
+  EXPECT_GT(e.remaining(), 69);
+  EXPECT_LE(e.remaining(), d.remaining() - 30 + 1e-6);
+  // More than is left: it has come already, never lies in the past of `now`.
+  const Deadline gone = d.earlier(1000);
+  EXPECT_TRUE(gone.expired());
+  EXPECT_EQ(gone.span(), 0.0);
+  EXPECT_FALSE(d.expired());
+}

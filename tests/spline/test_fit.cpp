@@ -223,3 +223,75 @@ TEST(Fit, StalledConjugateGradientFallsBackToTheDirectSolver) {
   EXPECT_GT(rc.solver_iterations, 2);
   EXPECT_LT(rc.solver_iterations, cg.cg_iterations_before_direct);
 }
+
+namespace {
+
+// Every patch interpolates its block's hex vertices with degree 1.
+void expect_trilinear_interpolants(const MeshWithBlocks& m, const BaseComplex& cx, const Multipatch& mp) {
+  ASSERT_EQ(mp.patches.size(), cx.blocks.size());
+  for (size_t b = 0; b < cx.blocks.size(); ++b) {
+    const SplineVolume& V = mp.patches[b];
+    const auto& bl = cx.blocks[b];
+    EXPECT_EQ(mp.quality[b].remedy, "trilinear") << b;
+    ASSERT_EQ(V.count(0), bl.a + 1);
+    ASSERT_EQ(V.count(1), bl.b + 1);
+    ASSERT_EQ(V.count(2), bl.c + 1);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(V.basis[size_t(d)].degree, 1);
+    double err = 0;
+    for (int k = 0; k <= bl.c; ++k)
+      for (int j = 0; j <= bl.b; ++j)
+        for (int i = 0; i <= bl.a; ++i)
+          err = std::max(err,
+                         (V.control_points.row(V.index(i, j, k)) - m.mesh.V.row(bl.vertex(i, j, k))).norm());
+    EXPECT_EQ(err, 0.0) << b;
+  }
+}
+
+}  // namespace
+
+TEST(Fit, SolveStoppedByTheDeadlineGivesTrilinearPatches) {
+  // The deadline has come before the fit starts: CG stops at once, and no
+  // least-squares fit exists, so every patch interpolates its hexes (valid
+  // wherever the hexes are, and certified here).
+  const MeshWithBlocks m = ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 6, 3, 40);
+  const BaseComplex cx = compute_base_complex(m.mesh);
+  FitConfig cfg;
+  cfg.direct_solver_limit = 0;
+  cfg.deadline = Deadline::in_seconds(1e-9);
+  while (!cfg.deadline.expired()) {
+  }
+  FitReport rep;
+  const Multipatch mp = fit_multipatch(m.mesh, cx, cfg, nullptr, &rep);
+  EXPECT_TRUE(rep.solve_stopped_at_deadline);
+  EXPECT_EQ(rep.unknowns, 0);
+  EXPECT_EQ(rep.remedy_rounds, 0);
+  EXPECT_EQ(rep.certified, int(cx.blocks.size()));
+  expect_trilinear_interpolants(m, cx, mp);
+}
+
+TEST(Fit, FactorisationPredictedToEndPastTheDeadlineIsNotStarted) {
+  const MeshWithBlocks m = ogrid_u_tube(2.0, 0.8, 3.0, 0.5 * M_PI, 0.6, 6, 3, 40);
+  const BaseComplex cx = compute_base_complex(m.mesh);
+  FitConfig cfg;
+  cfg.remedies = false;
+  cfg.direct_solver_limit = 1 << 30;  // the direct solver for the whole system
+  cfg.deadline = Deadline::in_seconds(3600);
+  FitReport fast;
+  const Multipatch a = fit_multipatch(m.mesh, cx, cfg, nullptr, &fast);
+  EXPECT_FALSE(fast.solve_stopped_at_deadline);
+  EXPECT_GT(fast.unknowns, 0);
+  EXPECT_EQ(a.quality[0].remedy, "none");
+  // At one multiply-add per second its thousands do not fit an hour.
+  cfg.factorization_rate = 1;
+  FitReport slow;
+  const Multipatch b = fit_multipatch(m.mesh, cx, cfg, nullptr, &slow);
+  EXPECT_TRUE(slow.solve_stopped_at_deadline);
+  expect_trilinear_interpolants(m, cx, b);
+  // Without a deadline nothing is predicted: the same fit as the fast one.
+  cfg.deadline = Deadline();
+  FitReport none;
+  const Multipatch c = fit_multipatch(m.mesh, cx, cfg, nullptr, &none);
+  EXPECT_FALSE(none.solve_stopped_at_deadline);
+  for (size_t p = 0; p < a.patches.size(); ++p)
+    EXPECT_EQ((a.patches[p].control_points - c.patches[p].control_points).norm(), 0.0) << p;
+}

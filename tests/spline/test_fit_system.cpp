@@ -170,10 +170,27 @@ TEST(FitSystem, ConjugateGradientsSolveTheSystem) {
   Eigen::MatrixX3d F(p.rows, 3);
   for (Eigen::Index i = 0; i < F.size(); ++i) F.data()[i] = u(rng);
   Eigen::MatrixX3d X;
-  const int iters = conjugate_gradient_3(K, F, X, 1e-12, 4000);
-  EXPECT_GT(iters, 0);
+  const ConjugateGradientResult cg = conjugate_gradient_3(K, F, X, 1e-12, 4000);
+  EXPECT_GT(cg.iterations, 0);
+  EXPECT_TRUE(cg.converged);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K.lower());
   ASSERT_EQ(ldlt.info(), Eigen::Success);
   const Eigen::MatrixX3d D = ldlt.solve(F);
   EXPECT_LT((X - D).norm(), 1e-9 * D.norm());
+}
+
+TEST(FitSystem, ConjugateGradientsStopAtAnExpiredDeadline) {
+  const Problem p = make_problem(7, true);
+  const SymmetricRows K = assemble_normal_matrix(p.patches, p.offset, p.unknown, p.rows);
+  Eigen::MatrixX3d F = Eigen::MatrixX3d::Ones(p.rows, 3);
+  Eigen::MatrixX3d X;
+  // A deadline of 1 ns has expired by the first iteration: the Jacobi guess
+  // comes back, not converged, and the same system converges without it.
+  const Deadline gone = Deadline::in_seconds(1e-9);
+  while (!gone.expired()) {
+  }
+  const ConjugateGradientResult stopped = conjugate_gradient_3(K, F, X, 1e-12, 4000, gone);
+  EXPECT_EQ(stopped.iterations, 0);
+  EXPECT_FALSE(stopped.converged);
+  EXPECT_TRUE(conjugate_gradient_3(K, F, X, 1e-12, 4000).converged);
 }
