@@ -15,6 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct Patch {
   double area = 0;    // of the triangles with all three corners in the patch
   double bulge = 0;   // area / (pi a^2); +inf without a rim
+  double rim_radius = 0;  // a
   Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
 };
 
@@ -62,6 +63,7 @@ Patch measure(const TetMesh& tet, const std::vector<int>& verts, const std::vect
     const Vec3 d = x - p.centre;
     a2 += (d - d.dot(p.normal) * p.normal).squaredNorm() / double(rim.size());
   }
+  p.rim_radius = std::sqrt(a2);
   p.bulge = a2 > 0 ? p.area / (kPi * a2) : std::numeric_limits<double>::infinity();
   return p;
 }
@@ -109,25 +111,24 @@ std::vector<int> trim_bulging_regions(const TetMesh& tet, const std::vector<int>
       kept.insert(kept.end(), K.begin(), K.end());
       continue;
     }
-    // Outer caps beyond a plane parallel to the rim's, at height t.
-    std::vector<double> h(K.size());
-    size_t top = 0;
-    for (size_t i = 0; i < K.size(); ++i) {
-      h[i] = whole.normal.dot(tet.V.row(K[i]).transpose() - whole.centre);
-      if (h[i] > h[top]) top = i;
+    // Outer caps beyond a plane parallel to the rim's, at height h.
+    std::vector<double> h(size_t(nv), 0.0);
+    int top = K.front();
+    for (int v : K) {
+      h[size_t(v)] = whole.normal.dot(tet.V.row(v).transpose() - whole.centre);
+      if (h[size_t(v)] > h[size_t(top)]) top = v;
     }
-    std::vector<char> cap_in(size_t(nv), 0);
-    auto cap = [&](double t) {
+    std::vector<char> cap_in(size_t(nv), 0), taken(size_t(nv), 0);
+    // The vertices at or above height t joined to `tip`, not in an earlier cap.
+    auto cap = [&](int tip, double t) {
       for (int v : K) cap_in[size_t(v)] = 0;
-      std::vector<char> above(size_t(nv), 0);
-      for (size_t i = 0; i < K.size(); ++i) above[size_t(K[i])] = h[i] >= t;
-      std::vector<int> out{K[top]}, stack{K[top]};
-      cap_in[size_t(K[top])] = 1;
+      std::vector<int> out{tip}, stack{tip};
+      cap_in[size_t(tip)] = 1;
       while (!stack.empty()) {
         const int v = stack.back();
         stack.pop_back();
         for (int w : nbr[size_t(v)])
-          if (above[size_t(w)] && !cap_in[size_t(w)]) {
+          if (in[size_t(w)] && !taken[size_t(w)] && !cap_in[size_t(w)] && h[size_t(w)] >= t) {
             cap_in[size_t(w)] = 1;
             out.push_back(w);
             stack.push_back(w);
@@ -135,36 +136,86 @@ std::vector<int> trim_bulging_regions(const TetMesh& tet, const std::vector<int>
       }
       return out;
     };
-    // The bulge of the cap grows as the plane goes down: bisect for the
-    // lowest plane whose cap is still shallow enough.
-    double lo = 0, hi = h[top];  // cap(hi) is shallow (a point or a tiny patch), cap(lo) is the whole
-    std::vector<int> best;
-    double best_bulge = 0;
-    for (int it = 0; it < 40; ++it) {
-      const double t = 0.5 * (lo + hi);
-      std::vector<int> c = cap(t);
-      const Patch m = measure(tet, c, cap_in, tris_of, nbr, &whole.normal);
-      if (m.bulge <= target) {
-        hi = t;
-        best = std::move(c);
-        best_bulge = m.bulge;
-      } else {
-        lo = t;
+    // The deepest cap at `tip` whose bulge is at most `target`: the bulge
+    // grows as the plane goes down, so bisect on the plane's height.
+    auto shallow_cap = [&](int tip, double& bulge, double& rim_radius) {
+      double lo = 0, hi = h[size_t(tip)];  // cap(hi) is a point or a tiny patch, cap(lo) the whole
+      std::vector<int> best;
+      for (int it = 0; it < 40; ++it) {
+        const double t = 0.5 * (lo + hi);
+        std::vector<int> c = cap(tip, t);
+        const Patch m = measure(tet, c, cap_in, tris_of, nbr, &whole.normal);
+        if (m.bulge <= target) {
+          hi = t;
+          best = std::move(c);
+          bulge = m.bulge;
+          rim_radius = m.rim_radius;
+        } else {
+          lo = t;
+        }
       }
-    }
-    if (best.size() < 3) {
-      // Not even a small cap is shallow (a needle tip): keep the outermost
-      // vertex and its ring so the region still has an area.
-      best = {K[top]};
-      for (int w : nbr[size_t(K[top])])
-        if (in[size_t(w)]) best.push_back(w);
-      for (int v : K) cap_in[size_t(v)] = 0;
-      for (int v : best) cap_in[size_t(v)] = 1;
-      best_bulge = measure(tet, best, cap_in, tris_of, nbr, &whole.normal).bulge;
+      if (best.size() < 3) {
+        // Not even a small cap is shallow (a needle tip): keep the tip and
+        // its ring so the region still has an area.
+        best = {tip};
+        for (int w : nbr[size_t(tip)])
+          if (in[size_t(w)] && !taken[size_t(w)]) best.push_back(w);
+        for (int v : K) cap_in[size_t(v)] = 0;
+        for (int v : best) cap_in[size_t(v)] = 1;
+        const Patch m = measure(tet, best, cap_in, tris_of, nbr, &whole.normal);
+        bulge = m.bulge;
+        rim_radius = m.rim_radius;
+      }
+      return best;
+    };
+    // What the caps leave out must be wall, not another end. Surface there
+    // facing outwards along the rim's normal (within 30 degrees; the band a
+    // hemisphere trimmed to bulge 1.1 leaves out starts at 35) over more than
+    // half the first cap's area, reaching out to within 1.5 rim radii of the
+    // first cap's tip, is another lobe and gets its own cap at its outermost
+    // vertex: both condyles of a femur under one halfspace (one cap alone
+    // left 7.5 % of the volume out of the sweep), the prongs of a forked end.
+    // (Outward-facing surface farther in, e.g. the underside of a body
+    // between its legs, is not an end of the region.)
+    std::vector<int> caps;
+    double bulge_after = 0, first_cap_area = 0, reach = 0;
+    int lobes = 0;
+    for (int lobe = 0; lobe < 8; ++lobe) {
+      ++lobes;
+      double bulge = 0, rim_radius = 0;
+      const std::vector<int> c = shallow_cap(top, bulge, rim_radius);
+      if (lobe == 0) reach = h[size_t(top)] - 1.5 * rim_radius;
+      for (int v : c) taken[size_t(v)] = 1;
+      caps.insert(caps.end(), c.begin(), c.end());
+      bulge_after = std::max(bulge_after, bulge);
+      double cap_area = 0, outward_left_out = 0;
+      int next = -1;
+      std::vector<char> counted(size_t(tet.boundary_faces.rows()), 0);
+      for (int v : K)
+        for (int f : tris_of[size_t(v)]) {
+          if (counted[size_t(f)]) continue;
+          counted[size_t(f)] = 1;
+          const Eigen::RowVector3i t = tet.boundary_faces.row(f);
+          if (!in[size_t(t(0))] || !in[size_t(t(1))] || !in[size_t(t(2))]) continue;
+          const Vec3 a = tet.V.row(t(0)), b = tet.V.row(t(1)), cc = tet.V.row(t(2));
+          const Vec3 n = (b - a).cross(cc - a);
+          const double area = 0.5 * n.norm();
+          if (taken[size_t(t(0))] && taken[size_t(t(1))] && taken[size_t(t(2))]) {
+            cap_area += area;
+          } else if (area > 0 && n.normalized().dot(whole.normal) > std::cos(kPi / 6) &&
+                     std::max({h[size_t(t(0))], h[size_t(t(1))], h[size_t(t(2))]}) >= reach) {
+            outward_left_out += area;
+            for (int k = 0; k < 3; ++k)
+              if (!taken[size_t(t(k))] && (next < 0 || h[size_t(t(k))] > h[size_t(next)])) next = t(k);
+          }
+        }
+      if (lobe == 0) first_cap_area = cap_area;
+      if (next < 0 || !(outward_left_out > 0.5 * first_cap_area)) break;
+      top = next;
     }
     if (trims)
-      trims->push_back({whole.centre, whole.bulge, best_bulge, int(K.size()), int(best.size())});
-    kept.insert(kept.end(), best.begin(), best.end());
+      trims->push_back({whole.centre, whole.bulge, bulge_after, int(K.size()), int(caps.size()), lobes});
+    kept.insert(kept.end(), caps.begin(), caps.end());
   }
   std::sort(kept.begin(), kept.end());
   kept.erase(std::unique(kept.begin(), kept.end()), kept.end());

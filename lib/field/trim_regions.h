@@ -19,6 +19,13 @@
 //       largest outer cap (the vertices beyond a plane parallel to the rim's,
 //       connected to the patch's outermost vertex) whose bulge is at most
 //       `target`; other patches and vertices off the boundary are kept.
+//       What the cap leaves out must be wall: where it holds another lobe
+//       (outward-facing surface, within 30 degrees of the rim's normal, over
+//       more than half the first cap's area), that lobe gets its own cap at
+//       its outermost vertex, and so on (at most 8 caps per patch). A
+//       patch whose trim would leave out another end (outward-facing surface,
+//       within 30 degrees of the rim's normal, over more than half the cap's
+//       area: a second lobe, not wall) is kept whole too.
 //     Returns the kept vertices, sorted; `trims` (optional) gets one entry per
 //     trimmed patch.
 // Preconditions: tet.boundary_faces index tet.V; trigger >= target >= 1.
@@ -32,6 +39,7 @@ struct RegionTrim {
   Vec3 centre = Vec3::Zero();  // centroid of the patch's rim before trimming
   double bulge_before = 0, bulge_after = 0;
   int vertices_before = 0, vertices_after = 0;
+  int caps = 1;  // lobes of the patch, one cap each
 };
 
 std::vector<int> trim_bulging_regions(const TetMesh& tet, const std::vector<int>& region, double trigger,

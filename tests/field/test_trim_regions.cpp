@@ -87,6 +87,42 @@ TEST(TrimRegions, TwoBallsAreTrimmedEachOnItsOwn) {
   EXPECT_GT(right, 3);
 }
 
+TEST(TrimRegions, TwoLobesUnderOneHalfspaceGetACapEach) {
+  // A body standing on two legs, the halfspace taking in both feet and the
+  // crotch between them (a femur's two condyles under z <= 30): one patch
+  // that bulges like a ball swallowing wall, but a trim to one foot's cap
+  // would leave the other foot out of the region and of the sweep.
+  const TetMesh t = boundary_only(shapes::capsule_union({{Vec3(-0.6, 0, 0), Vec3(-0.6, 0, 1.4), 0.35},
+                                                         {Vec3(0.6, 0, 0), Vec3(0.6, 0, 1.4), 0.35},
+                                                         {Vec3(0, 0, 1.4), Vec3(0, 0, 3.5), 0.95}},
+                                                        0.1, 0.06));
+  const std::vector<int> region = vertices_where(t, [](const Vec3& x) { return x.z() <= 1.2; });
+  std::vector<RegionTrim> trims;
+  const std::vector<int> kept = trim_bulging_regions(t, region, 1.5, 1.1, &trims);
+  ASSERT_EQ(trims.size(), 1u);
+  EXPECT_EQ(trims[0].caps, 2);
+  EXPECT_LE(trims[0].bulge_after, 1.1);
+  EXPECT_EQ(trims[0].vertices_after, int(kept.size()));
+  EXPECT_TRUE(std::includes(region.begin(), region.end(), kept.begin(), kept.end()));
+  // Each foot keeps its sole (the lowest point of each is in), and nothing
+  // of the crotch or the legs' walls above the soles is.
+  double left = 1e9, right = 1e9, left_kept = 1e9, right_kept = 1e9, highest_kept = -1e9;
+  for (int v : region) (t.V(v, 0) < 0 ? left : right) = std::min(t.V(v, 0) < 0 ? left : right, t.V(v, 2));
+  for (int v : kept) {
+    (t.V(v, 0) < 0 ? left_kept : right_kept) = std::min(t.V(v, 0) < 0 ? left_kept : right_kept, t.V(v, 2));
+    highest_kept = std::max(highest_kept, t.V(v, 2));
+  }
+  EXPECT_EQ(left_kept, left);
+  EXPECT_EQ(right_kept, right);
+  EXPECT_LT(highest_kept, -0.35 + 0.3 * 0.35);
+  // The same legs apart (no crotch in the region): each foot is its own
+  // patch, a shallow cap already, and stays.
+  const std::vector<int> feet = vertices_where(t, [](const Vec3& x) { return x.z() <= -0.25; });
+  trims.clear();
+  EXPECT_EQ(trim_bulging_regions(t, feet, 1.5, 1.1, &trims), feet);
+  EXPECT_TRUE(trims.empty());
+}
+
 TEST(LevelValues, SlicesKeepClearOfSaddles) {
   const std::vector<double> uniform = uniform_level_values(10);  // 0.05, 0.15, ...
   // A saddle 0.002 above the level 0.45 and two close saddles around 0.75.
