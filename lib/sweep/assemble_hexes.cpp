@@ -233,6 +233,7 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   // padding_angle) here (150 -> 120).
   const double threshold = 180.0 - 2.0 * (180.0 - config.padding_angle);
   std::array<std::string, 2> reason;
+  std::array<bool, 2> borderline = {false, false};
   for (int end = 0; end < 2; ++end) {
     rim[size_t(end)] = end_rim_angle(layers, end, scale);
     const bool capped = projector && cap[size_t(end)];
@@ -243,10 +244,12 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
       reason[size_t(end)] = "joins a bifurcation";
       continue;
     }
-    if (config.ends == SweepEnd::padded) {
+    const SweepEnd style =
+        config.end_style[size_t(end)] != SweepEnd::automatic ? config.end_style[size_t(end)] : config.ends;
+    if (style == SweepEnd::padded) {
       padded[size_t(end)] = true;
       why << "; padded as requested";
-    } else if (config.ends == SweepEnd::cap) {
+    } else if (style == SweepEnd::cap) {
       why << "; capped as requested";
     } else if (!capped) {
       why << "; the end is not carried onto the surface, capped";
@@ -256,6 +259,8 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
     } else {
       why << " <= " << threshold << ": a crease, capped";
     }
+    borderline[size_t(end)] = style == SweepEnd::automatic && capped &&
+                              std::abs(rim[size_t(end)] - threshold) <= config.borderline_degrees;
     reason[size_t(end)] = why.str();
   }
   if (config.ends == SweepEnd::automatic)
@@ -276,6 +281,7 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   out.corner_vertices = std::move(corners);
   out.rim_angle = rim;
   out.end_reason = reason;
+  out.borderline = borderline;
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];
   out.cap_travel[1] = travel[1];

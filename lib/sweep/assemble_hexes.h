@@ -31,10 +31,14 @@ struct AssembleConfig {
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
   SweepEnd ends = SweepEnd::automatic;  // both ends
+  // Per (min, max) end: a style other than automatic overrides `ends` there
+  // (run_hexmesh_pipeline tries the other style of a borderline end this way).
+  std::array<SweepEnd, 2> end_style = {SweepEnd::automatic, SweepEnd::automatic};
   // Branching sweeps only; run_hexmesh_pipeline sets it from SweepConfig::bifurcation.
   BifurcationStyle bifurcation = BifurcationStyle::basic;
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where
                                  // end_rim_angle (two cells) exceeds 180 - 2 (180 - padding_angle)
+  double borderline_degrees = 15.0;  // SweepHexes::borderline
 };
 
 struct SweepHexes {
@@ -53,6 +57,9 @@ struct SweepHexes {
   std::array<bool, 2> padded = {false, false};  // (min, max) end padded
   std::array<double, 2> rim_angle = {0, 0};     // end_rim_angle of the (min, max) end, degrees
   std::array<std::string, 2> end_reason;        // why each end is capped or padded
+  // The automatic choice at this end was close: the rim angle within
+  // borderline_degrees of the threshold (in a branching sweep: at any branch).
+  std::array<bool, 2> borderline = {false, false};
   // The base complex's corners on the end rims (boundary corners p_c of the
   // first and last body layer): the optimiser keeps them.
   std::vector<int> corner_vertices;

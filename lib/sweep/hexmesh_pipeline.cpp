@@ -260,6 +260,64 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       starting("hexes");
       r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
     }
+    // An end whose automatic cap-or-pad choice was close (rim angle near the
+    // threshold) with inverted hexes near it: the other style is tried at
+    // that end and the mesh with fewer inverted hexes (then the higher
+    // minimum scaled Jacobian) kept. The blade's tip stub (rim angle 114,
+    // threshold 120): capped 2 inverted, padded 0. Clean meshes are never
+    // remeshed.
+    const std::array<bool, 2> borderline = r.hex.sweep.borderline;
+    // Inverted hexes near an end (within an eighth of the sweep, as in
+    // inverted_hex_summary): only those can come from its style.
+    auto inverted_near = [](const HexStageResult& h, int end) {
+      const int n_w = h.sweep.n_w, zone = std::max(2, n_w / 8);
+      int count = 0;
+      for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && e < h.sweep.hex_layer.size(); ++e)
+        if (h.scaled_jacobian[e] <= 0)
+          count += end == 0 ? h.sweep.hex_layer[e] < zone : h.sweep.hex_layer[e] >= n_w - zone;
+      return count;
+    };
+    // (Not while screening automatic candidates: the full run of the winner does it.)
+    if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
+      for (int end = 0; end < 2; ++end) {
+        if (!borderline[size_t(end)] || inverted_near(r.hex, end) == 0 || deadline.expired()) continue;
+        HexStageConfig other = hc;
+        for (int e = 0; e < 2; ++e)
+          other.assemble.end_style[size_t(e)] =
+              r.hex.sweep.padded[size_t(e)] ? SweepEnd::padded : SweepEnd::cap;
+        const bool was_padded = r.hex.sweep.padded[size_t(end)];
+        other.assemble.end_style[size_t(end)] = was_padded ? SweepEnd::cap : SweepEnd::padded;
+        HexStageResult alt;
+        try {
+          if (branching) {
+            BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, other.assemble);
+            alt =
+                finish_hex_stage(std::move(bs.hexes), bs.seconds_assemble, r.surface.mesh, projector, other);
+          } else {
+            alt = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, other);
+          }
+        } catch (const TopologyError&) {
+          continue;  // that style cannot be built here: the first choice stands
+        }
+        const bool better =
+            alt.quality.inverted < r.hex.quality.inverted ||
+            (alt.quality.inverted == r.hex.quality.inverted && alt.quality.min > r.hex.quality.min);
+        std::ostringstream note;
+        note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
+             << r.hex.quality.inverted << " inverted hexes (min scaled Jacobian " << r.hex.quality.min
+             << "), " << (was_padded ? "capped" : "padded") << " " << alt.quality.inverted << " ("
+             << alt.quality.min << "): kept " << ((better != was_padded) ? "padded" : "capped");
+        const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
+        if (better) {
+          alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
+          r.hex = std::move(alt);
+        } else {
+          r.hex.seconds_assemble += alt.seconds_assemble + alt.seconds_optimize + alt.seconds_quality;
+        }
+        r.hex.sweep.end_reason[size_t(end)] += "; " + note.str();
+        r.warnings.push_back("borderline sweep end, both styles tried: " + note.str());
+        r.hex.sweep.borderline = borderline;  // of the automatic choice, whichever mesh was kept
+      }
     if (!r.hex.optimization.stopped_at_deadline.empty())
       r.time_limit_notes.push_back("the optimiser stopped in its " + r.hex.optimization.stopped_at_deadline +
                                    " at the time limit, with " + std::to_string(r.hex.quality.inverted) +

@@ -104,6 +104,43 @@ TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
   EXPECT_LT(capped.quality.min, padded.quality.min - 0.2);
 }
 
+TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
+  // Both ends read as creases (threshold 178 against rim angles of about
+  // 163) and close to the threshold (borderline within 20 degrees). Without
+  // the optimiser the capped domes keep their folded rim hexes; padding them
+  // leaves none, so the pipeline keeps padded ends and says why.
+  auto run = [](double borderline_degrees) {
+    const SurfaceMesh surface = capsule(0.6, 2.4);
+    const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
+    HexmeshPipelineConfig config;
+    config.sweep.min = {halfspace_selector({0, 0, 1}, zmin + 0.08)};
+    config.sweep.max = {halfspace_selector({0, 0, -1}, -(zmax - 0.08))};
+    config.sweep.slices = 40;
+    config.tetra.tet_size = 0.06;
+    config.hex.optimize_mesh = false;
+    config.hex.assemble.padding_angle = 179;
+    config.hex.assemble.borderline_degrees = borderline_degrees;
+    return run_hexmesh_pipeline(surface, "capsule", config);
+  };
+  const HexmeshPipelineResult plain = run(0);
+  EXPECT_FALSE(plain.hex.sweep.padded[0] || plain.hex.sweep.padded[1]);
+  EXPECT_FALSE(plain.hex.sweep.borderline[0] || plain.hex.sweep.borderline[1]);
+  ASSERT_GT(plain.hex.quality.inverted, 0);
+  // Only an end with inverted hexes near it is tried again (here the max
+  // end has all of them; the min end stays capped).
+  const HexmeshPipelineResult tried = run(20);
+  EXPECT_TRUE(tried.hex.sweep.borderline[0]);
+  EXPECT_FALSE(tried.hex.sweep.padded[0]);
+  EXPECT_TRUE(tried.hex.sweep.padded[1]);
+  EXPECT_LT(tried.hex.quality.inverted, plain.hex.quality.inverted);
+  int notes = 0;
+  for (const std::string& w : tried.warnings) notes += w.find("both styles tried") != std::string::npos;
+  EXPECT_EQ(notes, 1);
+  EXPECT_EQ(tried.hex.sweep.end_reason[0].find("tried"), std::string::npos) << tried.hex.sweep.end_reason[0];
+  EXPECT_NE(tried.hex.sweep.end_reason[1].find("kept padded"), std::string::npos)
+      << tried.hex.sweep.end_reason[1];
+}
+
 }  // namespace
 }  // namespace hexsweep
 
