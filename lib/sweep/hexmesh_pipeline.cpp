@@ -280,7 +280,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // (Not while screening automatic candidates: the full run of the winner does it.)
     if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
       for (int end = 0; end < 2; ++end) {
-        if (!borderline[size_t(end)] || inverted_near(r.hex, end) == 0 || deadline.expired()) continue;
+        // A try takes about as long as the first build: none the time left cannot hold.
+        const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
+        if (!borderline[size_t(end)] || inverted_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
+          continue;
         HexStageConfig other = hc;
         for (int e = 0; e < 2; ++e)
           other.assemble.end_style[size_t(e)] =
@@ -307,7 +310,6 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
              << r.hex.quality.inverted << " inverted hexes (min scaled Jacobian " << r.hex.quality.min
              << "), " << (was_padded ? "capped" : "padded") << " " << alt.quality.inverted << " ("
              << alt.quality.min << "): kept " << ((better != was_padded) ? "padded" : "capped");
-        const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
         if (better) {
           alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
           r.hex = std::move(alt);
