@@ -19,6 +19,22 @@ struct Patch {
   Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
 };
 
+// f(triangle, a, b, c) once for every boundary triangle at the vertices
+// `verts` whose three corners are flagged in `in`.
+template <class F>
+void for_each_triangle_within(const TetMesh& tet, const std::vector<int>& verts, const std::vector<char>& in,
+                              const std::vector<std::vector<int>>& tris_of, F&& f) {
+  std::vector<char> counted(size_t(tet.boundary_faces.rows()), 0);
+  for (int v : verts)
+    for (int face : tris_of[size_t(v)]) {
+      if (counted[size_t(face)]) continue;
+      counted[size_t(face)] = 1;
+      const Eigen::RowVector3i t = tet.boundary_faces.row(face);
+      if (!in[size_t(t(0))] || !in[size_t(t(1))] || !in[size_t(t(2))]) continue;
+      f(t, Vec3(tet.V.row(t(0))), Vec3(tet.V.row(t(1))), Vec3(tet.V.row(t(2))));
+    }
+}
+
 // Area, rim plane and bulge of the vertex set `in` (flags over tet vertices),
 // using the boundary triangles and the boundary-edge neighbours `nbr`.
 Patch measure(const TetMesh& tet, const std::vector<int>& verts, const std::vector<char>& in,
@@ -26,18 +42,12 @@ Patch measure(const TetMesh& tet, const std::vector<int>& verts, const std::vect
               const Vec3* fixed_normal) {
   Patch p;
   Vec3 area_centre = Vec3::Zero();
-  std::vector<char> counted(tet.boundary_faces.rows(), 0);
-  for (int v : verts)
-    for (int f : tris_of[size_t(v)]) {
-      if (counted[size_t(f)]) continue;
-      counted[size_t(f)] = 1;
-      const Eigen::RowVector3i t = tet.boundary_faces.row(f);
-      if (!in[size_t(t(0))] || !in[size_t(t(1))] || !in[size_t(t(2))]) continue;
-      const Vec3 a = tet.V.row(t(0)), b = tet.V.row(t(1)), c = tet.V.row(t(2));
-      const double A = 0.5 * (b - a).cross(c - a).norm();
-      p.area += A;
-      area_centre += A * (a + b + c) / 3.0;
-    }
+  for_each_triangle_within(tet, verts, in, tris_of,
+                           [&](const Eigen::RowVector3i&, const Vec3& a, const Vec3& b, const Vec3& c) {
+                             const double A = 0.5 * (b - a).cross(c - a).norm();
+                             p.area += A;
+                             area_centre += A * (a + b + c) / 3.0;
+                           });
   std::vector<Vec3> rim;
   for (int v : verts) {
     bool on_rim = false;
@@ -190,25 +200,20 @@ std::vector<int> trim_bulging_regions(const TetMesh& tet, const std::vector<int>
       bulge_after = std::max(bulge_after, bulge);
       double cap_area = 0, outward_left_out = 0;
       int next = -1;
-      std::vector<char> counted(size_t(tet.boundary_faces.rows()), 0);
-      for (int v : K)
-        for (int f : tris_of[size_t(v)]) {
-          if (counted[size_t(f)]) continue;
-          counted[size_t(f)] = 1;
-          const Eigen::RowVector3i t = tet.boundary_faces.row(f);
-          if (!in[size_t(t(0))] || !in[size_t(t(1))] || !in[size_t(t(2))]) continue;
-          const Vec3 a = tet.V.row(t(0)), b = tet.V.row(t(1)), cc = tet.V.row(t(2));
-          const Vec3 n = (b - a).cross(cc - a);
-          const double area = 0.5 * n.norm();
-          if (taken[size_t(t(0))] && taken[size_t(t(1))] && taken[size_t(t(2))]) {
-            cap_area += area;
-          } else if (area > 0 && n.normalized().dot(whole.normal) > std::cos(kPi / 6) &&
-                     std::max({h[size_t(t(0))], h[size_t(t(1))], h[size_t(t(2))]}) >= reach) {
-            outward_left_out += area;
-            for (int k = 0; k < 3; ++k)
-              if (!taken[size_t(t(k))] && (next < 0 || h[size_t(t(k))] > h[size_t(next)])) next = t(k);
-          }
-        }
+      for_each_triangle_within(
+          tet, K, in, tris_of,
+          [&](const Eigen::RowVector3i& t, const Vec3& a, const Vec3& b, const Vec3& cc) {
+            const Vec3 n = (b - a).cross(cc - a);
+            const double area = 0.5 * n.norm();
+            if (taken[size_t(t(0))] && taken[size_t(t(1))] && taken[size_t(t(2))]) {
+              cap_area += area;
+            } else if (area > 0 && n.normalized().dot(whole.normal) > std::cos(kPi / 6) &&
+                       std::max({h[size_t(t(0))], h[size_t(t(1))], h[size_t(t(2))]}) >= reach) {
+              outward_left_out += area;
+              for (int k = 0; k < 3; ++k)
+                if (!taken[size_t(t(k))] && (next < 0 || h[size_t(t(k))] > h[size_t(next)])) next = t(k);
+            }
+          });
       if (lobe == 0) first_cap_area = cap_area;
       if (next < 0 || !(outward_left_out > 0.5 * first_cap_area)) break;
       top = next;

@@ -9,9 +9,9 @@
 // Padded ends (sweep/padded_end.h) give every rim edge a second hex.
 #include <gtest/gtest.h>
 
-#include <iostream>
-
 #include <cmath>
+#include <functional>
+#include <iostream>
 
 #include "field/selectors.h"
 #include "mesh/error.h"
@@ -63,7 +63,8 @@ SurfaceMesh capsule(double r, double length, int around = 48, int quarter = 12, 
   return m;
 }
 
-HexmeshPipelineResult sweep_capsule(SweepEnd ends) {
+// The capsule swept tip to tip: `adjust` changes the config before the run.
+HexmeshPipelineResult sweep_capsule(const std::function<void(HexmeshPipelineConfig&)>& adjust) {
   const SurfaceMesh surface = capsule(0.6, 2.4);
   const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
   HexmeshPipelineConfig config;
@@ -72,8 +73,12 @@ HexmeshPipelineResult sweep_capsule(SweepEnd ends) {
   config.sweep.max = {halfspace_selector({0, 0, -1}, -(zmax - 0.08))};
   config.sweep.slices = 40;
   config.tetra.tet_size = 0.06;
-  config.hex.assemble.ends = ends;
+  adjust(config);
   return run_hexmesh_pipeline(surface, "capsule", config);
+}
+
+HexmeshPipelineResult sweep_capsule(SweepEnd ends) {
+  return sweep_capsule([ends](HexmeshPipelineConfig& c) { c.hex.assemble.ends = ends; });
 }
 
 void print(const char* what, const HexStageResult& h) {
@@ -110,17 +115,11 @@ TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
   // the optimiser the capped domes keep their folded rim hexes; padding them
   // leaves none, so the pipeline keeps padded ends and says why.
   auto run = [](double borderline_degrees) {
-    const SurfaceMesh surface = capsule(0.6, 2.4);
-    const double zmin = surface.V.col(2).minCoeff(), zmax = surface.V.col(2).maxCoeff();
-    HexmeshPipelineConfig config;
-    config.sweep.min = {halfspace_selector({0, 0, 1}, zmin + 0.08)};
-    config.sweep.max = {halfspace_selector({0, 0, -1}, -(zmax - 0.08))};
-    config.sweep.slices = 40;
-    config.tetra.tet_size = 0.06;
-    config.hex.optimize_mesh = false;
-    config.hex.assemble.padding_angle = 179;
-    config.hex.assemble.borderline_degrees = borderline_degrees;
-    return run_hexmesh_pipeline(surface, "capsule", config);
+    return sweep_capsule([borderline_degrees](HexmeshPipelineConfig& c) {
+      c.hex.optimize_mesh = false;
+      c.hex.assemble.padding_angle = 179;
+      c.hex.assemble.borderline_degrees = borderline_degrees;
+    });
   };
   const HexmeshPipelineResult plain = run(0);
   EXPECT_FALSE(plain.hex.sweep.padded[0] || plain.hex.sweep.padded[1]);
