@@ -337,11 +337,16 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       if (count == 0) break;
       const double before = q.minCoeff();
       const int bad_before = int((q.array() < config.target).count());
+      // A pass over a large mesh with many bad hexes takes seconds (CGAL's
+      // dino, 187k hexes: 1.3 s past the limit): it stops at the deadline too,
+      // between vertices (the result then depends on the machine's speed, as
+      // any time-limited run does).
       for (const auto& cls : colours)
         tbb::parallel_for(0, int(cls.size()), [&](int i) {
           const int v = cls[size_t(i)];
-          if (active[size_t(v)]) ctx.optimize_vertex(v, config.target);
+          if (active[size_t(v)] && !config.deadline.expired()) ctx.optimize_vertex(v, config.target);
         });
+      if (out_of_time("optimisation")) break;
       const Eigen::VectorXd q1 = all_quality(mesh);
       const double after = q1.minCoeff();
       const int bad_after = int((q1.array() < config.target).count());

@@ -58,7 +58,8 @@ struct OptimizeConfig {
   bool release_smooth_creases = true;
   UntangleConfig untangle_config;
   // No smoothing iteration, optimisation pass or untangler step starts after
-  // it (mesh/deadline.h; none: no limit); the mesh is then what they had.
+  // it, nor a vertex's search within a pass (mesh/deadline.h; none: no
+  // limit); the mesh is then what they had.
   Deadline deadline;
 };
 

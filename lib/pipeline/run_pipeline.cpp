@@ -441,9 +441,12 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   fit.degree = rc.degree;
   fit.spans = rc.spans;
   // The fit ends early enough for certification, the deviation measure and
-  // the export, whose times follow the hex count (the built-in U-tube at 1M
-  // hexes, cubic patches: 4.5 s on 2 threads; CGAL's camel, 127k: 1.4 s).
-  fit.deadline = whole_limit.earlier(0.5 + 8e-6 * double(h.mesh.H.rows()));
+  // the export, whose times follow the hex count: 4-19 us per hex measured on
+  // 2 threads (the built-in U-tube at 1M hexes, cubic patches: 4.5 s; CGAL's
+  // camel, 127k, trilinear: 1.4 s; CGAL's dino, 187k hexes of which 21k
+  // inverted, trilinear: 3.5 s, its certification subdividing every
+  // negative element).
+  fit.deadline = whole_limit.earlier(0.5 + 15e-6 * double(h.mesh.H.rows()));
   FitReport fit_report;
   Multipatch mp = fit_multipatch(h.mesh, h.base_complex, fit, &r.surface.mesh, &fit_report);
   rep.timings_s.push_back({"fit", fit_report.seconds_fit});
