@@ -6,7 +6,7 @@
 # rounded to floats, as hex.vtu's scaled_jacobian since it is stored as
 # Float32), and
 # report.json / report.html with the run's own measurements (timings_s,
-# stage_resources, peak_memory_mb, command_line; in the page the spans and
+# stage_resources, peak_memory_mb, command_line, hex.untangle.seconds; in the page the spans and
 # shares of those keys and the chart of seconds per stage) left out.
 #
 #   bench/compare_runs.sh DIR_A DIR_B
@@ -25,11 +25,16 @@ exec "$py" - "$1" "$2" <<'PY'
 import json, os, re, sys
 a, b = sys.argv[1], sys.argv[2]
 measured = ('timings_s', 'stage_resources', 'peak_memory_mb', 'command_line')
-def report_json(d):
-    r = json.load(open(os.path.join(d, 'report.json')))
+def drop_measured(r):
     for k in measured:
         r.pop(k, None)
+    # The untangler's own wall time (hex.untangle.seconds).
+    u = (r.get('hex') or {}).get('untangle')
+    if isinstance(u, dict):
+        u.pop('seconds', None)
     return r
+def report_json(d):
+    return drop_measured(json.load(open(os.path.join(d, 'report.json'))))
 def report_html(d):
     page = open(os.path.join(d, 'report.html'), encoding='utf-8').read()
     # The chart of seconds per stage is all measurement.
@@ -42,9 +47,7 @@ def report_html(d):
     for p in page.split('>'):
         if p.startswith('{"') and p.endswith('</script'):  # the embedded report.json
             try:
-                r = json.loads(p[:-len('</script')])
-                for k in measured:
-                    r.pop(k, None)
+                r = drop_measured(json.loads(p[:-len('</script')]))
                 out.append(json.dumps(r, sort_keys=True))
                 continue
             except ValueError:
