@@ -283,8 +283,7 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
         o << (is_min ? "min" : "max") << " region at (" << t.centre.x() << ", " << t.centre.y() << ", "
           << t.centre.z() << ") covers " << t.bulge_before
           << "x the disk its rim spans (it takes in part of the wall, and the sweep would stop at the wall's "
-             "foot): "
-             "trimmed to its outer "
+             "foot): trimmed to its outer "
           << (t.caps > 1 ? std::to_string(t.caps) + " caps, one per lobe (" : std::string("cap ("))
           << t.bulge_after << "x, " << t.vertices_after << " of " << t.vertices_before
           << " vertices); \"trim_regions\": false keeps it whole";

@@ -22,10 +22,8 @@
 //       What the cap leaves out must be wall: where it holds another lobe
 //       (outward-facing surface, within 30 degrees of the rim's normal, over
 //       more than half the first cap's area), that lobe gets its own cap at
-//       its outermost vertex, and so on (at most 8 caps per patch). A
-//       patch whose trim would leave out another end (outward-facing surface,
-//       within 30 degrees of the rim's normal, over more than half the cap's
-//       area: a second lobe, not wall) is kept whole too.
+//       its outermost vertex, and so on (at most 8 caps per patch; only
+//       surface reaching to within 1.5 rim radii of the first tip counts).
 //     Returns the kept vertices, sorted; `trims` (optional) gets one entry per
 //     trimmed patch.
 // Preconditions: tet.boundary_faces index tet.V; trigger >= target >= 1.

@@ -17,6 +17,11 @@ std::vector<char> sweep_locked_vertices(const SweepHexes& sweep) {
   return locked;
 }
 
+bool near_sweep_end(int layer, int n_w, int end) {
+  const int zone = std::max(2, n_w / 8);
+  return end == 0 ? layer < zone : layer >= n_w - zone;
+}
+
 std::string inverted_hex_summary(const HexStageResult& r) {
   std::vector<int> layers;
   for (Eigen::Index e = 0; e < r.scaled_jacobian.size(); ++e)
@@ -38,8 +43,7 @@ std::string inverted_hex_summary(const HexStageResult& r) {
     i = j + 1;
   }
   for (int l : layers) {
-    const int end_zone = std::max(2, n_w / 8);  // "near an end": within an eighth of the sweep
-    const bool lo = l < end_zone, hi = l >= n_w - end_zone;
+    const bool lo = near_sweep_end(l, n_w, 0), hi = near_sweep_end(l, n_w, 1);
     near_min |= lo;
     near_max |= hi;
     middle |= !lo && !hi;

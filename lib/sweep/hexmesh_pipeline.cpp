@@ -267,14 +267,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // threshold 120): capped 2 inverted, padded 0. Clean meshes are never
     // remeshed.
     const std::array<bool, 2> borderline = r.hex.sweep.borderline;
-    // Inverted hexes near an end (within an eighth of the sweep, as in
-    // inverted_hex_summary): only those can come from its style.
+    // Inverted hexes near an end (near_sweep_end): only those can come from its style.
     auto inverted_near = [](const HexStageResult& h, int end) {
-      const int n_w = h.sweep.n_w, zone = std::max(2, n_w / 8);
       int count = 0;
       for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && e < h.sweep.hex_layer.size(); ++e)
-        if (h.scaled_jacobian[e] <= 0)
-          count += end == 0 ? h.sweep.hex_layer[e] < zone : h.sweep.hex_layer[e] >= n_w - zone;
+        count += h.scaled_jacobian[e] <= 0 && near_sweep_end(h.sweep.hex_layer[e], h.sweep.n_w, end);
       return count;
     };
     // (Not while screening automatic candidates: the full run of the winner does it.)
