@@ -64,8 +64,22 @@ struct Context {
   Eigen::MatrixX3d start;
   std::vector<double> start_edge;
   double max_travel = 0;
+  // OptimizeConfig::min_edge_fraction: no move shortens an edge at v below
+  // that fraction of its starting length (an edge already shorter may not
+  // get shorter still).
+  double min_edge_fraction = 0;
   bool within_reach(int v, const Vec3& p) const {
-    return !(max_travel > 0) || (p - start.row(v).transpose()).norm() <= max_travel * start_edge[size_t(v)];
+    if (max_travel > 0 && (p - start.row(v).transpose()).norm() > max_travel * start_edge[size_t(v)])
+      return false;
+    if (!(min_edge_fraction > 0)) return true;
+    const Vec3 cur = mesh.V.row(v).transpose(), p0 = start.row(v).transpose();
+    for (int w : s.neighbours[size_t(v)]) {
+      const Vec3 x = mesh.V.row(w).transpose();
+      const double guard = min_edge_fraction * (p0 - Vec3(start.row(w).transpose())).norm();
+      const double after = (p - x).norm();
+      if (after < guard && after < (cur - x).norm()) return false;
+    }
+    return true;
   }
 
   bool on_boundary(int v) const { return motion.on_boundary(v); }
@@ -279,6 +293,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   ctx.start_edge.resize(size_t(nv));
   tbb::parallel_for(0, nv, [&](int v) { ctx.start_edge[size_t(v)] = mean_edge_at(mesh, s, v); });
   ctx.max_travel = config.max_travel_edges;
+  ctx.min_edge_fraction = config.min_edge_fraction;
 
   std::vector<int> movable;
   for (int v = 0; v < nv; ++v)

@@ -49,6 +49,14 @@ struct OptimizeConfig {
   // the search could otherwise raise it by stretching hexes far out of the
   // shape (measured: vertices thrown ~1e6 model units on a bunny sweep).
   double max_travel_edges = 3.0;
+  // No smoothing or search move makes an edge shorter than this fraction of
+  // its starting length (0: no guard). The scaled Jacobian normalises every
+  // corner frame, so it cannot see an edge shrink: without the guard the
+  // max-min search slid neighbours together (edges at 1e-5 of their length
+  // on CGAL's u.off, over 2,000 below a twentieth on the blade), hexes whose
+  // trilinear det J vanishes along the collapsed edge, and the fit could not
+  // certify their patches. The global untangler's energy sees size itself.
+  double min_edge_fraction = 0.1;
   // After the local search: the global barrier untangler (untangle_hex_mesh.h)
   // when inverted hexes remain, then the local search again.
   bool untangle = true;

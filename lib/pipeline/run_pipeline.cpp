@@ -65,7 +65,8 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   hx.features = HexReport::Features{h.feature_chains, h.optimization.feature_chains_snapped,
                                     h.optimization.feature_chains_short, h.feature_corners,
                                     h.optimization.feature_corners_snapped};
-  hx.shape = HexReport::Shape{h.aspect.mean, h.aspect.max, h.shear.mean_deg, h.shear.max_deg};
+  hx.shape = HexReport::Shape{h.aspect.mean, h.aspect.max, h.aspect.edge_ratio_max, h.shear.mean_deg,
+                              h.shear.max_deg};
   if (h.optimization.untangle_ran) {
     HexReport::Untangle u{h.optimization.untangle_inverted_before,
                           h.optimization.untangle_inverted_after,

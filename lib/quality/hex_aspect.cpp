@@ -14,12 +14,25 @@ double hex_aspect_ratio(const Vec3* p) {
   return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
+double hex_edge_ratio(const Vec3* p) {
+  static const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (const auto& e : edges) {
+    const double l = (p[e[1]] - p[e[0]]).norm();
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+  }
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
 AspectSummary summarize_aspect(const HexMesh& mesh) {
   AspectSummary s;
   long n = 0;
   for (Eigen::Index h = 0; h < mesh.H.rows(); ++h) {
     Vec3 p[8];
     for (int c = 0; c < 8; ++c) p[c] = mesh.V.row(mesh.H(h, c)).transpose();
+    s.edge_ratio_max = std::max(s.edge_ratio_max, hex_edge_ratio(p));
     const double r = hex_aspect_ratio(p);
     if (!std::isfinite(r)) {
       ++s.degenerate;

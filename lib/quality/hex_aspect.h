@@ -5,19 +5,27 @@
 // large for a slab or a needle. The scaled Jacobian does not see it: a hex
 // 10 x 1 x 1 has scaled Jacobian 1.
 //
+// Also Verdict's hex edge ratio, longest over shortest of the 12 edges: it
+// sees what the aspect ratio averages away, one edge collapsed to a point
+// (the axes are sums of four edges each).
+//
 //   double hex_aspect_ratio(p)        p: the 8 VTK-ordered corners
+//   double hex_edge_ratio(p)
 //   AspectSummary summarize_aspect(mesh)   mean / max over all hexes
 // A hex with a zero-length axis has aspect ratio +infinity (it is counted in
-// `degenerate` and left out of the mean).
+// `degenerate` and left out of the mean); a zero-length edge gives edge ratio
+// +infinity.
 #include "mesh/meshes.h"
 
 namespace hexsweep {
 
 double hex_aspect_ratio(const Vec3* p);
+double hex_edge_ratio(const Vec3* p);
 
 struct AspectSummary {
-  double mean = 0, max = 0;
+  double mean = 0, max = 0;  // aspect ratio
   int degenerate = 0;
+  double edge_ratio_max = 0;
 };
 
 AspectSummary summarize_aspect(const HexMesh& mesh);

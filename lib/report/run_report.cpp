@@ -190,6 +190,7 @@ nlohmann::json to_json(const RunReport& r) {
     if (const auto& sh = r.hex->shape)
       j["hex"]["shape"] = {{"aspect_ratio_mean", number(sh->aspect_ratio_mean)},
                            {"aspect_ratio_max", number(sh->aspect_ratio_max)},
+                           {"edge_ratio_max", number(sh->edge_ratio_max)},
                            {"sweep_shear_mean_deg", number(sh->sweep_shear_mean_deg)},
                            {"sweep_shear_max_deg", number(sh->sweep_shear_max_deg)}};
     if (const auto& u = r.hex->untangle)
@@ -451,6 +452,7 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       HexReport::Shape x_s;
       x_s.aspect_ratio_mean = rd.real(*sh, "hex.shape", "aspect_ratio_mean");
       x_s.aspect_ratio_max = rd.real(*sh, "hex.shape", "aspect_ratio_max");
+      if (sh->contains("edge_ratio_max")) x_s.edge_ratio_max = rd.real(*sh, "hex.shape", "edge_ratio_max");
       x_s.sweep_shear_mean_deg = rd.real(*sh, "hex.shape", "sweep_shear_mean_deg");
       x_s.sweep_shear_max_deg = rd.real(*sh, "hex.shape", "sweep_shear_max_deg");
       x.shape = x_s;

@@ -93,6 +93,7 @@ struct HexReport {
   // normal (sweep/sweep_shear.h).
   struct Shape {
     double aspect_ratio_mean = 0, aspect_ratio_max = 0;
+    double edge_ratio_max = 0;  // longest / shortest edge of one hex, max over all (quality/hex_aspect.h)
     double sweep_shear_mean_deg = 0, sweep_shear_max_deg = 0;
   };
   std::optional<Shape> shape;

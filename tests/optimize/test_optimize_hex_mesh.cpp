@@ -188,5 +188,62 @@ TEST(OptimizeHexMesh, ReportsWhatItCannotFix) {
   EXPECT_EQ(r.inverted_hexes[0], 0);
 }
 
+// Shortest edge of the mesh over its length in `start` (same connectivity).
+double min_edge_shrink(const HexMesh& m, const Eigen::MatrixX3d& start) {
+  static const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double r = 1e300;
+  for (int h = 0; h < m.H.rows(); ++h)
+    for (const auto& e : edges) {
+      const int a = m.H(h, e[0]), b = m.H(h, e[1]);
+      r = std::min(r, (m.V.row(a) - m.V.row(b)).norm() / (start.row(a) - start.row(b)).norm());
+    }
+  return r;
+}
+
+// A strongly perturbed box grid (vertices moved up to 0.45 / 0.6 of a cell):
+// without the edge guard the max-min search raises the minimum by sliding
+// neighbours together (measured: an edge at 5e-4 of its start on seed 4 at
+// 0.6), which the scaled Jacobian cannot see; with it no edge ends below a
+// tenth of its start, and where both untangle the grid the guard costs no
+// quality.
+HexMesh perturbed_box(int n, double amplitude, unsigned seed) {
+  HexMesh m = box_grid(n);
+  const HexStructure s = hex_structure(m);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amplitude / n, amplitude / n);
+  for (int v = 0; v < m.V.rows(); ++v) {
+    if (s.mobility[size_t(v)] == VertexMobility::fixed) continue;
+    for (int a = 0; a < 3; ++a) {
+      const double x = m.V(v, a);
+      if (x > 1e-9 && x < 1 - 1e-9) m.V(v, a) = x + d(rng);
+    }
+  }
+  return m;
+}
+
+TEST(OptimizeHexMesh, NoEdgeCollapsesBelowTheGuard) {
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
+  const SurfaceProjector projector(box);
+  OptimizeConfig guarded;
+  guarded.untangle = false;  // the local search alone (the untangler's energy sees size itself)
+  guarded.target = 0.95;     // every vertex of the grid searches
+  ASSERT_DOUBLE_EQ(guarded.min_edge_fraction, 0.1);
+  OptimizeConfig unguarded = guarded;
+  unguarded.min_edge_fraction = 0;
+  for (const auto& [amplitude, expect_clean] : {std::pair{0.45, true}, std::pair{0.6, false}}) {
+    const HexMesh start = perturbed_box(6, amplitude, 4);
+    HexMesh a = start, b = start;
+    const OptimizeResult ra = optimize_hex_mesh(a, &projector, guarded);
+    const OptimizeResult rb = optimize_hex_mesh(b, &projector, unguarded);
+    EXPECT_GE(min_edge_shrink(a, start.V), 0.1 - 1e-12) << amplitude;
+    if (expect_clean) {
+      EXPECT_EQ(ra.inverted, 0);
+      EXPECT_GE(ra.min_quality, rb.min_quality - 0.01) << "the guard should not cost quality here";
+    } else {
+      EXPECT_LT(min_edge_shrink(b, start.V), 0.01) << "without the guard an edge collapses";
+    }
+  }
+}
 }  // namespace
 }  // namespace hexsweep

@@ -116,6 +116,11 @@ TEST(HexmeshPipeline, CgalUBlockFollowsItsCreases) {
   EXPECT_LT(h.fidelity.volume_error, 0.01);
   EXPECT_LT(h.fidelity.input_to_hex, 0.01);
   EXPECT_LT(h.fidelity.hex_to_input, 1e-6);
+  // The optimiser's edge guard: before it the max-min search slid 18 pairs of
+  // vertices together here (an edge at 4e-5 of its hex's longest, edge ratio
+  // 27,000), hexes whose trilinear det J vanished and whose patch the fit
+  // could not certify. The assembled mesh's worst edge ratio is 7.6.
+  EXPECT_LT(h.aspect.edge_ratio_max, 1000);
 }
 
 }  // namespace
