@@ -52,11 +52,11 @@ struct OptimizeConfig {
   // No smoothing or search move makes an edge shorter than this fraction of
   // its starting length (0: no guard). The scaled Jacobian normalises every
   // corner frame, so it cannot see an edge shrink: without the guard the
-  // max-min search slid neighbours together (edges at 1e-5 of their length
-  // on CGAL's u.off, over 2,000 below a twentieth on the blade), hexes whose
+  // max-min search slid neighbours together (edges at 4e-5 of their hex on
+  // CGAL's u.off, over 2,000 below a twentieth on the blade), hexes whose
   // trilinear det J vanishes along the collapsed edge, and the fit could not
   // certify their patches. The global untangler's energy sees size itself.
-  double min_edge_fraction = 0.1;
+  double min_edge_fraction = 0.05;
   // After the local search: the global barrier untangler (untangle_hex_mesh.h)
   // when inverted hexes remain, then the local search again.
   bool untangle = true;

@@ -205,7 +205,7 @@ double min_edge_shrink(const HexMesh& m, const Eigen::MatrixX3d& start) {
 // without the edge guard the max-min search raises the minimum by sliding
 // neighbours together (measured: an edge at 5e-4 of its start on seed 4 at
 // 0.6), which the scaled Jacobian cannot see; with it no edge ends below a
-// tenth of its start, and where both untangle the grid the guard costs no
+// twentieth of its start, and where both untangle the grid the guard costs no
 // quality.
 HexMesh perturbed_box(int n, double amplitude, unsigned seed) {
   HexMesh m = box_grid(n);
@@ -228,7 +228,7 @@ TEST(OptimizeHexMesh, NoEdgeCollapsesBelowTheGuard) {
   OptimizeConfig guarded;
   guarded.untangle = false;  // the local search alone (the untangler's energy sees size itself)
   guarded.target = 0.95;     // every vertex of the grid searches
-  ASSERT_DOUBLE_EQ(guarded.min_edge_fraction, 0.1);
+  ASSERT_DOUBLE_EQ(guarded.min_edge_fraction, 0.05);
   OptimizeConfig unguarded = guarded;
   unguarded.min_edge_fraction = 0;
   for (const auto& [amplitude, expect_clean] : {std::pair{0.45, true}, std::pair{0.6, false}}) {
@@ -236,7 +236,7 @@ TEST(OptimizeHexMesh, NoEdgeCollapsesBelowTheGuard) {
     HexMesh a = start, b = start;
     const OptimizeResult ra = optimize_hex_mesh(a, &projector, guarded);
     const OptimizeResult rb = optimize_hex_mesh(b, &projector, unguarded);
-    EXPECT_GE(min_edge_shrink(a, start.V), 0.1 - 1e-12) << amplitude;
+    EXPECT_GE(min_edge_shrink(a, start.V), guarded.min_edge_fraction - 1e-12) << amplitude;
     if (expect_clean) {
       EXPECT_EQ(ra.inverted, 0);
       EXPECT_GE(ra.min_quality, rb.min_quality - 0.01) << "the guard should not cost quality here";

@@ -119,7 +119,8 @@ TEST(HexmeshPipeline, CgalUBlockFollowsItsCreases) {
   // The optimiser's edge guard: before it the max-min search slid 18 pairs of
   // vertices together here (an edge at 4e-5 of its hex's longest, edge ratio
   // 27,000), hexes whose trilinear det J vanished and whose patch the fit
-  // could not certify. The assembled mesh's worst edge ratio is 7.6.
+  // could not certify. The assembled mesh's worst edge ratio is 7.6; with
+  // the guard 127.
   EXPECT_LT(h.aspect.edge_ratio_max, 1000);
 }
 
