@@ -5,7 +5,9 @@
 // large for a slab or a needle. The scaled Jacobian does not see it: a hex
 // 10 x 1 x 1 has scaled Jacobian 1.
 //
-// Also Verdict's hex edge ratio, longest over shortest of the 12 edges: it
+// Also the hex edge ratio as Verdict's manual defines it, longest over
+// shortest of the 12 edges (python3-vtk9's vtkMeshQuality EdgeRatio returns
+// less on some hexes, as if it skipped edges; the definition is kept): it
 // sees what the aspect ratio averages away, one edge collapsed to a point
 // (the axes are sums of four edges each).
 //
