@@ -1,12 +1,13 @@
 #include "optimize/optimize_hex_mesh.h"
 
-#include <tbb/parallel_for.h>
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "optimize/hex_objective.h"
@@ -321,7 +322,16 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   auto t1 = Clock::now();
 
   auto optimisation_passes = [&]() {
-    int stalled = 0;  // consecutive passes that improved neither the minimum nor the bad count
+    // The passes stop when the last `window` of them raised the minimum by
+    // less than 1e-3 in all and none brought the bad count below its best.
+    // Against the previous pass alone, a minimum creeping up by 1e-4 per
+    // pass while the bad count wavered kept all 60 passes going (CGAL's
+    // bunny body, capped: 15 s instead of 4, its worst hexes held by the
+    // edge guard), while the blade's padded tip climbs 5e-4 per pass from
+    // -0.06 for 45 passes to a state the untangler then clears.
+    constexpr int window = 5;
+    std::vector<double> mins;  // the minimum after each pass
+    int best_bad = std::numeric_limits<int>::max(), since_best_bad = 0;
     for (int pass = 0; pass < config.optimization_passes && !out_of_time("optimisation"); ++pass) {
       const Eigen::VectorXd q = all_quality(mesh);
       // The vertices of bad hexes, and one ring more: a bad hex next to the
@@ -350,8 +360,10 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
           },
           [](int a, int b) { return a + b; });
       if (count == 0) break;
-      const double before = q.minCoeff();
-      const int bad_before = int((q.array() < config.target).count());
+      if (mins.empty()) {  // the state before the first pass
+        mins.push_back(q.minCoeff());
+        best_bad = int((q.array() < config.target).count());
+      }
       // A pass over a large mesh with many bad hexes takes seconds (CGAL's
       // dino, 187k hexes: 1.3 s past the limit): it stops at the deadline too,
       // between vertices (the result then depends on the machine's speed, as
@@ -365,8 +377,16 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       const Eigen::VectorXd q1 = all_quality(mesh);
       const double after = q1.minCoeff();
       const int bad_after = int((q1.array() < config.target).count());
-      stalled = (after <= before + 1e-6 && bad_after >= bad_before) ? stalled + 1 : 0;
-      if (stalled >= 2) break;
+      mins.push_back(after);
+      if (bad_after < best_bad) {
+        best_bad = bad_after;
+        since_best_bad = 0;
+      } else {
+        ++since_best_bad;
+      }
+      const int n = int(mins.size());
+      if (n > window && mins[size_t(n - 1)] < mins[size_t(n - 1 - window)] + 1e-3 && since_best_bad >= window)
+        break;
     }
   };
   optimisation_passes();
