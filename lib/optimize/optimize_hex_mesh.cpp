@@ -326,8 +326,8 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     // less than 1e-3 in all and none brought the bad count below its best.
     // Against the previous pass alone, a minimum creeping up by 1e-4 per
     // pass while the bad count wavered kept all 60 passes going (CGAL's
-    // bunny body, capped: 15 s instead of 4, its worst hexes held by the
-    // edge guard), while the blade's padded tip climbs 5e-4 per pass from
+    // bunny body, capped: 15 s, 8 s with this rule; its worst hexes held by
+    // the edge guard), while the blade's padded tip climbs 5e-4 per pass from
     // -0.06 for 45 passes to a state the untangler then clears.
     constexpr int window = 5;
     std::vector<double> mins;  // the minimum after each pass
