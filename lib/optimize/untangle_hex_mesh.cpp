@@ -172,10 +172,9 @@ int count_inverted(const HexMesh& mesh, double* min_q) {
 }
 
 double mean_edge(const HexMesh& mesh, int h) {
-  static constexpr int E[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   double s = 0;
-  for (const auto& e : E) s += (mesh.V.row(mesh.H(h, e[0])) - mesh.V.row(mesh.H(h, e[1]))).norm();
+  for (const auto& e : hex_topology::edges)
+    s += (mesh.V.row(mesh.H(h, e[0])) - mesh.V.row(mesh.H(h, e[1]))).norm();
   return s / 12;
 }
 

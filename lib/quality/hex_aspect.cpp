@@ -15,10 +15,8 @@ double hex_aspect_ratio(const Vec3* p) {
 }
 
 double hex_edge_ratio(const Vec3* p) {
-  static const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
-  for (const auto& e : edges) {
+  for (const auto& e : hex_topology::edges) {
     const double l = (p[e[1]] - p[e[0]]).norm();
     lo = std::min(lo, l);
     hi = std::max(hi, l);

@@ -67,15 +67,14 @@ TEST(HexStructure, BoxGridClassification) {
   EXPECT_EQ(free, (n - 1) * (n - 1) * (n - 1));
 }
 
-TEST(OptimizeHexMesh, RestoresPerturbedBoxAndKeepsItsShape) {
-  const int n = 6;
+// The n x n x n box grid with every vertex moved by up to amplitude / n per
+// coordinate within its mobility (surface ones stay on their face, edge ones
+// on their edge, corners stay).
+HexMesh perturbed_box(int n, double amplitude, unsigned seed) {
   HexMesh m = box_grid(n);
-  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
-  const SurfaceProjector projector(box);
   const HexStructure s = hex_structure(m);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> d(-0.35 / n, 0.35 / n);
-  // Perturb every vertex within its mobility (surface ones stay on their face).
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amplitude / n, amplitude / n);
   for (int v = 0; v < m.V.rows(); ++v) {
     if (s.mobility[size_t(v)] == VertexMobility::fixed) continue;
     for (int a = 0; a < 3; ++a) {
@@ -83,6 +82,14 @@ TEST(OptimizeHexMesh, RestoresPerturbedBoxAndKeepsItsShape) {
       if (x > 1e-9 && x < 1 - 1e-9) m.V(v, a) = x + d(rng);
     }
   }
+  return m;
+}
+
+TEST(OptimizeHexMesh, RestoresPerturbedBoxAndKeepsItsShape) {
+  HexMesh m = perturbed_box(6, 0.35, 3);
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
+  const SurfaceProjector projector(box);
+  const HexStructure s = hex_structure(box_grid(6));  // the unperturbed grid's classification
   const double before = scaled_jacobians(m).minCoeff();
   const OptimizeResult r = optimize_hex_mesh(m, &projector);
   const Eigen::VectorXd sj = scaled_jacobians(m);
@@ -190,11 +197,9 @@ TEST(OptimizeHexMesh, ReportsWhatItCannotFix) {
 
 // Shortest edge of the mesh over its length in `start` (same connectivity).
 double min_edge_shrink(const HexMesh& m, const Eigen::MatrixX3d& start) {
-  static const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   double r = 1e300;
   for (int h = 0; h < m.H.rows(); ++h)
-    for (const auto& e : edges) {
+    for (const auto& e : hex_topology::edges) {
       const int a = m.H(h, e[0]), b = m.H(h, e[1]);
       r = std::min(r, (m.V.row(a) - m.V.row(b)).norm() / (start.row(a) - start.row(b)).norm());
     }
@@ -207,21 +212,6 @@ double min_edge_shrink(const HexMesh& m, const Eigen::MatrixX3d& start) {
 // 0.6), which the scaled Jacobian cannot see; with it no edge ends below a
 // twentieth of its start, and where both untangle the grid the guard costs no
 // quality.
-HexMesh perturbed_box(int n, double amplitude, unsigned seed) {
-  HexMesh m = box_grid(n);
-  const HexStructure s = hex_structure(m);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> d(-amplitude / n, amplitude / n);
-  for (int v = 0; v < m.V.rows(); ++v) {
-    if (s.mobility[size_t(v)] == VertexMobility::fixed) continue;
-    for (int a = 0; a < 3; ++a) {
-      const double x = m.V(v, a);
-      if (x > 1e-9 && x < 1 - 1e-9) m.V(v, a) = x + d(rng);
-    }
-  }
-  return m;
-}
-
 TEST(OptimizeHexMesh, NoEdgeCollapsesBelowTheGuard) {
   const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
   const SurfaceProjector projector(box);
