@@ -26,6 +26,7 @@
 #include "mesh/error.h"
 #include "quality/compute_base_complex.h"
 #include "quality/scaled_jacobian.h"
+#include "quality/trilinear_jacobian.h"
 #include "report/report_blocks.h"
 #include "report/report_html.h"
 #include "report/report_pictures.h"
@@ -86,6 +87,9 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   hx.inverted = q.inverted;
   for (int h : q.worst)
     if (sj[h] <= 0) hx.inverted_ids.push_back(h);
+  const std::vector<int> folded = hexes_folded_inside(mesh, sj);
+  hx.folded_inside = (long long)folded.size();
+  for (size_t k = 0; k < folded.size() && k < 20; ++k) hx.folded_inside_ids.push_back(folded[k]);
   rep.hex = hx;
   Eigen::VectorXi hex_block;
   std::vector<std::array<int, 2>> singular;

@@ -15,6 +15,7 @@
 #include "optimize/snap_features.h"
 #include "optimize/untangle_hex_mesh.h"
 #include "optimize/vertex_motion.h"
+#include "quality/trilinear_jacobian.h"
 
 namespace hexsweep {
 namespace {
@@ -55,6 +56,12 @@ double mean_edge_at(const HexMesh& mesh, const HexStructure& s, int v) {
   return s.neighbours[size_t(v)].empty() ? 0.0 : sum / double(s.neighbours[size_t(v)].size());
 }
 
+// Hexes whose corner scaled Jacobian is at least this are taken as valid
+// inside without the trilinear test (it costs three corner evaluations).
+// The highest corner value of a hex found folded inside, over CGAL's pipe,
+// the blade and the kitten, was 0.63.
+constexpr double kInteriorCheckBelow = 0.8;
+
 struct Context {
   HexMesh& mesh;
   const HexStructure& s;
@@ -69,6 +76,12 @@ struct Context {
   // that fraction of its starting length (an edge already shorter may not
   // get shorter still).
   double min_edge_fraction = 0;
+  // Count hexes folded inside (quality/trilinear_jacobian.h) in the
+  // objective: only in the last phase, see optimize_hex_mesh.
+  bool check_inside = false;
+  // With check_inside: no move takes the scaled Jacobian of v's hexes below
+  // this (the mesh's minimum when the phase starts), unless it was already.
+  double inside_floor = 0;
   bool within_reach(int v, const Vec3& p) const {
     if (max_travel > 0 && (p - start.row(v).transpose()).norm() > max_travel * start_edge[size_t(v)])
       return false;
@@ -95,13 +108,16 @@ struct Context {
   }
 
   // What the pattern search compares for v at p, best first: fewer inverted
-  // hexes around v, then a higher minimum quality, then a higher sum of capped
-  // frame qualities (hex_soft_quality). The count comes first because raising
-  // the minimum of an inverted hex may fold a neighbour: on the femur at 393k
-  // hexes the passes after the untangler turned its 6 inverted into 14.
+  // hexes around v, then (with check_inside) fewer folded inside, then a
+  // higher minimum quality, then a higher sum of capped frame qualities
+  // (hex_soft_quality). The count comes first because raising the minimum of
+  // an inverted hex may fold a neighbour: on the femur at 393k hexes the
+  // passes after the untangler turned its 6 inverted into 14.
   struct LocalObjective {
     int inverted = 0;
+    int folded_inside = 0;  // positive corners, trilinear det J not proven positive
     double min_quality = 1, soft = 0;
+    double corner_min = 1;  // the scaled Jacobian alone (min_quality may be lower with check_inside)
   };
   LocalObjective local_objective(int v, const Vec3& p, double cap) const {
     LocalObjective o;
@@ -110,7 +126,19 @@ struct Context {
       moved_corners(h, v, p, c);
       const double q = hex_quality(c);
       o.inverted += q <= 0;
-      o.min_quality = std::min(o.min_quality, q);
+      double measure = q;
+      if (check_inside && q > 0 && q < kInteriorCheckBelow) {
+        // A folded hex ranks below every unfolded one, by its smallest
+        // Bernstein coefficient of det J (relative): that gives the search a
+        // slope towards unfolding, where the count alone is flat.
+        const double b = trilinear_jacobian_bernstein_min(c);
+        if (b <= 1e-12) {
+          ++o.folded_inside;
+          measure = b - 1;
+        }
+      }
+      o.min_quality = std::min(o.min_quality, measure);
+      o.corner_min = std::min(o.corner_min, q);
       o.soft += hex_soft_quality(c, cap);
     }
     return o;
@@ -189,6 +217,7 @@ struct Context {
       Vec3 step_p = cur;
       auto better = [](const LocalObjective& a, const LocalObjective& b) {
         if (a.inverted != b.inverted) return a.inverted < b.inverted;
+        if (a.folded_inside != b.folded_inside) return a.folded_inside < b.folded_inside;
         return a.min_quality > b.min_quality + 1e-12 ||
                (a.min_quality >= b.min_quality && a.soft > b.soft + 1e-12);
       };
@@ -196,6 +225,7 @@ struct Context {
         const Vec3 p = mobility == VertexMobility::free ? Vec3(cur + h * d) : constrain(v, cur + h * d);
         if (!within_reach(v, p)) continue;
         const LocalObjective q = local_objective(v, p, cap);
+        if (check_inside && q.corner_min < inside_floor && q.corner_min < best.corner_min) continue;
         if (better(q, step_best)) {
           step_best = q;
           step_p = p;
@@ -216,6 +246,19 @@ Eigen::VectorXd all_quality(const HexMesh& mesh) {
   Eigen::VectorXd q(mesh.H.rows());
   tbb::parallel_for(0, int(mesh.H.rows()), [&](int h) { q[h] = hex_quality(mesh, h); });
   return q;
+}
+
+// Per hex: 1 if its corners are valid but its trilinear det J is not proven
+// positive (trilinear_jacobian.h).
+std::vector<char> all_folded_inside(const HexMesh& mesh) {
+  std::vector<char> u(size_t(mesh.H.rows()), 0);
+  tbb::parallel_for(0, int(mesh.H.rows()), [&](int h) {
+    Vec3 p[8];
+    for (int c = 0; c < 8; ++c) p[c] = mesh.V.row(mesh.H(h, c)).transpose();
+    const double q = hex_quality(p);
+    u[size_t(h)] = q > 0 && q < kInteriorCheckBelow && !trilinear_jacobian_certified(p);
+  });
+  return u;
 }
 
 }  // namespace
@@ -323,7 +366,8 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
 
   auto optimisation_passes = [&]() {
     // The passes stop when the last `window` of them raised the minimum by
-    // less than 1e-3 in all and none brought the bad count below its best.
+    // less than 1e-3 in all and none brought the bad count clearly below its
+    // best (see below).
     // Against the previous pass alone, a minimum creeping up by 1e-4 per
     // pass while the bad count wavered kept all 60 passes going (CGAL's
     // bunny body, capped: 15 s, 8 s with this rule; its worst hexes held by
@@ -334,7 +378,8 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     int best_bad = std::numeric_limits<int>::max(), since_best_bad = 0;
     for (int pass = 0; pass < config.optimization_passes && !out_of_time("optimisation"); ++pass) {
       const Eigen::VectorXd q = all_quality(mesh);
-      // The vertices of bad hexes, and one ring more: a bad hex next to the
+      // The vertices of bad hexes (below target, or not proven valid inside),
+      // and one ring more: a bad hex next to the
       // surface or a cap often needs its neighbours to make room before its
       // own vertices can move. Each vertex asks its own hexes (no two threads
       // write one entry).
@@ -378,12 +423,15 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       const double after = q1.minCoeff();
       const int bad_after = int((q1.array() < config.target).count());
       mins.push_back(after);
-      if (bad_after < best_bad) {
-        best_bad = bad_after;
+      // A new low counts as progress when it is at least 1 % below the best
+      // so far (any drop below 100): a hopeless screening candidate of CGAL's
+      // pipe (13,000 bad hexes, 201 inverted) lost some 50 a pass, which kept
+      // 33 to 60 passes going (51 to 137 s) for a candidate that cannot win.
+      if (bad_after < best_bad - std::floor(0.01 * best_bad))
         since_best_bad = 0;
-      } else {
+      else
         ++since_best_bad;
-      }
+      best_bad = std::min(best_bad, bad_after);
       const int n = int(mins.size());
       if (n > window && mins[size_t(n - 1)] < mins[size_t(n - 1 - window)] + 1e-3 && since_best_bad >= window)
         break;
@@ -410,6 +458,40 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       optimisation_passes();
     }
     r.seconds_untangle = std::chrono::duration<double>(Clock::now() - tu).count();
+  }
+  // Hexes valid at every corner whose trilinear map folds inside (a warped
+  // face): the scaled Jacobian cannot see them, and the patch that
+  // interpolates them fails certification (CGAL's pipe: 3 of 31 patches, one
+  // such hex each). Their vertices search again, now counting those hexes
+  // right after the inverted ones. Only at the end and only there: in the
+  // passes themselves the extra rule held back the blade's padded tip,
+  // which climbs out of inversion through such states (0 -> 2 inverted).
+  {
+    ctx.check_inside = true;
+    ctx.inside_floor = all_quality(mesh).minCoeff();
+    for (int round = 0; round < config.inside_rounds && !out_of_time("optimisation"); ++round) {
+      const std::vector<char> folded = all_folded_inside(mesh);
+      std::vector<char> active(size_t(nv), 0);
+      int count = 0;
+      // The folded hexes' vertices and the vertices of every hex around them:
+      // the fold is often held by a neighbour's corner.
+      for (int h = 0; h < nh; ++h)
+        if (folded[size_t(h)])
+          for (int c = 0; c < 8; ++c)
+            for (int g : s.vertex_hexes[size_t(mesh.H(h, c))])
+              for (int k = 0; k < 8; ++k) active[size_t(mesh.H(g, k))] = 1;
+      for (int v = 0; v < nv; ++v)
+        count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
+      if (round == 0) r.folded_inside_before = int(std::count(folded.begin(), folded.end(), 1));
+      if (count == 0) break;
+      for (const auto& cls : colours)
+        tbb::parallel_for(0, int(cls.size()), [&](int i) {
+          const int v = cls[size_t(i)];
+          if (active[size_t(v)] && !config.deadline.expired()) ctx.optimize_vertex(v, config.target);
+        });
+    }
+    const std::vector<char> folded = all_folded_inside(mesh);
+    r.folded_inside = int(std::count(folded.begin(), folded.end(), 1));
   }
   auto t2 = Clock::now();
 

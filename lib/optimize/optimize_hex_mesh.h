@@ -18,6 +18,9 @@
 // onto them (snap_features.h) and from then on slide along them.
 // 3. Inverted hexes that remain: the global untangler (untangle_hex_mesh.h),
 //    then step 2 again.
+// 3b. Hexes whose corners are valid but whose trilinear map folds inside (a
+//    warped face; quality/trilinear_jacobian.h): their vertices search once
+//    more, now with those hexes counted right after the inverted ones.
 // 4. The result names every hex that is still inverted (scaled Jacobian <= 0);
 //    nothing is hidden.
 #include <string>
@@ -60,6 +63,11 @@ struct OptimizeConfig {
   // After the local search: the global barrier untangler (untangle_hex_mesh.h)
   // when inverted hexes remain, then the local search again.
   bool untangle = true;
+  // Last: rounds of the search over the vertices of hexes that are valid at
+  // every corner but whose trilinear map is not proven positive inside
+  // (quality/trilinear_jacobian.h), counting those hexes right after the
+  // inverted ones (0: skip).
+  int inside_rounds = 5;
   // With input features given: hex-boundary creases (dihedral above
   // feature_angle) away from every input feature chain slide on the surface
   // instead of along themselves (the input is smooth there).
@@ -86,6 +94,9 @@ struct OptimizeResult {
   int feature_chains_short = 0;  // shorter than 5 boundary edges: below the mesh's resolution, ignored
   int feature_curve_vertices = 0;
   double max_boundary_distance = 0;  // max distance of a boundary vertex to the surface, after
+  // Hexes valid at their corners but not proven valid inside (trilinear det J;
+  // corner scaled Jacobian below 0.8), before and after the last phase.
+  int folded_inside_before = 0, folded_inside = 0;
   // The global untangler, when inverted hexes were left after the local search.
   bool untangle_ran = false;
   int untangle_inverted_before = 0, untangle_inverted_after = 0;

@@ -56,6 +56,9 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   hx.inverted = h.quality.inverted;
   for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && hx.inverted_ids.size() < 20; ++e)
     if (h.scaled_jacobian[e] <= 0) hx.inverted_ids.push_back(e);
+  hx.folded_inside = (long long)h.folded_inside.size();
+  for (size_t k = 0; k < h.folded_inside.size() && k < 20; ++k)
+    hx.folded_inside_ids.push_back(h.folded_inside[k]);
   hx.volume_error = h.fidelity.volume_error;
   hx.input_to_hex = h.fidelity.input_to_hex;
   hx.hex_to_input = h.fidelity.hex_to_input;

@@ -231,6 +231,14 @@ void quality_section(std::ostringstream& out, const RunReport& r) {
     for (size_t i = 0; i < r.hex->inverted_ids.size(); ++i) out << (i ? ", " : "") << r.hex->inverted_ids[i];
     out << "</code></p>";
   }
+  if (r.hex && r.hex->folded_inside && *r.hex->folded_inside > 0) {
+    out << "<p>" << *r.hex->folded_inside
+        << " hexes valid at their corners are not proven valid inside (trilinear det J); first ids in "
+           "hex.vtu: <code>";
+    for (size_t i = 0; i < r.hex->folded_inside_ids.size(); ++i)
+      out << (i ? ", " : "") << r.hex->folded_inside_ids[i];
+    out << "</code></p>";
+  }
   out << "</section>";
 }
 

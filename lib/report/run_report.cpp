@@ -172,6 +172,10 @@ nlohmann::json to_json(const RunReport& r) {
                  {{"min", number(sj.min)}, {"mean", number(sj.mean)}, {"histogram", histogram_json(sj.histogram)}}},
                 {"inverted", r.hex->inverted},
                 {"inverted_ids", r.hex->inverted_ids}};
+    if (r.hex->folded_inside) {
+      j["hex"]["folded_inside"] = *r.hex->folded_inside;
+      j["hex"]["folded_inside_ids"] = r.hex->folded_inside_ids;
+    }
     if (r.hex->volume_error || r.hex->input_to_hex || r.hex->hex_to_input)
       j["hex"]["fidelity"] = {{"volume_error", optional_number(r.hex->volume_error)},
                               {"input_to_hex", optional_number(r.hex->input_to_hex)},
@@ -432,6 +436,16 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       for (const json& id : *ids) {
         if (!id.is_number_integer()) rd.fail("hex.inverted_ids", "must hold integers");
         x.inverted_ids.push_back(id.get<long long>());
+      }
+    }
+    if (rd.maybe(*h, "folded_inside")) {
+      x.folded_inside = rd.integer(*h, "hex", "folded_inside");
+      if (const json* ids = rd.maybe(*h, "folded_inside_ids")) {
+        if (!ids->is_array()) rd.fail("hex.folded_inside_ids", "must be an array");
+        for (const json& id : *ids) {
+          if (!id.is_number_integer()) rd.fail("hex.folded_inside_ids", "must hold integers");
+          x.folded_inside_ids.push_back(id.get<long long>());
+        }
       }
     }
     if (const json* f = rd.maybe(*h, "fidelity")) {

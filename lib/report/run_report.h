@@ -72,6 +72,10 @@ struct HexReport {
   ScaledJacobianReport scaled_jacobian;
   long long inverted = 0;                // elements with scaled Jacobian <= 0
   std::vector<long long> inverted_ids;   // the first few of them (ids into hex.vtu)
+  // Valid at every corner, but the trilinear det J is not proven positive
+  // inside (quality/trilinear_jacobian.h); absent when not computed.
+  std::optional<long long> folded_inside;
+  std::vector<long long> folded_inside_ids;  // the first few of them
   // Fidelity to the input surface (sweep/hex_fidelity.h): |V_hex - V_input| /
   // V_input, and the one-sided distances input -> hex boundary and hex boundary
   // vertices -> input, relative to the input's bounding-box diagonal.

@@ -1,13 +1,14 @@
 #include "sweep/hexmesh_from_layouts.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <chrono>
 #include <sstream>
 
-#include <tbb/parallel_invoke.h>
-
 #include "geometry/feature_curves.h"
 #include "quality/compute_base_complex.h"
+#include "quality/trilinear_jacobian.h"
 
 namespace hexsweep {
 
@@ -96,6 +97,7 @@ HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const
       [&] {
         r.scaled_jacobian = scaled_jacobians(r.mesh);
         r.quality = summarize_quality(r.scaled_jacobian);
+        r.folded_inside = hexes_folded_inside(r.mesh, r.scaled_jacobian);
         r.aspect = summarize_aspect(r.mesh);
         r.shear = sweep_shear(r.mesh, r.sweep.hex_layer, r.sweep.n_w);
       },

@@ -35,6 +35,9 @@ struct HexStageResult {
   int feature_chains = 0, feature_corners = 0;  // detected on the input (snapping: see optimization)
   Eigen::VectorXd scaled_jacobian;  // per hex, lib/quality (Verdict)
   QualitySummary quality;
+  // Hexes valid at their corners whose trilinear det J is not proven positive
+  // inside (quality/trilinear_jacobian.h): their patches cannot be certified.
+  std::vector<int> folded_inside;
   BaseComplex base_complex;
   HexFidelity fidelity;
   AspectSummary aspect;      // Verdict hex aspect ratio (quality/hex_aspect.h)

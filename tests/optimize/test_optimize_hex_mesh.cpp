@@ -3,11 +3,12 @@
 
 #include <random>
 
+#include "geometry/feature_curves.h"
 #include "optimize/hex_objective.h"
 #include "optimize/hex_structure.h"
-#include "geometry/feature_curves.h"
 #include "optimize/optimize_hex_mesh.h"
 #include "quality/scaled_jacobian.h"
+#include "quality/trilinear_jacobian.h"
 #include "shapes/procedural.h"
 
 namespace hexsweep {
@@ -234,6 +235,50 @@ TEST(OptimizeHexMesh, NoEdgeCollapsesBelowTheGuard) {
       EXPECT_LT(min_edge_shrink(b, start.V), 0.01) << "without the guard an edge collapses";
     }
   }
+}
+
+int folded_inside(const HexMesh& m) {
+  int n = 0;
+  for (int h = 0; h < m.H.rows(); ++h) {
+    Vec3 p[8];
+    for (int c = 0; c < 8; ++c) p[c] = m.V.row(m.H(h, c)).transpose();
+    n += hex_quality(p) > 0 && !trilinear_jacobian_certified(p);
+  }
+  return n;
+}
+
+// The centre hex of a 3 x 3 x 3 grid (its 8 corners are the grid's interior
+// vertices) moved into a hex that is valid at every corner (corner scaled
+// Jacobian 0.33; every hex of the grid above 0.14) but folds inside (det J
+// -8e-4 of a unit cell; found by a random search). The corner measure sees
+// nothing wrong; the last phase (OptimizeConfig::inside_rounds) unfolds it,
+// alone (no smoothing, passes or untangler) and within the whole optimiser.
+TEST(OptimizeHexMesh, UnfoldsAHexThatIsValidAtItsCorners) {
+  const Vec3 offset[8] = {Vec3(0.377, -0.308, 0.45),    Vec3(0.231, 0.02, -0.472),
+                          Vec3(-0.059, 0.084, -0.458),  Vec3(-0.177, -0.083, 0.257),
+                          Vec3(0.413, -0.289, -0.469),  Vec3(0.029, -0.215, 0.162),
+                          Vec3(-0.036, -0.071, -0.297), Vec3(0.451, -0.306, -0.385)};
+  HexMesh start = box_grid(3, 3.0);
+  const int centre = 1 + 3 * (1 + 3 * 1);
+  for (int c = 0; c < 8; ++c) start.V.row(start.H(centre, c)) += offset[c].transpose();
+  ASSERT_EQ((scaled_jacobians(start).array() <= 0).count(), 0);
+  ASSERT_EQ(folded_inside(start), 1);
+  OptimizeConfig last_phase_only;
+  last_phase_only.smoothing_iterations = 0;
+  last_phase_only.optimization_passes = 0;
+  last_phase_only.untangle = false;
+  for (const OptimizeConfig& config : {last_phase_only, OptimizeConfig{}}) {
+    HexMesh m = start;
+    const OptimizeResult r = optimize_hex_mesh(m, nullptr, config);
+    EXPECT_EQ(r.inverted, 0);
+    EXPECT_EQ(r.folded_inside, 0);
+    EXPECT_EQ(folded_inside(m), 0);
+  }
+  OptimizeConfig none = last_phase_only;
+  none.inside_rounds = 0;
+  HexMesh m = start;
+  const OptimizeResult r = optimize_hex_mesh(m, nullptr, none);
+  EXPECT_EQ(r.folded_inside, 1) << "without the phase the fold stays, and the result says so";
 }
 }  // namespace
 }  // namespace hexsweep

@@ -213,6 +213,8 @@ inline RunReport sample_report(const HexMesh& mesh, int blocks, int singular_edg
   h.scaled_jacobian.histogram.counts = {0, 0, 0, 0, 0, 0, e * 4 / 100, e * 9 / 100, e * 17 / 100, e * 28 / 100,
                                         e - e * 4 / 100 - e * 9 / 100 - e * 17 / 100 - e * 28 / 100};
   h.inverted = 0;
+  h.folded_inside = 2;
+  h.folded_inside_ids = {41, 977};
   h.untangle = HexReport::Untangle{3, 0, 17, 2411, {612, 2411}, 0.84};
   r.hex = h;
   r.base_complex = BaseComplexReport{blocks, singular_edges, 6, 8, {}};

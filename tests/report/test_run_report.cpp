@@ -33,6 +33,9 @@ TEST(RunReport, RoundTripIsExact) {
   EXPECT_EQ(back.hex->scaled_jacobian.min, 0.5432);
   EXPECT_EQ(back.hex->scaled_jacobian.histogram.counts, r.hex->scaled_jacobian.histogram.counts);
   EXPECT_EQ(back.input->file, "models/u_tube & <friends>.off");
+  ASSERT_TRUE(back.hex->folded_inside);
+  EXPECT_EQ(*back.hex->folded_inside, 2);
+  EXPECT_EQ(back.hex->folded_inside_ids, (std::vector<long long>{41, 977}));
   ASSERT_TRUE(back.hex->untangle);
   EXPECT_EQ(back.hex->untangle->region_vertices, (std::vector<int>{612, 2411}));
   EXPECT_EQ(back.hex->untangle->seconds, 0.84);

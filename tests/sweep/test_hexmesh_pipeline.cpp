@@ -122,6 +122,8 @@ TEST(HexmeshPipeline, CgalUBlockFollowsItsCreases) {
   // could not certify. The assembled mesh's worst edge ratio is 7.6; with
   // the guard 127.
   EXPECT_LT(h.aspect.edge_ratio_max, 1000);
+  // Every hex is valid inside too (trilinear det J), not only at its corners.
+  EXPECT_TRUE(h.folded_inside.empty());
 }
 
 }  // namespace
