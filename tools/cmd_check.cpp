@@ -108,6 +108,11 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
   js["histogram"] = {{"bin_edges", q.bin_edges}, {"counts", q.histogram}};
   js["worst"] = nlohmann::json::array();
   for (int h : q.worst) js["worst"].push_back({{"hex", h}, {"value", sj[h]}});
+  j["folded_inside"] = {{"definition",
+                         "valid at the 8 corners, but the trilinear det J is not proven positive inside (a "
+                         "non-positive one of its 27 Bernstein coefficients)"},
+                        {"count", folded.size()},
+                        {"first", hx.folded_inside_ids}};
 
   std::ostringstream out;
   out << "file: " << path << "\n";
@@ -121,6 +126,12 @@ void check_hex_file(const std::string& path, const CheckOutputs& outputs) {
     out << "; worst:";
     for (int h : q.worst)
       if (sj[h] <= 0) out << " " << h << " (" << fmt(sj[h]) << ")";
+  }
+  out << "\n";
+  out << "valid at the corners but not proven valid inside (trilinear det J): " << folded.size();
+  if (!folded.empty()) {
+    out << "; first:";
+    for (long long h : hx.folded_inside_ids) out << " " << h;
   }
   out << "\n";
 

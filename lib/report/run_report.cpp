@@ -431,23 +431,20 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
     x.scaled_jacobian.histogram =
         rd.histogram(rd.need(sj, "hex.scaled_jacobian", "histogram"), "hex.scaled_jacobian.histogram");
     x.inverted = rd.integer(*h, "hex", "inverted");
-    if (const json* ids = rd.maybe(*h, "inverted_ids")) {
-      if (!ids->is_array()) rd.fail("hex.inverted_ids", "must be an array");
-      for (const json& id : *ids) {
-        if (!id.is_number_integer()) rd.fail("hex.inverted_ids", "must hold integers");
-        x.inverted_ids.push_back(id.get<long long>());
+    // An optional array of hex ids hex.<key>.
+    auto ids = [&](const char* key, std::vector<long long>& out) {
+      const json* a = rd.maybe(*h, key);
+      if (!a) return;
+      const std::string where = std::string("hex.") + key;
+      if (!a->is_array()) rd.fail(where, "must be an array");
+      for (const json& id : *a) {
+        if (!id.is_number_integer()) rd.fail(where, "must hold integers");
+        out.push_back(id.get<long long>());
       }
-    }
-    if (rd.maybe(*h, "folded_inside")) {
-      x.folded_inside = rd.integer(*h, "hex", "folded_inside");
-      if (const json* ids = rd.maybe(*h, "folded_inside_ids")) {
-        if (!ids->is_array()) rd.fail("hex.folded_inside_ids", "must be an array");
-        for (const json& id : *ids) {
-          if (!id.is_number_integer()) rd.fail("hex.folded_inside_ids", "must hold integers");
-          x.folded_inside_ids.push_back(id.get<long long>());
-        }
-      }
-    }
+    };
+    ids("inverted_ids", x.inverted_ids);
+    if (rd.maybe(*h, "folded_inside")) x.folded_inside = rd.integer(*h, "hex", "folded_inside");
+    ids("folded_inside_ids", x.folded_inside_ids);
     if (const json* f = rd.maybe(*h, "fidelity")) {
       x.volume_error = rd.opt_real(*f, "hex.fidelity", "volume_error");
       x.input_to_hex = rd.opt_real(*f, "hex.fidelity", "input_to_hex");

@@ -37,6 +37,7 @@ TEST(CliCheck, OGridInVtuAndMeshGivesFiveBlocks) {
     EXPECT_EQ(j["base_complex"]["interior_singular_edges"]["by_valence"]["3"], 12);
     EXPECT_EQ(j["scaled_jacobian"]["inverted"], 0);
     EXPECT_GT(j["scaled_jacobian"]["min"].get<double>(), 0.5);
+    EXPECT_EQ(j["folded_inside"]["count"], 0);  // an O-grid of a cylinder is valid inside too
     int total = 0;
     for (int c : j["scaled_jacobian"]["histogram"]["counts"]) total += c;
     EXPECT_EQ(total, m.H.rows());
@@ -64,6 +65,34 @@ TEST(CliCheck, InvertedHexGivesQualityExitCodeAndNamesIt) {
   EXPECT_TRUE(listed);
   EXPECT_EQ(j["exit_code"], 5);
   EXPECT_EQ(j["base_complex"]["blocks"], 1);  // structure is still reported
+}
+
+// The centre hex of a 3 x 3 x 3 box moved to a shape valid at every corner
+// that folds inside (tests/optimize: UnfoldsAHexThatIsValidAtItsCorners):
+// the scaled Jacobian passes it, the trilinear test names it; the exit code
+// stays 0 (no hex is inverted by the Verdict measure).
+TEST(CliCheck, NamesAHexFoldedInsideThatTheCornersPass) {
+  Sandbox box("folded");
+  HexMesh m = test::structured_box(3, 3, 3);
+  const Eigen::RowVector3d offset[8] = {
+      {0.377, -0.308, 0.45},   {0.231, 0.02, -0.472},  {-0.059, 0.084, -0.458},  {-0.177, -0.083, 0.257},
+      {0.413, -0.289, -0.469}, {0.029, -0.215, 0.162}, {-0.036, -0.071, -0.297}, {0.451, -0.306, -0.385}};
+  const int h = 13;
+  // The offsets are in the hex's own edge frame (an affine map keeps both
+  // the corner signs and the fold).
+  const Eigen::RowVector3d o = m.V.row(m.H(h, 0)), ex = m.V.row(m.H(h, 1)) - o, ey = m.V.row(m.H(h, 3)) - o,
+                           ez = m.V.row(m.H(h, 4)) - o;
+  for (int c = 0; c < 8; ++c) m.V.row(m.H(h, c)) += offset[c](0) * ex + offset[c](1) * ey + offset[c](2) * ez;
+  const std::string file = box.path("folded.vtu"), json = box.path("folded.json");
+  write_hex_mesh(file, m);
+  const CliResult r = box.run("check '" + file + "' --json '" + json + "'");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("not proven valid inside (trilinear det J): 1; first: 13"), std::string::npos)
+      << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["scaled_jacobian"]["inverted"], 0);
+  EXPECT_EQ(j["folded_inside"]["count"], 1);
+  EXPECT_EQ(j["folded_inside"]["first"], nlohmann::json::array({13}));
 }
 
 TEST(CliCheck, BadInputGivesOneLineAndExitCode2) {
