@@ -57,7 +57,8 @@ double mean_edge_at(const HexMesh& mesh, const HexStructure& s, int v) {
 }
 
 // Hexes whose corner scaled Jacobian is at least this are taken as valid
-// inside without the trilinear test (it costs three corner evaluations).
+// inside without the trilinear test (27 triple products where the scaled
+// Jacobian takes 9).
 // The highest corner value of a hex found folded inside, over CGAL's pipe,
 // the blade and the kitten, was 0.63.
 constexpr double kInteriorCheckBelow = 0.8;
@@ -378,8 +379,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     int best_bad = std::numeric_limits<int>::max(), since_best_bad = 0;
     for (int pass = 0; pass < config.optimization_passes && !out_of_time("optimisation"); ++pass) {
       const Eigen::VectorXd q = all_quality(mesh);
-      // The vertices of bad hexes (below target, or not proven valid inside),
-      // and one ring more: a bad hex next to the
+      // The vertices of bad hexes, and one ring more: a bad hex next to the
       // surface or a cap often needs its neighbours to make room before its
       // own vertices can move. Each vertex asks its own hexes (no two threads
       // write one entry).
@@ -425,8 +425,9 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
       mins.push_back(after);
       // A new low counts as progress when it is at least 1 % below the best
       // so far (any drop below 100): a hopeless screening candidate of CGAL's
-      // pipe (13,000 bad hexes, 201 inverted) lost some 50 a pass, which kept
-      // 33 to 60 passes going (51 to 137 s) for a candidate that cannot win.
+      // pipe (13,000 bad hexes, 201 inverted) lost some 50 a pass and kept
+      // 33 passes going (51 s; 60 passes when a new rule slowed it further),
+      // for a candidate that cannot win.
       if (bad_after < best_bad - std::floor(0.01 * best_bad))
         since_best_bad = 0;
       else
