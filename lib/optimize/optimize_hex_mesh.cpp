@@ -249,19 +249,6 @@ Eigen::VectorXd all_quality(const HexMesh& mesh) {
   return q;
 }
 
-// Per hex: 1 if its corners are valid but its trilinear det J is not proven
-// positive (trilinear_jacobian.h).
-std::vector<char> all_folded_inside(const HexMesh& mesh) {
-  std::vector<char> u(size_t(mesh.H.rows()), 0);
-  tbb::parallel_for(0, int(mesh.H.rows()), [&](int h) {
-    Vec3 p[8];
-    for (int c = 0; c < 8; ++c) p[c] = mesh.V.row(mesh.H(h, c)).transpose();
-    const double q = hex_quality(p);
-    u[size_t(h)] = q > 0 && q < kInteriorCheckBelow && !trilinear_jacobian_certified(p);
-  });
-  return u;
-}
-
 }  // namespace
 
 OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config,
@@ -469,30 +456,29 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   // which climbs out of inversion through such states (0 -> 2 inverted).
   {
     ctx.check_inside = true;
-    ctx.inside_floor = all_quality(mesh).minCoeff();
+    const Eigen::VectorXd q = all_quality(mesh);
+    ctx.inside_floor = q.minCoeff();
+    std::vector<int> folded = hexes_folded_inside(mesh, q, kInteriorCheckBelow);
     for (int round = 0; round < config.inside_rounds && !out_of_time("optimisation"); ++round) {
-      const std::vector<char> folded = all_folded_inside(mesh);
-      std::vector<char> active(size_t(nv), 0);
-      int count = 0;
       // The folded hexes' vertices and the vertices of every hex around them:
       // the fold is often held by a neighbour's corner.
-      for (int h = 0; h < nh; ++h)
-        if (folded[size_t(h)])
-          for (int c = 0; c < 8; ++c)
-            for (int g : s.vertex_hexes[size_t(mesh.H(h, c))])
-              for (int k = 0; k < 8; ++k) active[size_t(mesh.H(g, k))] = 1;
+      std::vector<char> active(size_t(nv), 0);
+      for (int h : folded)
+        for (int c = 0; c < 8; ++c)
+          for (int g : s.vertex_hexes[size_t(mesh.H(h, c))])
+            for (int k = 0; k < 8; ++k) active[size_t(mesh.H(g, k))] = 1;
+      int count = 0;
       for (int v = 0; v < nv; ++v)
         count += active[size_t(v)] && s.mobility[size_t(v)] != VertexMobility::fixed;
-      if (round == 0) r.folded_inside_before = int(std::count(folded.begin(), folded.end(), 1));
       if (count == 0) break;
       for (const auto& cls : colours)
         tbb::parallel_for(0, int(cls.size()), [&](int i) {
           const int v = cls[size_t(i)];
           if (active[size_t(v)] && !config.deadline.expired()) ctx.optimize_vertex(v, config.target);
         });
+      folded = hexes_folded_inside(mesh, all_quality(mesh), kInteriorCheckBelow);
     }
-    const std::vector<char> folded = all_folded_inside(mesh);
-    r.folded_inside = int(std::count(folded.begin(), folded.end(), 1));
+    r.folded_inside = int(folded.size());
   }
   auto t2 = Clock::now();
 

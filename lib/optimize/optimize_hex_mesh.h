@@ -95,8 +95,8 @@ struct OptimizeResult {
   int feature_curve_vertices = 0;
   double max_boundary_distance = 0;  // max distance of a boundary vertex to the surface, after
   // Hexes valid at their corners but not proven valid inside (trilinear det J;
-  // corner scaled Jacobian below 0.8), before and after the last phase.
-  int folded_inside_before = 0, folded_inside = 0;
+  // corner scaled Jacobian below 0.8), after the last phase.
+  int folded_inside = 0;
   // The global untangler, when inverted hexes were left after the local search.
   bool untangle_ran = false;
   int untangle_inverted_before = 0, untangle_inverted_after = 0;

@@ -4,11 +4,13 @@
 
 namespace hexsweep {
 
-std::vector<int> hexes_folded_inside(const HexMesh& mesh, const Eigen::VectorXd& scaled_jacobian) {
+std::vector<int> hexes_folded_inside(const HexMesh& mesh, const Eigen::VectorXd& scaled_jacobian,
+                                     double below) {
   const int nh = int(mesh.H.rows());
   std::vector<char> folded(size_t(nh), 0);
   tbb::parallel_for(0, nh, [&](int h) {
-    if (!(scaled_jacobian[h] > 0)) return;  // inverted: counted as such, not here
+    // Inverted ones are counted as such; from `below` up the caller takes them as valid.
+    if (!(scaled_jacobian[h] > 0 && scaled_jacobian[h] < below)) return;
     Vec3 p[8];
     for (int c = 0; c < 8; ++c) p[c] = mesh.V.row(mesh.H(h, c)).transpose();
     folded[size_t(h)] = !trilinear_jacobian_certified(p);

@@ -18,11 +18,13 @@
 //     0 when all vanish), so the value does not depend on the hex's size.
 //   bool trilinear_jacobian_certified(p)
 //     The smallest coefficient is above 1e-12 of the largest.
-//   std::vector<int> hexes_folded_inside(mesh, scaled_jacobian)
-//     Every hex valid at its corners that is not certified (for the report).
+//   std::vector<int> hexes_folded_inside(mesh, scaled_jacobian, below)
+//     The hexes valid at their corners that are not certified (all of them
+//     for the report; the optimiser passes `below` to skip good ones).
 // Inline: the optimiser calls it on every trial position of a vertex.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "mesh/meshes.h"
@@ -80,13 +82,10 @@ inline bool trilinear_jacobian_certified(const Vec3* p) {
   return trilinear_jacobian_bernstein_min(p) > 1e-12;
 }
 
-}  // namespace hexsweep
-
-namespace hexsweep {
-
-// The hexes of `mesh` valid at their corners (scaled_jacobian > 0, one value
-// per hex as from scaled_jacobians) whose trilinear det J is not proven
-// positive inside: each is checked, whatever its corner value. Ascending ids.
-std::vector<int> hexes_folded_inside(const HexMesh& mesh, const Eigen::VectorXd& scaled_jacobian);
+// The hexes of `mesh` valid at their corners (0 < scaled_jacobian < below,
+// one value per hex as from scaled_jacobians) whose trilinear det J is not
+// proven positive inside. Ascending ids.
+std::vector<int> hexes_folded_inside(const HexMesh& mesh, const Eigen::VectorXd& scaled_jacobian,
+                                     double below = std::numeric_limits<double>::infinity());
 
 }  // namespace hexsweep
