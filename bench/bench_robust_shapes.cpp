@@ -1,13 +1,11 @@
-// bench_robust_shapes [OUTDIR] [--defaults] [--only NAME] [--branching]: the procedural shapes of the
-// robust sweep core (shapes/swept_solid.h; issue 12), or with --branching those
-// of the generalized sweep (splits and merges; issue 13), through the whole
-// `hexsweep run` pipeline, each with the config a user would write (flat end
-// face to flat end face, tip to tip). Writes OUTDIR/NAME.off and
-// OUTDIR/NAME.json (so the CLI can rerun them), the run into OUTDIR/NAME/, and
-// prints one table row per shape from its report: hexes, inverted, scaled
-// Jacobian min / mean, hex aspect ratio, volume error, input->hex distance,
-// patches certified, end styles, time. --defaults also runs each without a
-// config (the automatic constraint search).
+// bench_robust_shapes [OUTDIR] [--defaults] [--only NAME] [--branching | --cuts]: the procedural shapes of
+// the robust sweep core (shapes/swept_solid.h; issue 12), or with --branching those of the generalized sweep
+// (splits and merges; issue 13), or with --cuts those of sweeps closed across cuts (issue 15), through the
+// whole `hexsweep run` pipeline, each with the config a user would write (flat end face to flat end face, tip
+// to tip). Writes OUTDIR/NAME.off and OUTDIR/NAME.json (so the CLI can rerun them), the run into
+// OUTDIR/NAME/, and prints one table row per shape from its report: hexes, inverted, scaled Jacobian min /
+// mean, hex aspect ratio, volume error, input->hex distance, patches certified, end styles, time. --defaults
+// also runs each without a config (the automatic constraint search).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -26,10 +24,11 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 && argv[1][0] != '-' ? argv[1] : "robust-shapes";
   bool defaults = false;
   std::string only;  // --only NAME: just that shape
-  bool branching = false;
+  bool branching = false, cuts = false;
   for (int i = 1; i < argc; ++i) {
     defaults = defaults || std::string(argv[i]) == "--defaults";
     branching = branching || std::string(argv[i]) == "--branching";
+    cuts = cuts || std::string(argv[i]) == "--cuts";
     if (std::string(argv[i]) == "--only" && i + 1 < argc) only = argv[++i];
   }
   std::filesystem::create_directories(dir);
@@ -37,7 +36,10 @@ int main(int argc, char** argv) {
       "| shape | config | exit | hexes | inverted | SJ min / mean | aspect mean / max | shear mean / max "
       "(deg) | volume error %% | input->hex %% | patches | ends | time s |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
-  for (const shapes::RobustShape& s : branching ? shapes::branching_shapes() : shapes::robust_shapes()) {
+  const std::vector<shapes::RobustShape> list = cuts        ? shapes::cut_shapes()
+                                                : branching ? shapes::branching_shapes()
+                                                            : shapes::robust_shapes();
+  for (const shapes::RobustShape& s : list) {
     if (!only.empty() && s.name != only) continue;
     const std::string off = dir + "/" + s.name + ".off", json = dir + "/" + s.name + ".json";
     write_surface(off, s.surface);

@@ -100,6 +100,10 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
       x.resolution = {res.n_u, res.n_v, res.n_ring};
       x.start = s.start_event < 0 ? "min" : event_name(s.start_event);
       x.end = s.end_event < 0 ? "max" : event_name(s.end_event);
+      for (const SweepClosure& c : b.closures) {
+        if (c.to == int(i)) x.start = "cut " + c.where;
+        if (c.from == int(i)) x.end = "cut " + c.where;
+      }
       xb.branches.push_back(x);
     }
     for (size_t e = 0; e < b.structure.events.size(); ++e) {

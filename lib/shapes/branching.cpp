@@ -183,4 +183,14 @@ SurfaceMesh hand_shape(double cell) {
   return capsule_union(c, 0.08, cell);
 }
 
+SurfaceMesh theta_shape(double cell) {
+  const double w = 2.0, h = 1.5, r = 0.4;
+  return capsule_union({{Vec3(-w, h, 0), Vec3(w, h, 0), r},
+                        {Vec3(-w, -h, 0), Vec3(w, -h, 0), r},
+                        {Vec3(-w, -h, 0), Vec3(-w, h, 0), r},
+                        {Vec3(w, -h, 0), Vec3(w, h, 0), r},
+                        {Vec3(-w, 0, 0), Vec3(w, 0, 0), r}},
+                       0.08, cell);
+}
+
 }  // namespace hexsweep::shapes

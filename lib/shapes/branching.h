@@ -1,5 +1,5 @@
 #pragma once
-// Branching procedural shapes (Y, hand) for the saddle tests: the smooth union
+// Branching procedural shapes (Y, hand, theta) for the saddle tests: the smooth union
 // of capsules, polygonised by marching tetrahedra on a grid. CGAL is not
 // linked to this module, so the polygoniser is written here.
 #include <vector>
@@ -30,5 +30,11 @@ SurfaceMesh y_shape(double cell = 0.08);
 // Hand-like shape: a palm (flattened chain of capsules along z, z in [0, 2]),
 // four fingers up from the palm top and a thumb to the side.
 SurfaceMesh hand_shape(double cell = 0.08);
+
+// Theta shape (genus 2) in the plane z = 0: a rounded rectangle loop of bars
+// (x in [-2, 2], y in [-1.5, 1.5], radius 0.4) with a middle bar along y = 0
+// joining its two sides: two holes, each opened by one cut across the top or
+// the bottom bar.
+SurfaceMesh theta_shape(double cell = 0.08);
 
 }  // namespace hexsweep::shapes

@@ -1,10 +1,11 @@
 #include "shapes/robust_shapes.h"
 
-#include "shapes/branching.h"
-#include "shapes/procedural.h"
-
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
+#include "shapes/branching.h"
+#include "shapes/procedural.h"
 #include "shapes/swept_solid.h"
 
 namespace hexsweep::shapes {
@@ -76,6 +77,37 @@ std::vector<RobustShape> branching_shapes() {
                              {"ball": {"center": [0.39, 0, 3.9], "radius": 0.3}},
                              {"ball": {"center": [1.17, 0, 3.4], "radius": 0.3}},
                              {"ball": {"center": [-2.2, 0, 2.0], "radius": 0.33}}]})"});
+  return out;
+}
+
+}  // namespace hexsweep::shapes
+
+namespace hexsweep::shapes {
+
+std::vector<RobustShape> cut_shapes() {
+  std::vector<RobustShape> out;
+  out.push_back(
+      {"theta", theta_shape(0.08),
+       R"({"description": "one cut across the top bar, one across the bottom bar, u = 0 on their x < 0 sides",
+                     "cuts": [{"point": [0, 1.5, 0], "normal": [1, 0, 0], "radius": 0.8},
+                              {"point": [0, -1.5, 0], "normal": [1, 0, 0], "radius": 0.8}]})"});
+  // A ring of 16 capsules (radius 0.6 around a circle of radius 3 in z = 0)
+  // with arms out of its outer side at -60 and +60 degrees.
+  std::vector<Capsule> ring;
+  const int n = 16;
+  auto at = [](double degrees, double radius) {
+    const double a = degrees * kPi / 180;
+    return Vec3(radius * std::cos(a), radius * std::sin(a), 0);
+  };
+  for (int i = 0; i < n; ++i) ring.push_back({at(360.0 * i / n, 3), at(360.0 * (i + 1) / n, 3), 0.6});
+  for (double a : {-60.0, 60.0}) ring.push_back({at(a, 3), at(a, 4.6), 0.45});
+  const Vec3 lo = at(-60, 4.95), hi = at(60, 4.95);
+  std::ostringstream cfg;
+  cfg << R"({"description": "cut across the ring at +x, u = 0 on its y < 0 side; the arm at -60 degrees a minimum, the one at +60 a maximum",)"
+      << R"( "cuts": [{"point": [3, 0, 0], "normal": [0, 1, 0], "radius": 1.2}],)"
+      << R"( "min": [{"ball": {"center": [)" << lo.x() << ", " << lo.y() << R"(, 0], "radius": 0.5}}],)"
+      << R"( "max": [{"ball": {"center": [)" << hi.x() << ", " << hi.y() << R"(, 0], "radius": 0.5}}]})";
+  out.push_back({"armed_ring", capsule_union(ring, 0.08, 0.09), cfg.str()});
   return out;
 }
 

@@ -43,3 +43,17 @@ namespace hexsweep::shapes {
 std::vector<RobustShape> branching_shapes();
 
 }  // namespace hexsweep::shapes
+
+namespace hexsweep::shapes {
+
+// The procedural shapes of sweeps closed across cuts (issue 15), with configs:
+//   theta:        theta_shape (genus 2), one cut across the top bar and one
+//                 across the bottom bar, both with u = 0 on their x < 0 side:
+//                 the sweep merges at the left side and splits at the right;
+//   armed_ring:   flat torus with two stub arms sticking out of its outer
+//                 side, cut across the ring between them; one arm's tip a
+//                 minimum, the other's a maximum: the loop takes a merge
+//                 and a split of equal size.
+std::vector<RobustShape> cut_shapes();
+
+}  // namespace hexsweep::shapes

@@ -1,7 +1,6 @@
 #include "sweep/branching_sweep.h"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,7 +9,9 @@
 #include <sstream>
 
 #include "mesh/error.h"
+#include "skeleton2d/layout_topology.h"
 #include "skeleton2d/rotate_layout.h"
+#include "sweep/closed_sweep.h"
 #include "sweep/conforming_sizes.h"
 #include "sweep/layer_sampling.h"
 #include "sweep/orient_hexes.h"
@@ -87,9 +88,10 @@ struct EventPlan {
 
 }  // namespace
 
-BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMesh& tets, const Eigen::VectorXd& u,
-                               const SurfaceProjector& projector, const LayoutConfig& layout,
-                               const AssembleConfig& assemble) {
+BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMesh& tets,
+                               const Eigen::VectorXd& u, const SurfaceProjector& projector,
+                               const LayoutConfig& layout, const AssembleConfig& assemble,
+                               const std::vector<SweepCut>& cuts) {
   auto t0 = Clock::now();
   BranchingSweep out;
   out.summary.structure = sweep_structure(levels, tets, u);
@@ -122,6 +124,40 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
   }
   const SweepStructure& S = out.summary.structure;
   const int nb = int(S.branches.size());
+
+  // Closures: per cut, the branch that starts next to its disk and the one
+  // that ends next to it (their end slices' centroids nearest to the disk,
+  // within the disk's own radius).
+  std::vector<int> closure_at_start(size_t(nb), -1), closure_at_end(size_t(nb), -1);
+  for (size_t k = 0; k < cuts.size(); ++k) {
+    const SweepCut& cut = cuts[k];
+    if (cut.disk.rows() == 0) throw InternalError("branching_sweep: " + cut.where + " has no disk");
+    const Vec3 middle = cut.disk.colwise().mean().transpose();
+    const double radius = (cut.disk.rowwise() - middle.transpose()).rowwise().norm().maxCoeff();
+    auto distance = [&](const std::array<int, 2>& lc) {
+      const Vec3 x = centroid(levels[size_t(lc[0])].components[size_t(lc[1])]);
+      return (cut.disk.rowwise() - x.transpose()).rowwise().norm().minCoeff();
+    };
+    SweepClosure c;
+    c.where = cut.where;
+    double d_to = 1e300, d_from = 1e300;
+    for (int b = 0; b < nb; ++b) {
+      const SweepBranch& br = S.branches[size_t(b)];
+      if (br.start_event < 0 && closure_at_start[size_t(b)] < 0 && distance(br.slices.front()) < d_to)
+        d_to = distance(br.slices.front()), c.to = b;
+      if (br.end_event < 0 && closure_at_end[size_t(b)] < 0 && distance(br.slices.back()) < d_from)
+        d_from = distance(br.slices.back()), c.from = b;
+    }
+    if (c.to < 0 || c.from < 0 || d_to > radius || d_from > radius)
+      throw TopologyError(cut.where + ": no level set " +
+                          std::string(c.to < 0 || d_to > radius ? "starts" : "ends") +
+                          " next to the cut (the sweep does not run around the handle it opens)");
+    if (c.to == c.from)
+      throw InternalError("branching_sweep: one branch runs around " + cut.where + " on its own");
+    closure_at_start[size_t(c.to)] = int(k);
+    closure_at_end[size_t(c.from)] = int(k);
+    out.summary.closures.push_back(c);
+  }
 
   // Slices per branch, thinned next to the events.
   out.slices.resize(size_t(nb));
@@ -324,6 +360,12 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       else plan_cut(int(ei));
     }
 
+  // Each cut: the quarter turn by which the first layouts of the branch that
+  // starts there meet the last ones of the branch that ends there.
+  for (SweepClosure& c : out.summary.closures)
+    c.rotation = closing_rotation(corner_xyz(corners[size_t(c.to)].stats.chains.smoothed.front(), 0),
+                                  corner_xyz(corners[size_t(c.from)].stats.chains.smoothed.back(), 0));
+
   // One integer problem for all sizes.
   std::vector<SizeTarget> targets(static_cast<size_t>(nb));
   std::vector<double> rings;
@@ -352,7 +394,24 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
     for (int t : P.part_turn) j.part_turned.push_back(char(t % 2 == 1));
     sj.push_back(j);
   }
-  const std::vector<std::array<int, 2>> sizes = solve_conforming_sizes(targets, sj);
+  // A closure ties two layouts one to one (turned: n_u of one is n_v of the other).
+  for (const SweepClosure& c : out.summary.closures) {
+    SizeJunction j;
+    j.whole = c.from;
+    j.parts = {c.to};
+    j.part_turned = {char(c.rotation % 2 == 1)};
+    sj.push_back(j);
+  }
+  std::vector<std::array<int, 2>> sizes;
+  try {
+    sizes = solve_conforming_sizes(targets, sj);
+  } catch (const TopologyError& err) {
+    if (cuts.empty()) throw;
+    throw TopologyError(std::string(err.what()) +
+                        ": with cuts, a loop around a cut must get back every cell a split takes off it (a "
+                        "part that leaves the loop and ends at a maximum needs another that joins it from a "
+                        "minimum); leave such regions out or put them on the loop");
+  }
   for (const SizeTarget& t : targets) out.summary.target.push_back({t.u, t.v});
   const int n_ring = layout.resolution.n_ring > 0 ? layout.resolution.n_ring
                                                   : std::max(1, int(std::lround(median(rings))));
@@ -381,10 +440,20 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
   AssembleConfig ac = assemble;
   ac.n_w = 0;  // every branch its own count from its length
   std::vector<SweepHexes> parts(static_cast<size_t>(nb));
-  for (int b = 0; b < nb; ++b) {
+  // A branch that ends at a cut gets the first layout of the branch that
+  // starts there as its last.
+  for (const SweepClosure& c : out.summary.closures)
+    append_closing_layout(out.layouts[size_t(c.from)],
+                          rotate_layout(out.layouts[size_t(c.to)].front(), c.rotation), ac);
+  auto open_at = [&](int b, int end) {
     const SweepBranch& br = S.branches[size_t(b)];
+    return end == 0 ? br.start_event >= 0 || closure_at_start[size_t(b)] >= 0
+                    : br.end_event >= 0 || closure_at_end[size_t(b)] >= 0;
+  };
+  for (int b = 0; b < nb; ++b) {
     try {
-      parts[size_t(b)] = assemble_chain(out.layouts[size_t(b)], &projector, ac, {br.start_event >= 0, br.end_event >= 0});
+      parts[size_t(b)] =
+          assemble_chain(out.layouts[size_t(b)], &projector, ac, {open_at(b, 0), open_at(b, 1)});
     } catch (const Error& err) {
       throw TopologyError(branch_name(b) + ": " + err.what());
     }
@@ -490,12 +559,42 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
   }
   R.n_w = total_layers;
   R.body_layers = total_layers;
+  // Closures: the last layer of the branch that ends at a cut is merged into
+  // the first layer of the branch that starts there; the cut's quads stay a
+  // block boundary.
+  if (!out.summary.closures.empty()) {
+    std::vector<int> from, to;
+    std::vector<Eigen::MatrixX4i> seams;
+    for (const SweepClosure& c : out.summary.closures) {
+      const LayoutResolution& res = out.summary.resolution[size_t(c.to)];
+      const std::vector<int> last = end_layer(c.from, true, 0);
+      const std::vector<int> first = turned(end_layer(c.to, false, 0), res, c.rotation);
+      from.insert(from.end(), last.begin(), last.end());
+      to.insert(to.end(), first.begin(), first.end());
+      seams.push_back(layout_topology(res).quads.array() + vertex_offset[size_t(c.to)]);
+    }
+    Eigen::Index rows = 0;
+    for (const auto& q : seams) rows += q.rows();
+    R.seam_faces.resize(rows, 4);
+    rows = 0;
+    for (const auto& q : seams) R.seam_faces.middleRows(rows, q.rows()) = q, rows += q.rows();
+    merge_vertices(R, from, to);
+    R.closed = true;
+    for (const SweepClosure& c : out.summary.closures)
+      if (R.seam_rotation == 0)
+        R.seam_rotation = c.rotation;  // the first turned one (MFEM: see run_pipeline)
+  }
   // Ends: a branch's min / max end, reported per branch.
   for (int b = 0; b < nb; ++b) {
     const SweepHexes& s = parts[size_t(b)];
     for (int end = 0; end < 2; ++end) {
-      const bool open = end == 0 ? S.branches[size_t(b)].start_event >= 0 : S.branches[size_t(b)].end_event >= 0;
-      if (open) continue;
+      const int closure = end == 0 ? closure_at_start[size_t(b)] : closure_at_end[size_t(b)];
+      if (closure >= 0) {
+        std::string& why = R.end_reason[size_t(end)];
+        why += (why.empty() ? "" : "; ") + std::string("branch ") + std::to_string(b) + ": closed across " +
+               cuts[size_t(closure)].where;
+      }
+      if (open_at(b, end)) continue;
       R.padded[size_t(end)] = R.padded[size_t(end)] || s.padded[size_t(end)];
       R.rim_angle[size_t(end)] = std::max(R.rim_angle[size_t(end)], s.rim_angle[size_t(end)]);
       R.borderline[size_t(end)] = R.borderline[size_t(end)] || s.borderline[size_t(end)];

@@ -20,8 +20,21 @@
 //        ends at an event stay open);
 //     6. one junction per event (bifurcation_junction.h), then one consistent
 //        orientation for the whole mesh (orient_hexes.h).
+//   With cuts (docs/config.md "cuts"), the sweep closes across each cut disk:
+//   the branch that starts next to the disk (its u = 0 side) and the one that
+//   ends next to it (u = 1) are found by the distance of their end slices to
+//   the disk, their layouts are tied in the size problem (the second's last
+//   layout meets the first's first one, turned by closing_rotation), the
+//   first's first layout is appended to the second branch
+//   (append_closing_layout), both ends stay open, and the second's last layer
+//   is merged into the first's first layer (merge_vertices): one mesh without
+//   a seam, the cut's quads a block boundary (seam_faces).
 //   Throws TopologyError naming the event or branch when a step cannot be done
-//   (a branch too short between two events, inherited corners out of order).
+//   (a branch too short between two events, inherited corners out of order),
+//   naming the cut when no slice or the same branch lies next to both of its
+//   sides, or when the loop around a cut loses cells it never gets back (a
+//   split whose other part ends at a maximum, with no merge on the loop to
+//   return them: the layout sizes cannot agree).
 #include <array>
 #include <string>
 #include <vector>
@@ -34,6 +47,20 @@
 
 namespace hexsweep {
 
+// A cut disk the sweep closes across (cut_tets.h): its name and the points on it.
+struct SweepCut {
+  std::string where;      // "cuts[i]"
+  Eigen::MatrixX3d disk;  // positions of the disk's vertices
+};
+
+// How the sweep closes across one cut.
+struct SweepClosure {
+  std::string where;  // "cuts[i]"
+  int from = -1;      // branch that ends at the cut (its u = 1 side)
+  int to = -1;        // branch that starts there (its u = 0 side)
+  int rotation = 0;   // quarter turns of `to`'s numbering where `from` meets it
+};
+
 // What the report says about a branching sweep.
 struct BranchingSummary {
   SweepStructure structure;
@@ -42,6 +69,7 @@ struct BranchingSummary {
   std::vector<int> slices;                   // slices per branch, after thinning
   std::vector<int> layers;                   // hex layers per branch
   std::vector<JunctionStats> junctions;      // per event
+  std::vector<SweepClosure> closures;        // per cut
   int flipped_hexes = 0;                     // turned over by orient_hexes
   std::string bifurcation = "basic";         // junction style: "basic" or "valence5"
 };
@@ -58,8 +86,9 @@ struct BranchingSweep {
 
 // Preconditions: levels in increasing u, flattened, every component a disk;
 // layout.target_edge > 0 (the in-slice cell size).
-BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMesh& tets, const Eigen::VectorXd& u,
-                               const SurfaceProjector& projector, const LayoutConfig& layout,
-                               const AssembleConfig& assemble);
+BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMesh& tets,
+                               const Eigen::VectorXd& u, const SurfaceProjector& projector,
+                               const LayoutConfig& layout, const AssembleConfig& assemble,
+                               const std::vector<SweepCut>& cuts = {});
 
 }  // namespace hexsweep

@@ -11,13 +11,12 @@
 
 namespace hexsweep {
 
-int closing_rotation(const SliceLayout& first, const SliceLayout& last) {
+int closing_rotation(const std::array<Vec3, 4>& first, const std::array<Vec3, 4>& last) {
   int best = 0;
   double best_cost = std::numeric_limits<double>::infinity();
   for (int q = 0; q < 4; ++q) {
     double cost = 0;
-    for (int c = 0; c < 4; ++c)
-      cost += (last.boundary_corners[size_t(c)] - first.boundary_corners[size_t((c + q) % 4)]).norm();
+    for (int c = 0; c < 4; ++c) cost += (last[size_t(c)] - first[size_t((c + q) % 4)]).norm();
     if (cost < best_cost) {
       best_cost = cost;
       best = q;
@@ -26,40 +25,81 @@ int closing_rotation(const SliceLayout& first, const SliceLayout& last) {
   return best;
 }
 
+void append_closing_layout(std::vector<SliceLayout>& chain, SliceLayout closing,
+                           const AssembleConfig& config) {
+  if (chain.size() < 2) throw TopologyError("a closed sweep needs at least two slice layouts");
+  if (!(closing.resolution == chain.back().resolution))
+    throw InternalError("append_closing_layout: the closing layout has another resolution");
+  closing.level = chain.back().level + 1;
+  closing.value = 1.0;
+  const double h = mean_layout_edge(closing);
+  std::vector<double> steps;
+  for (size_t i = 1; i < chain.size(); ++i) steps.push_back(layout_distance(chain[i - 1], chain[i]));
+  std::nth_element(steps.begin(), steps.begin() + long(steps.size() / 2), steps.end());
+  const double step = steps[steps.size() / 2];
+  const double close = layout_distance(chain.back(), closing);
+  const double twist = std::sqrt(std::max(0.0, close * close - step * step));
+  const double span = std::ceil(twist / (0.3 * h)) * h * std::max(0.1, config.layer_scale);
+  double dropped = 0;
+  while (chain.size() > std::max<size_t>(3, chain.size() / 2 + 1) && dropped < span) {
+    dropped += layout_distance(chain[chain.size() - 2], chain.back());
+    chain.pop_back();
+  }
+  chain.push_back(std::move(closing));
+}
+
+std::vector<int> merge_vertices(SweepHexes& s, const std::vector<int>& from, const std::vector<int>& to) {
+  const Eigen::Index n = s.mesh.V.rows();
+  if (from.size() != to.size()) throw InternalError("merge_vertices: from and to differ in size");
+  std::vector<int> target(size_t(n), -1);  // from -> to
+  for (size_t k = 0; k < from.size(); ++k) {
+    if (from[k] < 0 || from[k] >= n || to[k] < 0 || to[k] >= n || target[size_t(from[k])] >= 0)
+      throw InternalError("merge_vertices: bad vertex ids");
+    target[size_t(from[k])] = to[k];
+    s.mesh.V.row(to[k]) = 0.5 * (s.mesh.V.row(to[k]) + s.mesh.V.row(from[k]));
+  }
+  for (int t : to)
+    if (target[size_t(t)] >= 0) throw InternalError("merge_vertices: a vertex is merged both ways");
+  std::vector<int> new_id(size_t(n), -1);
+  int next = 0;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (target[size_t(v)] < 0) new_id[size_t(v)] = next++;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (target[size_t(v)] < 0 && new_id[size_t(v)] != v) {
+      s.mesh.V.row(new_id[size_t(v)]) = s.mesh.V.row(v);
+      s.vertex_label.row(new_id[size_t(v)]) = s.vertex_label.row(v);
+    }
+  s.mesh.V.conservativeResize(next, 3);
+  s.vertex_label.conservativeResize(next, 4);
+  for (Eigen::Index h = 0; h < s.mesh.H.rows(); ++h)
+    for (int k = 0; k < 8; ++k) {
+      int v = s.mesh.H(h, k);
+      if (target[size_t(v)] >= 0) v = target[size_t(v)];
+      s.mesh.H(h, k) = new_id[size_t(v)];
+    }
+  std::vector<int> corners;
+  for (int v : s.corner_vertices)
+    if (new_id[size_t(v)] >= 0) corners.push_back(new_id[size_t(v)]);
+  s.corner_vertices = std::move(corners);
+  for (Eigen::Index q = 0; q < s.seam_faces.rows(); ++q)
+    for (int k = 0; k < 4; ++k) {
+      int v = s.seam_faces(q, k);
+      if (target[size_t(v)] >= 0) v = target[size_t(v)];
+      s.seam_faces(q, k) = new_id[size_t(v)];
+    }
+  return new_id;
+}
+
 SweepHexes assemble_closed_chain(std::vector<SliceLayout> chain, const AssembleConfig& config) {
   if (chain.size() < 2) throw TopologyError("a closed sweep needs at least two slice layouts");
   const LayoutResolution res = chain.front().resolution;
-  const int q = closing_rotation(chain.front(), chain.back());
+  const int q = closing_rotation(chain.front().boundary_corners, chain.back().boundary_corners);
   SliceLayout closing = rotate_layout(chain.front(), q);
   if (!(closing.resolution == chain.back().resolution))
     throw TopologyError("the sweep closes with its layout turned by a quarter, which swaps its " +
                         std::to_string(res.n_u) + " x " + std::to_string(res.n_v) +
                         " cells: a closed sweep turned that way needs n_u = n_v");
-  closing.level = chain.back().level + 1;
-  closing.value = 1.0;
-  // The corners are carried slice by slice around the loop and come back a
-  // little off where they started: the last layout meets the renumbered first
-  // one turned by some amount t (beyond the step between consecutive slices).
-  // Joined directly, one hex layer would take all of that twist; instead the
-  // last layouts within about t / 0.3 cells of the end are left out, so the
-  // resampled layers blend it in over several layers (each shearing by at
-  // most about 0.3 of a cell).
-  {
-    const double h = mean_layout_edge(chain.front());
-    std::vector<double> steps;
-    for (size_t i = 1; i < chain.size(); ++i) steps.push_back(layout_distance(chain[i - 1], chain[i]));
-    std::nth_element(steps.begin(), steps.begin() + long(steps.size() / 2), steps.end());
-    const double step = steps[steps.size() / 2];
-    const double close = layout_distance(chain.back(), closing);
-    const double twist = std::sqrt(std::max(0.0, close * close - step * step));
-    const double span = std::ceil(twist / (0.3 * h)) * h * std::max(0.1, config.layer_scale);
-    double dropped = 0;
-    while (chain.size() > std::max<size_t>(3, chain.size() / 2 + 1) && dropped < span) {
-      dropped += layout_distance(chain[chain.size() - 2], chain.back());
-      chain.pop_back();
-    }
-  }
-  chain.push_back(std::move(closing));
+  append_closing_layout(chain, std::move(closing), config);
   SweepHexes out = assemble_chain(std::move(chain), nullptr, config, {true, true});
   if (out.n_w < 6)
     throw ConfigError("a closed sweep needs at least 6 hex layers around the loop (" + std::to_string(out.n_w) + " given)");
@@ -69,24 +109,11 @@ SweepHexes assemble_closed_chain(std::vector<SliceLayout> chain, const AssembleC
     throw InternalError("closed sweep: unexpected end blocks in the open chain");
   // Last layer, vertex v (renumbered layout) = first layer, vertex ids[v].
   const std::vector<int> ids = rotated_vertex_ids(res, q);
-  const Eigen::Index last = Eigen::Index(out.n_w) * nv;
-  for (int v = 0; v < nv; ++v)
-    out.mesh.V.row(ids[size_t(v)]) = 0.5 * (out.mesh.V.row(ids[size_t(v)]) + out.mesh.V.row(last + v));
-  for (Eigen::Index h = 0; h < out.mesh.H.rows(); ++h)
-    for (int k = 0; k < 8; ++k)
-      if (out.mesh.H(h, k) >= last) out.mesh.H(h, k) = ids[size_t(out.mesh.H(h, k) - last)];
-  out.mesh.V.conservativeResize(last, 3);
-  out.vertex_label.conservativeResize(last, 4);
-  std::vector<int> corners;
-  for (int v : out.corner_vertices)
-    if (v < last) corners.push_back(v);
-  out.corner_vertices = std::move(corners);
-  // The cut and the layers a third and two thirds round: a block that closed
-  // on itself would have its first and last grid layers on the same vertices
-  // (faces with coincident corners), and with two seams the two halves of a
-  // ring would share both end cross-sections, so two block edges would join
-  // the same two corners, which MFEM's NURBS topology (edges identified by
-  // their end vertices) cannot hold.
+  const int last = out.n_w * nv;
+  std::vector<int> from(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v) from[size_t(v)] = last + v;
+  merge_vertices(out, from, ids);  // (the last layer is the tail: no other id moves)
+  // The cut and the layers a third and two thirds round (closed_sweep.h).
   const Eigen::MatrixX4i quads = layout_topology(res).quads;
   out.seam_faces.resize(3 * quads.rows(), 4);
   for (int s = 0; s < 3; ++s) {

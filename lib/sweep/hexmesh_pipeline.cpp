@@ -199,10 +199,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         sweep.bifurcation == "valence5" ? BifurcationStyle::valence5 : BifurcationStyle::basic;
     if (config.resolution_w > 0) hc.assemble.n_w = config.resolution_w;
     const SurfaceProjector projector(r.surface.mesh);
-    if (branching && !r.cuts.empty())
-      throw TopologyError(sweep.source + ": with cuts, every level set must be one disk, but the level sets split or merge "
-                          "(a cut combined with min/max regions or with other cuts so that the sweep branches is not supported yet)");
-    if (!r.cuts.empty()) {
+    if (!r.cuts.empty() && !branching) {
       // A ring around the cut: the first and last layouts meet across it.
       LayoutConfig ring = lc;
       r.layouts = build_layouts(r.sweep_slices, ring, &r.layout_stats);
@@ -231,7 +228,21 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       r.hex = finish_hex_stage(std::move(hexes), seconds_assemble, r.surface.mesh, projector, hc);
     } else if (branching) {
       // Splits and merges (paper §5): branches, junctions, one mesh.
-      BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, hc.assemble);
+      // With cuts, it closes across each of them.
+      std::vector<SweepCut> cuts;
+      for (const CutSide& c : r.cuts) {
+        SweepCut sc{c.where, Eigen::MatrixX3d(Eigen::Index(c.low.size()), 3)};
+        for (size_t i = 0; i < c.low.size(); ++i) sc.disk.row(Eigen::Index(i)) = r.tets.V.row(c.low[i]);
+        cuts.push_back(std::move(sc));
+      }
+      BranchingSweep bs;
+      try {
+        bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, hc.assemble, cuts);
+      } catch (const TopologyError& e) {
+        // A cut's own problem names the config file, as its other errors do.
+        if (std::string(e.what()).rfind("cuts[", 0) != 0) throw;
+        throw TopologyError(sweep.source + ": " + e.what());
+      }
       r.layouts.clear();
       for (auto& b : bs.layouts)
         for (auto& L : b) r.layouts.push_back(std::move(L));
@@ -243,6 +254,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         const LayoutResolution& res = bs.summary.resolution[b];
         what << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
       }
+      for (const SweepClosure& c : bs.summary.closures)
+        what << "; closed across " << c.where << " (branch " << c.from << " meets branch " << c.to
+             << (c.rotation ? ", turned by " + std::to_string(c.rotation) + " quarter(s)" : std::string())
+             << ")";
       if (config.resolution_w > 0)
         what << "; the W resolution is ignored (every branch takes its layers from its length)";
       r.warnings.push_back(what.str());

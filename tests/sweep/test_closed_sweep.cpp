@@ -5,19 +5,23 @@
 // machine precision; a cut through a genus-0 shape is a config error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "field/cut_fixture.h"
+#include "field/sweep_config_json.h"
+#include "iga_export/gismo_xml.h"
+#include "iga_export/mfem_nurbs.h"
+#include "iga_export/patch_topology.h"
 #include "mesh/error.h"
 #include "quality/hex_faces.h"
 #include "shapes/closed_tube.h"
 #include "shapes/procedural.h"
-#include "iga_export/gismo_xml.h"
-#include "iga_export/mfem_nurbs.h"
-#include "iga_export/patch_topology.h"
+#include "shapes/robust_shapes.h"
 #include "spline/fit_multipatch.h"
 #include "sweep/hexmesh_pipeline.h"
 
@@ -35,10 +39,10 @@ HexmeshPipelineConfig torus_config() {
   return config;
 }
 
-// The closed-mesh, block and export checks every closed sweep must pass.
+// The closed-mesh and export checks every sweep closed across cuts must pass.
 // `inside(c)`: true for a point well inside the shape (no boundary face there).
-void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const std::function<bool(const Vec3&)>& inside,
-                        double volume_limit = 0.01) {
+void expect_closed_mesh(const char* name, const HexmeshPipelineResult& r,
+                        const std::function<bool(const Vec3&)>& inside, double volume_limit = 0.01) {
   const HexStageResult& h = r.hex;
   const HexMesh& m = h.mesh;
   std::cout << name << ": " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
@@ -86,15 +90,6 @@ void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const 
     }
   for (const auto& [e, n] : boundary_edges) ASSERT_EQ(n, 2) << "boundary edge " << e.first << "-" << e.second;
 
-  // Blocks by hand: the five-patch layout's four singular curves close into
-  // loops (gcd(q, 4) of them when the layout comes back turned by q quarters:
-  // each loop runs 4 / gcd round), so without the seams its five patches
-  // would be rings; the cut and the layers a third and two thirds round make
-  // each ring three cuboids: 15 blocks.
-  EXPECT_EQ(h.base_complex.singular_curves, std::gcd(h.sweep.seam_rotation, 4));
-  EXPECT_EQ(h.base_complex.seam_sheets, 3);
-  EXPECT_EQ(h.base_complex.blocks.size(), 15u);
-
   // Fitting: one patch per block, all certified, C0 across the cut.
   FitConfig fit;
   FitReport report;
@@ -140,6 +135,21 @@ void expect_closed_ring(const char* name, const HexmeshPipelineResult& r, const 
   ASSERT_TRUE(iga::topology_from_corner_ids(iga::corner_ids_from_interfaces(mp), interfaces, sides));
   EXPECT_EQ(interfaces.size(), mp.interfaces.size());
   for (const PatchInterface& f : mp.interfaces) EXPECT_LE(iga::interface_mismatch(mp, f), 1e-9 * diag);
+}
+
+// A ring (one cut, no branches): the closed-mesh checks, and the blocks by
+// hand: the five-patch layout's four singular curves close into loops
+// (gcd(q, 4) of them when the layout comes back turned by q quarters: each
+// loop runs 4 / gcd round), so without the seams its five patches would be
+// rings; the cut and the layers a third and two thirds round make each ring
+// three cuboids: 15 blocks.
+void expect_closed_ring(const char* name, const HexmeshPipelineResult& r,
+                        const std::function<bool(const Vec3&)>& inside, double volume_limit = 0.01) {
+  expect_closed_mesh(name, r, inside, volume_limit);
+  const HexStageResult& h = r.hex;
+  EXPECT_EQ(h.base_complex.singular_curves, std::gcd(h.sweep.seam_rotation, 4));
+  EXPECT_EQ(h.base_complex.seam_sheets, 3);
+  EXPECT_EQ(h.base_complex.blocks.size(), 15u);
 }
 
 TEST(ClosedSweep, TorusWithOneCut) {
@@ -194,6 +204,110 @@ TEST(ClosedSweep, TrefoilKnot) {
   EXPECT_EQ(r.hex.sweep.seam_rotation % 2, 1);
   EXPECT_EQ(r.layout_stats.resolution.n_u, r.layout_stats.resolution.n_v);
   EXPECT_GE(r.hex.quality.min, 0.5);
+}
+
+}  // namespace
+}  // namespace hexsweep
+
+// Cuts with a branching sweep: every loop closes across its cut between two
+// branches (branching_sweep.h).
+namespace hexsweep {
+namespace {
+
+HexmeshPipelineResult run_cut_shape(const std::string& name,
+                                    const std::function<void(SweepConfig&)>& edit = {}) {
+  const auto list = shapes::cut_shapes();
+  const auto it =
+      std::find_if(list.begin(), list.end(), [&](const shapes::RobustShape& s) { return s.name == name; });
+  EXPECT_NE(it, list.end());
+  HexmeshPipelineConfig config;
+  config.sweep = parse_sweep_config(nlohmann::json::parse(it->config_json), name + ".json");
+  if (edit) edit(config.sweep);
+  return run_hexmesh_pipeline(it->surface, name, config);
+}
+
+double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * (b - a))).norm();
+}
+
+TEST(ClosedSweep, ThetaWithTwoCutsMergesAndSplitsAndClosesAcrossBoth) {
+  // Genus 2: the sweep starts on the x < 0 sides of both cuts, the two fronts
+  // merge at the left side, run along the middle bar and split at the right
+  // side into the two branches that end on the cuts' other sides.
+  const HexmeshPipelineResult r = run_cut_shape("theta");
+  ASSERT_TRUE(r.branching.has_value());
+  const BranchingSummary& b = *r.branching;
+  ASSERT_EQ(b.structure.events.size(), 2u);
+  int splits = 0;
+  for (const SweepEvent& e : b.structure.events) splits += e.kind == SweepEvent::Kind::split;
+  EXPECT_EQ(splits, 1);
+  ASSERT_EQ(b.closures.size(), 2u);
+  for (const SweepClosure& c : b.closures) {
+    // From a part of the split to a part of the merge.
+    const int from_event = b.structure.branches[size_t(c.from)].start_event;
+    const int to_event = b.structure.branches[size_t(c.to)].end_event;
+    ASSERT_GE(from_event, 0);
+    ASSERT_GE(to_event, 0);
+    EXPECT_EQ(b.structure.events[size_t(from_event)].kind, SweepEvent::Kind::split);
+    EXPECT_EQ(b.structure.events[size_t(to_event)].kind, SweepEvent::Kind::merge);
+    EXPECT_LT(b.structure.branches[size_t(c.to)].start_event, 0);
+    EXPECT_LT(b.structure.branches[size_t(c.from)].end_event, 0);
+    // The cut ties the two layouts: one size (turned by an odd quarter: swapped).
+    auto rf = b.resolution[size_t(c.from)], rt = b.resolution[size_t(c.to)];
+    if (c.rotation % 2) std::swap(rt.n_u, rt.n_v);
+    EXPECT_EQ(rf.n_u, rt.n_u);
+    EXPECT_EQ(rf.n_v, rt.n_v);
+  }
+  // Both cuts are block boundaries.
+  EXPECT_EQ(r.hex.base_complex.seam_sheets, 2);
+  const double w = 2.0, hh = 1.5;
+  const std::vector<std::array<Vec3, 2>> bars = {{Vec3(-w, hh, 0), Vec3(w, hh, 0)},
+                                                 {Vec3(-w, -hh, 0), Vec3(w, -hh, 0)},
+                                                 {Vec3(-w, -hh, 0), Vec3(-w, hh, 0)},
+                                                 {Vec3(w, -hh, 0), Vec3(w, hh, 0)},
+                                                 {Vec3(-w, 0, 0), Vec3(w, 0, 0)}};
+  expect_closed_mesh(
+      "theta", r,
+      [&](const Vec3& c) {
+        double d = 1e300;
+        for (const auto& s : bars) d = std::min(d, distance_to_segment(c, s[0], s[1]));
+        return d < 0.2;
+      },
+      0.015);
+  EXPECT_GE(r.hex.quality.min, 0.4);
+}
+
+TEST(ClosedSweep, RingWithAMinimumArmAndAMaximumArmClosesAcrossItsCut) {
+  // The loop takes an arm in (a merge from the arm's minimum) and gives one
+  // off (a split into the arm ending at its maximum) of the same size.
+  const HexmeshPipelineResult r = run_cut_shape("armed_ring");
+  ASSERT_TRUE(r.branching.has_value());
+  ASSERT_EQ(r.branching->closures.size(), 1u);
+  ASSERT_EQ(r.branching->structure.events.size(), 2u);
+  EXPECT_EQ(r.hex.base_complex.seam_sheets, 1);
+  const double c60 = 0.5, s60 = std::sqrt(3.0) / 2;
+  expect_closed_mesh("armed ring", r, [&](const Vec3& c) {
+    const bool in_ring = std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z()) < 0.35;
+    const bool in_arm =
+        distance_to_segment(c, Vec3(3 * c60, 3 * s60, 0), Vec3(4.4 * c60, 4.4 * s60, 0)) < 0.2 ||
+        distance_to_segment(c, Vec3(3 * c60, -3 * s60, 0), Vec3(4.4 * c60, -4.4 * s60, 0)) < 0.2;
+    return in_ring || in_arm;
+  });
+  EXPECT_GT(r.hex.quality.min, 0.05);
+}
+
+TEST(ClosedSweep, ALoopThatLosesCellsToABranchItNeverGetsBackIsATopologyError) {
+  // Only the arm at +60 degrees as a maximum: the loop splits it off and no
+  // merge gives its cells back, so the cut's two layouts cannot be one size.
+  try {
+    run_cut_shape("armed_ring", [](SweepConfig& s) { s.min.clear(); });
+    FAIL() << "no error";
+  } catch (const TopologyError& e) {
+    EXPECT_NE(std::string(e.what()).find("a loop around a cut must get back every cell a split takes off it"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
