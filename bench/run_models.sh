@@ -52,6 +52,9 @@ models=(
   "sphere.off, automatic (CGAL)|$cgal/sphere.off|"
   "cube.off, automatic (CGAL)|$cgal/cube.off|"
   "bear.off, automatic (CGAL)|$cgal/bear.off|"
+  "torus.off, one cut (local)|$surfaces/torus.off|examples/torus_cut.json"
+  "eight.off, two cuts (CGAL)|$cgal/eight.off|examples/cgal_eight_cuts.json"
+  "3holes.off, three cuts (local)|$surfaces/3holes.off|examples/3holes_cuts.json"
 )
 # Not supported yet or known to fail: each must end with a clear one-line error
 # (listed under the table).
@@ -61,6 +64,7 @@ unsupported=(
   "bunny.off (local)|$surfaces/bunny.off|examples/bunny.json"
   "bunny.off body (local)|$surfaces/bunny.off|examples/bunny_body.json"
   "kitten.off (local)|$surfaces/kitten.off|"
+  "kitten.off, cut through the tail loop (local)|$surfaces/kitten.off|examples/kitten_cut.json"
   "rockerarm.off (local)|$surfaces/rockerarm.off|"
   "fandisk.off, automatic (CGAL)|$cgal/fandisk.off|"
   "pipe.off (CGAL)|$cgal/pipe.off|"
