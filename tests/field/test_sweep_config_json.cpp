@@ -3,6 +3,8 @@
 // (field/harmonic_field.h HarmonicCache).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "field/constraints.h"
@@ -136,6 +138,31 @@ TEST(SweepConfigJson, CutsRoundTripWithOrWithoutMinAndMax) {
     EXPECT_EQ(b.min.size(), a.min.size());
     EXPECT_EQ(b.max.size(), a.max.size());
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Every shipped example parses (docs/config.md), so examples/README's commands
+// never stop at the config; and what it says of its cuts is what was read.
+TEST(SweepConfigJson, EveryExampleConfigParses) {
+  const std::filesystem::path dir = std::filesystem::path(HEXSWEEP_TEST_DATA_DIR) / ".." / ".." / "examples";
+  int read = 0, with_cuts = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    SweepConfig c;
+    ASSERT_NO_THROW(c = read_sweep_config(entry.path().string()));
+    ++read;
+    with_cuts += !c.cuts.empty();
+    for (const Cut& cut : c.cuts) {
+      EXPECT_GT(cut.radius, 0);
+      EXPECT_NEAR(cut.normal.norm(), 1.0, 1e-12);
+    }
+  }
+  EXPECT_GE(read, 10);
+  EXPECT_GE(with_cuts, 4);  // torus, kitten, eight, 3holes
 }
 
 }  // namespace
