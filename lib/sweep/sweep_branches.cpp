@@ -168,7 +168,9 @@ SweepStructure sweep_structure(const std::vector<LevelSet>& levels, const TetMes
       std::ostringstream msg;
       msg << "between level " << l << " (u = " << levels[size_t(l)].value << ") and the next, " << lows.size()
           << " slice disks merge while " << highs.size()
-          << " split: the sweep needs more slices there to separate the two saddles";
+          << " split: the sweep needs more slices there to separate the two saddles (--slices); if they lie at "
+             "one value (a symmetric design that leaves u flat between them), no number of slices does: move "
+             "a constraint";
       throw TopologyError(msg.str());
     }
     e.kind = lows.size() == 1 ? SweepEvent::Kind::split : SweepEvent::Kind::merge;
