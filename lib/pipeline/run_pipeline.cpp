@@ -42,8 +42,12 @@ constexpr int kLaterStages = 4;  // fit + certify, export, report, commit
 void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   SlicesReport sl;
   sl.count = int(r.levels.size());
-  for (const CriticalPoint& s : r.critical.saddles)
-    sl.saddles.push_back({s.value, {s.position.x(), s.position.y(), s.position.z()}});
+  for (const CriticalPoint& s : r.critical.saddles) {
+    const std::string kind = s.split_multiplicity > 0 && s.merge_multiplicity > 0 ? "split+merge"
+                             : s.split_multiplicity > 0                           ? "split"
+                                                                                  : "merge";
+    sl.saddles.push_back({s.value, {s.position.x(), s.position.y(), s.position.z()}, kind, s.on_boundary});
+  }
   rep.slices = sl;
 
   const HexStageResult& h = r.hex;
@@ -104,6 +108,8 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
         if (c.to == int(i)) x.start = "cut " + c.where;
         if (c.from == int(i)) x.end = "cut " + c.where;
       }
+      if (x.first_level >= 0 && x.last_level < int(r.levels.size()))
+        x.u = {r.levels[size_t(x.first_level)].value, r.levels[size_t(x.last_level)].value};
       xb.branches.push_back(x);
     }
     for (size_t e = 0; e < b.structure.events.size(); ++e) {
@@ -120,6 +126,7 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
       }
       xb.events.push_back(x);
     }
+    for (const SweepClosure& c : b.closures) xb.closures.push_back({c.where, c.from, c.to, c.rotation});
     hx.branching = xb;
   }
   rep.hex = hx;

@@ -13,6 +13,7 @@
 #include "report/report_viewer_assets.h"
 #include "report/svg_charts.h"
 #include "report/svg_mesh_view.h"
+#include "report/sweep_graph_svg.h"
 #include "report/view_data.h"
 
 namespace hexsweep {
@@ -445,11 +446,16 @@ void details_section(std::ostringstream& out, const RunReport& r) {
   out << "</tbody></table>";
 
   if (r.slices && !r.slices->saddles.empty()) {
-    out << "<table class=\"data\"><caption>saddles of the sweep field</caption><thead><tr><th>u</th><th>x</th><th>y</th>"
-           "<th>z</th></tr></thead><tbody>";
+    out << "<table class=\"data\"><caption>saddles of the sweep "
+           "field</caption><thead><tr><th>u</th><th>x</th><th>y</th>"
+           "<th>z</th><th class=\"l\">kind</th></tr></thead><tbody>";
     for (const SaddleReport& s : r.slices->saddles)
-      out << "<tr><td>" << format_number(s.u, 4) << "</td><td>" << format_number(s.position[0], 4) << "</td><td>"
-          << format_number(s.position[1], 4) << "</td><td>" << format_number(s.position[2], 4) << "</td></tr>";
+      out << "<tr><td>" << format_number(s.u, 4) << "</td><td>" << format_number(s.position[0], 4)
+          << "</td><td>" << format_number(s.position[1], 4) << "</td><td>" << format_number(s.position[2], 4)
+          << "</td><td class=\"l\">"
+          << (s.kind.empty() ? std::string("&mdash;")
+                             : escape(s.kind) + (s.on_surface ? ", on the surface" : ", inside"))
+          << "</td></tr>";
     out << "</tbody></table>";
   }
   out << "</div></section>";
@@ -558,6 +564,7 @@ std::string render_report_html(const RunReport& r, const ReportPictureSections& 
   if (!r.warnings.empty()) list_section(out, "Warnings", r.warnings, false, "warnings");
   out << sections.view3d << sections.pictures;
   quality_section(out, r);
+  out << sweep_section_html(r);
   patch_table(out, r);
   block_table(out, r, table_id == "block-table");
   search_section(out, r);

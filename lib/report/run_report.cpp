@@ -157,9 +157,12 @@ nlohmann::json to_json(const RunReport& r) {
 
   if (r.slices) {
     json saddles = json::array();
-    for (const SaddleReport& s : r.slices->saddles)
-      saddles.push_back({{"u", number(s.u)},
-                         {"position", {number(s.position[0]), number(s.position[1]), number(s.position[2])}}});
+    for (const SaddleReport& s : r.slices->saddles) {
+      json o = {{"u", number(s.u)},
+                {"position", {number(s.position[0]), number(s.position[1]), number(s.position[2])}}};
+      if (!s.kind.empty()) o["kind"] = s.kind, o["on_surface"] = s.on_surface;
+      saddles.push_back(o);
+    }
     j["slices"] = {{"count", r.slices->count}, {"saddles", saddles}};
   } else {
     j["slices"] = nullptr;
@@ -206,13 +209,26 @@ nlohmann::json to_json(const RunReport& r) {
                               {"seconds", number(u->seconds)}};
     if (const auto& b = r.hex->branching) {
       json branches = json::array(), events = json::array();
-      for (const auto& x : b->branches)
-        branches.push_back({{"levels", {x.first_level, x.last_level}}, {"slices", x.slices}, {"layers", x.layers},
-                            {"resolution", x.resolution}, {"start", x.start}, {"end", x.end}});
+      for (const auto& x : b->branches) {
+        json o = {{"levels", {x.first_level, x.last_level}},
+                  {"slices", x.slices},
+                  {"layers", x.layers},
+                  {"resolution", x.resolution},
+                  {"start", x.start},
+                  {"end", x.end}};
+        if (x.u[0] >= 0) o["u"] = {number(x.u[0]), number(x.u[1])};
+        branches.push_back(o);
+      }
       for (const auto& e : b->events)
         events.push_back({{"kind", e.kind}, {"u", number(e.value)}, {"below", e.below}, {"above", e.above},
                           {"hexes", e.hexes}, {"crotch_hexes", e.crotch_hexes}, {"bridge_hexes", e.bridge_hexes}});
       j["hex"]["branching"] = {{"bifurcation", b->bifurcation}, {"branches", branches}, {"events", events}};
+      if (!b->closures.empty()) {
+        json closures = json::array();
+        for (const auto& c : b->closures)
+          closures.push_back({{"cut", c.cut}, {"from", c.from}, {"to", c.to}, {"rotation", c.rotation}});
+        j["hex"]["branching"]["closures"] = closures;
+      }
     }
   } else {
     j["hex"] = nullptr;
@@ -418,6 +434,14 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       const json& p = rd.need(sd, "slices.saddles[]", "position");
       if (!p.is_array() || p.size() != 3) rd.fail("slices.saddles[].position", "must be [x, y, z]");
       for (int i = 0; i < 3; ++i) q.position[size_t(i)] = rd.real(p[size_t(i)], "slices.saddles[].position");
+      if (const json* k = rd.maybe(sd, "kind")) {
+        if (!k->is_string()) rd.fail("slices.saddles[].kind", "must be a string");
+        q.kind = k->get<std::string>();
+      }
+      if (const json* o = rd.maybe(sd, "on_surface")) {
+        if (!o->is_boolean()) rd.fail("slices.saddles[].on_surface", "must be true or false");
+        q.on_surface = o->get<bool>();
+      }
       x.saddles.push_back(q);
     }
     r.slices = x;
@@ -521,6 +545,10 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
         x_b.layers = int(rd.integer(e, path, "layers"));
         x_b.start = text(e, path, "start");
         x_b.end = text(e, path, "end");
+        if (const json* uu = rd.maybe(e, "u")) {
+          if (!uu->is_array() || uu->size() != 2) rd.fail(path + ".u", "must be [first, last]");
+          for (int i = 0; i < 2; ++i) x_b.u[size_t(i)] = rd.real((*uu)[size_t(i)], path + ".u");
+        }
         xb.branches.push_back(x_b);
       }
       for (const json& e : es) {
@@ -534,6 +562,18 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
         x_e.crotch_hexes = int(rd.integer(e, path, "crotch_hexes"));
         if (e.contains("bridge_hexes")) x_e.bridge_hexes = int(rd.integer(e, path, "bridge_hexes"));
         xb.events.push_back(x_e);
+      }
+      if (const json* cs = rd.maybe(*br, "closures")) {
+        if (!cs->is_array()) rd.fail("hex.branching.closures", "must be an array");
+        for (const json& c : *cs) {
+          const std::string path = "hex.branching.closures[]";
+          HexReport::Branching::Closure x_c;
+          x_c.cut = text(c, path, "cut");
+          x_c.from = int(rd.integer(c, path, "from"));
+          x_c.to = int(rd.integer(c, path, "to"));
+          x_c.rotation = int(rd.integer(c, path, "rotation"));
+          xb.closures.push_back(x_c);
+        }
       }
       x.branching = xb;
     }

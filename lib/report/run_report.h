@@ -54,6 +54,8 @@ struct TetReport {
 struct SaddleReport {
   double u = 0;                    // field value, in [0, 1]
   std::array<double, 3> position{};  // model units
+  std::string kind;                  // "split", "merge" or "split+merge" (empty: not in older reports)
+  bool on_surface = false;           // on the boundary (else inside the volume)
 };
 
 struct SlicesReport {
@@ -117,7 +119,8 @@ struct HexReport {
       int first_level = 0, last_level = 0;  // the level sets the branch runs through
       int slices = 0, layers = 0;
       std::array<int, 3> resolution{};       // n_u, n_v, n_ring
-      std::string start, end;                // "min", "max", or "split N" / "merge N"
+      std::string start, end;                // "min", "max", "split N" / "merge N", or "cut cuts[i]"
+      std::array<double, 2> u{-1, -1};       // u of the first and last level (-1: not in older reports)
     };
     struct Event {
       std::string kind;          // "split" or "merge"
@@ -125,9 +128,16 @@ struct HexReport {
       std::vector<int> below, above;  // branch ids
       int hexes = 0, crotch_hexes = 0, bridge_hexes = 0;  // of its junction
     };
+    // Where the sweep closes across a cut (docs/config.md, "Several cuts").
+    struct Closure {
+      std::string cut;         // "cuts[i]"
+      int from = -1, to = -1;  // the branch ending at the cut meets the one starting there
+      int rotation = 0;        // quarter turns of the numbering where they meet
+    };
     std::string bifurcation = "basic";  // junction style: "basic" or "valence5" (paper Fig. 8)
     std::vector<Branch> branches;
     std::vector<Event> events;
+    std::vector<Closure> closures;
   };
   std::optional<Branching> branching;
 };

@@ -203,7 +203,7 @@ inline RunReport sample_report(const HexMesh& mesh, int blocks, int singular_edg
   r.degree = 3;
   r.input = InputReport{"models/u_tube & <friends>.off", 2178, 4352, 0, bounding_box_diagonal(mesh.V), std::nullopt};
   r.tet = TetReport{10423, 51877, "TetGen", {}};
-  r.slices = SlicesReport{60, {{0.4123, {{-1.2, 4.6, 0.0}}}}};
+  r.slices = SlicesReport{60, {{0.4123, {{-1.2, 4.6, 0.0}}, "split", true}}};
   HexReport h;
   h.elements = mesh.H.rows();
   h.scaled_jacobian.min = 0.5432;

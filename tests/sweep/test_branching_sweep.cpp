@@ -226,6 +226,64 @@ TEST(BranchingSweep, RunReportsBranchesAndEventsAndCertifiesThePatches) {
     sum += b.branches[size_t(p)].resolution[0];
   }
   EXPECT_TRUE(stem.resolution[0] == sum || stem.resolution[1] == sum);
+  // Where along u: the stem ends below the split, the parts start above it.
+  ASSERT_GE(stem.u[1], 0);
+  EXPECT_LT(stem.u[1], b.events[0].value);
+  for (int p : b.events[0].above) EXPECT_GT(b.branches[size_t(p)].u[0], b.events[0].value);
+  // The field's split saddle is listed as one.
+  ASSERT_TRUE(back.slices);
+  int split_saddles = 0;
+  for (const SaddleReport& sd : back.slices->saddles) split_saddles += sd.kind == "split";
+  EXPECT_GE(split_saddles, 1);
+  // report.html draws the sweep graph: a bar per branch, a connector per event.
+  std::ifstream page(dir / "out" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<section id=\"sweep\">"), 1);
+  EXPECT_EQ(count("<rect class=\"branch\""), 3);
+  EXPECT_EQ(count("<g class=\"event\""), 1);
+  EXPECT_EQ(count("<path class=\"closure\""), 0);
+  fs::remove_all(dir);
+}
+
+// `hexsweep run` on a ring cut once, with a minimum arm and a maximum arm:
+// the report names the closure (branch ends "cut cuts[0]", hex.branching.closures)
+// and report.html draws it.
+TEST(BranchingSweep, RunWithACutReportsAndDrawsTheClosure) {
+  namespace fs = std::filesystem;
+  const auto all = shapes::cut_shapes();
+  const shapes::RobustShape& s =
+      *std::find_if(all.begin(), all.end(), [](const auto& x) { return x.name == "armed_ring"; });
+  const fs::path dir = fs::temp_directory_path() / ("hexsweep-closure-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_surface((dir / "ring.off").string(), s.surface);
+  std::ofstream(dir / "ring.json") << s.config_json;
+  RunConfig rc;
+  rc.input = (dir / "ring.off").string();
+  rc.config_file = (dir / "ring.json").string();
+  rc.output_dir = (dir / "out").string();
+  const RunResult r = run_pipeline(rc, [](const std::string&) {});
+  EXPECT_TRUE(r.quality_ok) << r.quality_problem;
+  const RunReport back = read_report_file((dir / "out" / "report.json").string());
+  ASSERT_TRUE(back.hex && back.hex->branching);
+  const auto& b = *back.hex->branching;
+  ASSERT_EQ(b.closures.size(), 1u);
+  const auto& c = b.closures[0];
+  EXPECT_EQ(c.cut, "cuts[0]");
+  ASSERT_GE(c.from, 0);
+  ASSERT_GE(c.to, 0);
+  EXPECT_EQ(b.branches[size_t(c.from)].end, "cut cuts[0]");
+  EXPECT_EQ(b.branches[size_t(c.to)].start, "cut cuts[0]");
+  EXPECT_GT(b.branches[size_t(c.from)].u[1], 0.9);  // it ends near u = 1 ...
+  EXPECT_LT(b.branches[size_t(c.to)].u[0], 0.1);    // ... and the other starts near u = 0
+  std::ifstream page(dir / "out" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<path class=\"closure\" data-cut=\"cuts[0]\""), std::string::npos);
+  EXPECT_NE(html.find("<caption>closures across cuts</caption>"), std::string::npos);
   fs::remove_all(dir);
 }
 
