@@ -304,9 +304,14 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
         const bool low_here = std::any_of(cut.low.begin(), cut.low.end(), [&](int v) { return comp[v] == k; });
         const bool high_here = std::any_of(cut.high.begin(), cut.high.end(), [&](int v) { return comp[v] == k; });
         if (low_here != high_here)
-          throw ConfigError(src + ": " + cut.where + ": the cut does not separate a handle: it cuts the shape in two, and the part on the side its normal points " +
-                            (low_here ? "away from" : "to") + " has no " + (has_min[k] ? "u = 1 (max)" : "u = 0 (min)") +
-                            " region (cut through a handle, or add min/max regions)");
+          throw ConfigError(src + ": " + cut.where +
+                            ": the cut does not separate a handle: it cuts the shape in two, and the part on "
+                            "the side its normal points " +
+                            (low_here ? "away from" : "to") + " has no " +
+                            (has_min[k] ? "u = 1 (max)" : "u = 0 (min)") +
+                            " region (cut through a handle, turn the normals of several cuts on one loop the "
+                            "same way round it, or add "
+                            "min/max regions)");
       }
       int v0 = int(std::find(comp.begin(), comp.end(), k) - comp.begin());
       const Vec3 p = tet.V.row(v0);

@@ -42,7 +42,8 @@ HexmeshPipelineConfig torus_config() {
 // The closed-mesh and export checks every sweep closed across cuts must pass.
 // `inside(c)`: true for a point well inside the shape (no boundary face there).
 void expect_closed_mesh(const char* name, const HexmeshPipelineResult& r,
-                        const std::function<bool(const Vec3&)>& inside, double volume_limit = 0.01) {
+                        const std::function<bool(const Vec3&)>& inside, double volume_limit = 0.01,
+                        bool* mfem_written = nullptr) {
   const HexStageResult& h = r.hex;
   const HexMesh& m = h.mesh;
   std::cout << name << ": " << m.H.rows() << " hexes, layout " << r.layout_stats.resolution.n_u << "x"
@@ -120,14 +121,19 @@ void expect_closed_mesh(const char* name, const HexmeshPipelineResult& r,
         }
       }
   }
-  // A layout that comes back turned makes a knot-vector class meet itself
+  // A layout that comes back turned can make a knot-vector class meet itself
   // reversed: MFEM cannot hold that (run_pipeline leaves patches.mfem out).
-  if (h.sweep.seam_rotation == 0) {
-    EXPECT_NO_THROW(mfem_nurbs_string(mp));
+  // Without a turn MFEM's file must be written and read back.
+  bool mfem_ok = true;
+  try {
     EXPECT_EQ(read_mfem_nurbs(mfem_nurbs_string(mp), "ring.mfem").patches.size(), mp.patches.size());
-  } else {
-    EXPECT_THROW(mfem_nurbs_string(mp), OutputError);
+  } catch (const OutputError&) {
+    mfem_ok = false;
   }
+  if (h.sweep.seam_rotation == 0) {
+    EXPECT_TRUE(mfem_ok);
+  }
+  if (mfem_written) *mfem_written = mfem_ok;
   EXPECT_NO_THROW(gismo_xml_string(mp));
   // The interfaces the corners induce (MFEM, GeoPDEs) are the fitter's.
   std::vector<PatchInterface> interfaces;
@@ -145,8 +151,11 @@ void expect_closed_mesh(const char* name, const HexmeshPipelineResult& r,
 // three cuboids: 15 blocks.
 void expect_closed_ring(const char* name, const HexmeshPipelineResult& r,
                         const std::function<bool(const Vec3&)>& inside, double volume_limit = 0.01) {
-  expect_closed_mesh(name, r, inside, volume_limit);
+  bool mfem_written = false;
+  expect_closed_mesh(name, r, inside, volume_limit, &mfem_written);
   const HexStageResult& h = r.hex;
+  // Around a ring a turned layout always meets itself reversed.
+  EXPECT_EQ(mfem_written, h.sweep.seam_rotation == 0);
   EXPECT_EQ(h.base_complex.singular_curves, std::gcd(h.sweep.seam_rotation, 4));
   EXPECT_EQ(h.base_complex.seam_sheets, 3);
   EXPECT_EQ(h.base_complex.blocks.size(), 15u);
@@ -295,6 +304,45 @@ TEST(ClosedSweep, RingWithAMinimumArmAndAMaximumArmClosesAcrossItsCut) {
     return in_ring || in_arm;
   });
   EXPECT_GT(r.hex.quality.min, 0.05);
+}
+
+TEST(ClosedSweep, TwoCutsOnOneLoopGiveTwoArcsClosedAcrossBoth) {
+  // The torus cut at +x and at -x, the normals the same way round the ring:
+  // the level sets are two disks, one per half (two branches, no event), and
+  // each half closes onto the other across both cuts.
+  HexmeshPipelineConfig config = torus_config();
+  config.sweep.cuts = {cut_at({3, 0, 0}, {0, 1, 0}, 1.5), cut_at({-3, 0, 0}, {0, -1, 0}, 1.5)};
+  config.sweep.cuts[1].where = "cuts[1]";
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(shapes::torus(3.0, 1.0, 32), "torus", config);
+  ASSERT_TRUE(r.branching.has_value());
+  EXPECT_EQ(r.branching->structure.branches.size(), 2u);
+  EXPECT_TRUE(r.branching->structure.events.empty());
+  ASSERT_EQ(r.branching->closures.size(), 2u);
+  EXPECT_NE(r.branching->closures[0].from, r.branching->closures[1].from);
+  // The two turns add up to whole turns round the ring.
+  EXPECT_EQ((r.branching->closures[0].rotation + r.branching->closures[1].rotation) % 4, 0);
+  bool mfem_written = false;
+  expect_closed_mesh(
+      "torus, two cuts", r,
+      [](const Vec3& c) { return std::hypot(std::hypot(c.x(), c.y()) - 3.0, c.z()) < 0.8; }, 0.01,
+      &mfem_written);
+  EXPECT_TRUE(mfem_written);  // the two half turns make a whole one: no class meets itself reversed
+  EXPECT_GE(r.hex.quality.min, 0.6);
+}
+
+TEST(ClosedSweep, TwoCutsOnOneLoopTurnedAgainstEachOtherAreAConfigError) {
+  HexmeshPipelineConfig config = torus_config();
+  config.sweep.cuts = {cut_at({3, 0, 0}, {0, 1, 0}, 1.5), cut_at({-3, 0, 0}, {0, 1, 0}, 1.5)};
+  config.sweep.cuts[1].where = "cuts[1]";
+  try {
+    run_hexmesh_pipeline(shapes::torus(3.0, 1.0, 32), "torus", config);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("turn the normals of several cuts on one loop the same way round it"),
+        std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ClosedSweep, ALoopThatLosesCellsToABranchItNeverGetsBackIsATopologyError) {
