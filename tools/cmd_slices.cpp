@@ -5,19 +5,23 @@
 // With --layout also the five-patch quad layout of every slice
 // (DIR/layout_<k>_<c>.vtp: quads with patch id, corners p_c and q_c, medial
 // axis) and DIR/corners.vtp (the four corner chains, raw and smoothed), exactly
-// as `hexsweep run` builds them (lib/skeleton2d, lib/sweep/hexmesh_pipeline.h).
+// as `hexsweep run` builds them (lib/skeleton2d, lib/sweep/hexmesh_pipeline.h);
+// for a sweep that splits and merges, per branch (corners_<branch>.vtp, and
+// "branches" in slices.json with each branch's levels and layout size).
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "geometry/surface_projector.h"
 #include "io/vtk_writer.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
+#include "skeleton2d/layout_vtp.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
-#include "skeleton2d/layout_vtp.h"
+#include "sweep/branching_sweep.h"
 #include "sweep/hexmesh_pipeline.h"
 #include "sweep_setup.h"
 
@@ -32,19 +36,52 @@ struct SlicesOptions {
   bool layout = false;
 };
 
-// Layouts of a bifurcation-free sweep (one disk per level), written as .vtp.
-void write_layouts(const std::vector<LevelSet>& levels, const std::string& dir) {
-  std::vector<SliceComponent> sweep;
+// Layouts of the sweep as `run` builds them, written as .vtp: one chain, or
+// with splits and merges (or several cuts) per branch (branching_sweep.h), the
+// corner chains then in corners_<branch>.vtp. Returns the branches for
+// slices.json (empty for one chain).
+nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSetup& s,
+                             const std::string& dir) {
+  std::vector<SliceComponent> all;
+  bool chain = true;
   for (const LevelSet& ls : levels) {
-    if (ls.components.size() != 1 || !ls.components[0].is_disk)
-      throw TopologyError("--layout: level set " + std::to_string(ls.level) + " (u = " + std::to_string(ls.value) +
-                          ") is not one disk; layouts need a bifurcation-free sweep");
-    sweep.push_back(ls.components[0]);
+    chain = chain && ls.components.size() == 1;
+    for (const SliceComponent& c : ls.components) {
+      if (!c.is_disk)
+        throw TopologyError("--layout: level set " + std::to_string(ls.level) + " (u = " +
+                            std::to_string(ls.value) + ") component " + std::to_string(c.component) +
+                            " is not a disk; layouts need every slice to be one");
+      all.push_back(c);
+    }
   }
-  const LayoutConfig config = sweep_layout_config(sweep, HexmeshPipelineConfig{});
-  LayoutStats stats;
-  const std::vector<SliceLayout> layouts = build_layouts(sweep, config, &stats);
-  write_layouts_vtp(dir, layouts, &stats, &sweep);
+  const LayoutConfig config = sweep_layout_config(all, HexmeshPipelineConfig{});
+  if (chain) {
+    LayoutStats stats;
+    const std::vector<SliceLayout> layouts = build_layouts(all, config, &stats);
+    write_layouts_vtp(dir, layouts, &stats, &all);
+    return nlohmann::json::array();
+  }
+  const SurfaceProjector projector(s.surface);
+  const BranchingSweep bs = branching_sweep(levels, s.tet, s.field.u, projector, config, AssembleConfig{},
+                                            sweep_cuts(s.tet, s.cuts));
+  nlohmann::json branches = nlohmann::json::array();
+  for (size_t b = 0; b < bs.layouts.size(); ++b) {
+    const std::string corners = "corners_" + std::to_string(b) + ".vtp";
+    // A branch that ends at a cut has the first layout of the one that
+    // starts there appended (its last hex layer): that is no slice of its own.
+    std::vector<SliceLayout> own = bs.layouts[b];
+    for (const SweepClosure& c : bs.summary.closures)
+      if (c.from == int(b) && !own.empty()) own.pop_back();
+    write_layouts_vtp(dir, own, &bs.stats[b], &bs.slices[b], corners);
+    const LayoutResolution& res = bs.summary.resolution[b];
+    const SweepBranch& br = bs.summary.structure.branches[b];
+    branches.push_back({{"branch", b},
+                        {"levels", {br.slices.front()[0], br.slices.back()[0]}},
+                        {"resolution", {res.n_u, res.n_v, res.n_ring}},
+                        {"layouts", own.size()},
+                        {"corners", corners}});
+  }
+  return branches;
 }
 
 nlohmann::json point_json(const CriticalPoint& p) {
@@ -127,7 +164,7 @@ void run_slices(const SlicesOptions& o, const GlobalOptions& global) {
     }
     j["slices"].push_back(lj);
   }
-  if (o.layout) write_layouts(levels, o.output);
+  if (o.layout) j["branches"] = write_layouts(levels, s, o.output);
   const std::string summary = (std::filesystem::path(o.output) / "slices.json").string();
   write_file_atomically(summary, [&](std::ostream& out) { out << std::setw(1) << j << "\n"; });
   const auto t3 = clock::now();

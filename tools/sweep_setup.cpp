@@ -39,14 +39,13 @@ SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(co
   else if (s.config.tet_size > 0) tc.tet_size = s.config.tet_size;
   s.tet = tetrahedralize_input(s.surface, tc, s.name);
   // Cuts (docs/config.md): the field is solved on the cut-open tets.
-  std::vector<CutSide> cuts;
   if (!s.config.cuts.empty()) {
     CutTets cut = cut_tets(s.tet, s.config.cuts, s.config.source);
     s.tet = std::move(cut.tets);
-    cuts = std::move(cut.cuts);
+    s.cuts = std::move(cut.cuts);
   }
   const auto t2 = clock::now();
-  s.constraints = resolve_constraints(s.config, s.surface, s.tet, valid.input_vertex, cuts);
+  s.constraints = resolve_constraints(s.config, s.surface, s.tet, valid.input_vertex, s.cuts);
   for (const auto& n : s.constraints.notes) say("warning: " + n);
   s.field = solve_harmonic(s.tet, s.constraints.min_vertices, s.constraints.max_vertices);
   std::vector<char> fixed(s.tet.V.rows(), 0);

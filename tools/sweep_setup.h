@@ -9,6 +9,7 @@
 
 #include "field/constraints.h"
 #include "field/critical_points.h"
+#include "field/cut_tets.h"
 #include "field/harmonic_field.h"
 #include "field/sweep_config.h"
 #include "mesh/meshes.h"
@@ -27,6 +28,7 @@ struct SweepSetup {
   std::string name;  // input file or "built-in twisted U-tube"
   SurfaceMesh surface;
   TetMesh tet;
+  std::vector<CutSide> cuts;  // the config's cuts, split into `tet`
   SweepConfig config;
   SweepConstraints constraints;
   SweepField field;

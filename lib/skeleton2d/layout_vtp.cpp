@@ -16,8 +16,9 @@ VtkArray array(const std::string& name, const std::vector<double>& v, bool integ
 
 }  // namespace
 
-void write_layouts_vtp(const std::string& dir, const std::vector<SliceLayout>& layouts, const LayoutStats* stats,
-                       const std::vector<SliceComponent>* slices) {
+void write_layouts_vtp(const std::string& dir, const std::vector<SliceLayout>& layouts,
+                       const LayoutStats* stats, const std::vector<SliceComponent>* slices,
+                       const std::string& corners_file) {
   for (size_t s = 0; s < layouts.size(); ++s) {
     const SliceLayout& L = layouts[s];
     const LayoutTopology T = layout_topology(L.resolution);
@@ -84,7 +85,7 @@ void write_layouts_vtp(const std::string& dir, const std::vector<SliceLayout>& l
     }
   pd.cell_data.push_back(array("chain", chain, true));
   pd.cell_data.push_back(array("smoothed", smoothed, true));
-  write_vtp(dir + "/corners.vtp", pd);
+  write_vtp(dir + "/" + corners_file, pd);
 }
 
 }  // namespace hexsweep

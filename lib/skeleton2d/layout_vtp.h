@@ -8,7 +8,7 @@
 //       slices are given, the kept medial axis as lines ("kind" 2) mapped to 3D;
 //       point data "label" = (patch, i, j) from layout_topology (-1 for medial
 //       points), "uv" = flattened coordinates.
-//     dir/corners.vtp (needs stats): the four corner chains as polylines over
+//     dir/<corners_file> (needs stats; default corners.vtp): the four corner chains as polylines over
 //       the slices, raw (per-slice extraction) and smoothed (after matching and
 //       SVDSA); cell data "chain" 0..3 and "smoothed" 0/1.
 //   dir must exist. Files are written atomically (OutputError on failure).
@@ -20,6 +20,8 @@
 namespace hexsweep {
 
 void write_layouts_vtp(const std::string& dir, const std::vector<SliceLayout>& layouts,
-                       const LayoutStats* stats = nullptr, const std::vector<SliceComponent>* slices = nullptr);
+                       const LayoutStats* stats = nullptr,
+                       const std::vector<SliceComponent>* slices = nullptr,
+                       const std::string& corners_file = "corners.vtp");
 
 }  // namespace hexsweep

@@ -88,6 +88,16 @@ struct EventPlan {
 
 }  // namespace
 
+std::vector<SweepCut> sweep_cuts(const TetMesh& tets, const std::vector<CutSide>& cuts) {
+  std::vector<SweepCut> out;
+  for (const CutSide& c : cuts) {
+    SweepCut sc{c.where, Eigen::MatrixX3d(Eigen::Index(c.low.size()), 3)};
+    for (size_t i = 0; i < c.low.size(); ++i) sc.disk.row(Eigen::Index(i)) = tets.V.row(c.low[i]);
+    out.push_back(std::move(sc));
+  }
+  return out;
+}
+
 BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMesh& tets,
                                const Eigen::VectorXd& u, const SurfaceProjector& projector,
                                const LayoutConfig& layout, const AssembleConfig& assemble,

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "field/cut_tets.h"
 #include "geometry/surface_projector.h"
 #include "skeleton2d/build_layouts.h"
 #include "sweep/assemble_hexes.h"
@@ -52,6 +53,9 @@ struct SweepCut {
   std::string where;      // "cuts[i]"
   Eigen::MatrixX3d disk;  // positions of the disk's vertices
 };
+
+// The cut disks of a cut-open tet mesh (cut_tets.h): each cut's `low` vertices.
+std::vector<SweepCut> sweep_cuts(const TetMesh& tets, const std::vector<CutSide>& cuts);
 
 // How the sweep closes across one cut.
 struct SweepClosure {

@@ -229,12 +229,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     } else if (branching) {
       // Splits and merges (paper §5): branches, junctions, one mesh.
       // With cuts, it closes across each of them.
-      std::vector<SweepCut> cuts;
-      for (const CutSide& c : r.cuts) {
-        SweepCut sc{c.where, Eigen::MatrixX3d(Eigen::Index(c.low.size()), 3)};
-        for (size_t i = 0; i < c.low.size(); ++i) sc.disk.row(Eigen::Index(i)) = r.tets.V.row(c.low[i]);
-        cuts.push_back(std::move(sc));
-      }
+      const std::vector<SweepCut> cuts = sweep_cuts(r.tets, r.cuts);
       BranchingSweep bs;
       try {
         bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, hc.assemble, cuts);

@@ -14,6 +14,7 @@
 #include "quality/compute_base_complex.h"
 #include "quality/scaled_jacobian.h"
 #include "shapes/procedural.h"
+#include "shapes/robust_shapes.h"
 #include "sweep/hex_fidelity.h"
 
 using namespace hexsweep;
@@ -174,4 +175,32 @@ TEST(CliSlices, LayoutWritesOneQuadLayoutPerSliceAndTheCornerChains) {
   for (const auto& e : fs::directory_iterator(box.dir / "sl"))
     layouts += e.path().filename().string().rfind("layout_", 0) == 0;
   EXPECT_EQ(layouts, 30);
+}
+
+// A sweep that splits: the layouts of every branch, as `run` builds them,
+// with the corner chains per branch and the branches in slices.json.
+TEST(CliSlices, LayoutOfABranchingSweepWritesEveryBranch) {
+  test::CliSandbox box("slices_layout_branching");
+  const auto all = shapes::branching_shapes();
+  const auto& y = *std::find_if(all.begin(), all.end(), [](const auto& s) { return s.name == "y_split"; });
+  box.surface("y.off", y.surface);
+  box.write("y.json", y.config_json);
+  const test::CliResult r = box.run("slices y.off -c y.json --slices 60 --layout -o sl --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(box.dir / "sl" / "slices.json"));
+  ASSERT_EQ(j["branches"].size(), 3u);
+  size_t listed = 0;
+  for (const auto& b : j["branches"]) {
+    EXPECT_TRUE(fs::exists(box.dir / "sl" / b["corners"].get<std::string>()));
+    listed += b["layouts"].get<size_t>();
+  }
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(box.dir / "sl"))
+    files += e.path().filename().string().rfind("layout_", 0) == 0;
+  EXPECT_EQ(files, listed);
+  // Every slice component has at most one layout (thinning next to the split drops a few).
+  size_t components = 0;
+  for (const auto& l : j["slices"]) components += l["components"].size();
+  EXPECT_LE(files, components);
+  EXPECT_GE(files, components - 12);
 }
