@@ -191,21 +191,33 @@ TEST(BranchingSweep, RingSplitsAndMergesAroundItsHole) {
   EXPECT_FALSE(multipatch_conflict(c.r.hex.base_complex.blocks).has_value());
 }
 
+// `hexsweep run` on shape `name` of `list` with its config, written into
+// `dir` (created); the outputs go to dir/out.
+RunResult run_shape(const std::vector<shapes::RobustShape>& list, const std::string& name,
+                    const std::filesystem::path& dir) {
+  const auto it = std::find_if(list.begin(), list.end(), [&](const auto& x) { return x.name == name; });
+  if (it == list.end()) throw std::runtime_error("no shape " + name);
+  std::filesystem::create_directories(dir);
+  write_surface((dir / "shape.off").string(), it->surface);
+  std::ofstream(dir / "shape.json") << it->config_json;
+  RunConfig rc;
+  rc.input = (dir / "shape.off").string();
+  rc.config_file = (dir / "shape.json").string();
+  rc.output_dir = (dir / "out").string();
+  return run_pipeline(rc, [](const std::string&) {});
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // The whole `hexsweep run` on the Y split: certified patches and a report that
 // says how the sweep branched, written and read back.
 TEST(BranchingSweep, RunReportsBranchesAndEventsAndCertifiesThePatches) {
   namespace fs = std::filesystem;
-  const auto all = shapes::branching_shapes();
-  const shapes::RobustShape& s = *std::find_if(all.begin(), all.end(), [](const auto& x) { return x.name == "y_split"; });
   const fs::path dir = fs::temp_directory_path() / ("hexsweep-branching-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  write_surface((dir / "y.off").string(), s.surface);
-  std::ofstream(dir / "y.json") << s.config_json;
-  RunConfig rc;
-  rc.input = (dir / "y.off").string();
-  rc.config_file = (dir / "y.json").string();
-  rc.output_dir = (dir / "out").string();
-  const RunResult r = run_pipeline(rc, [](const std::string&) {});
+  const RunResult r = run_shape(shapes::branching_shapes(), "y_split", dir);
   ASSERT_TRUE(r.report.patches);
   EXPECT_EQ(certified_patch_count(*r.report.patches), r.report.patches->count);
   const RunReport back = read_report_file((dir / "out" / "report.json").string());
@@ -236,8 +248,7 @@ TEST(BranchingSweep, RunReportsBranchesAndEventsAndCertifiesThePatches) {
   for (const SaddleReport& sd : back.slices->saddles) split_saddles += sd.kind == "split";
   EXPECT_GE(split_saddles, 1);
   // report.html draws the sweep graph: a bar per branch, a connector per event.
-  std::ifstream page(dir / "out" / "report.html");
-  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  const std::string html = read_text(dir / "out" / "report.html");
   auto count = [&](const std::string& what) {
     int n = 0;
     for (size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
@@ -255,18 +266,8 @@ TEST(BranchingSweep, RunReportsBranchesAndEventsAndCertifiesThePatches) {
 // and report.html draws it.
 TEST(BranchingSweep, RunWithACutReportsAndDrawsTheClosure) {
   namespace fs = std::filesystem;
-  const auto all = shapes::cut_shapes();
-  const shapes::RobustShape& s =
-      *std::find_if(all.begin(), all.end(), [](const auto& x) { return x.name == "armed_ring"; });
   const fs::path dir = fs::temp_directory_path() / ("hexsweep-closure-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  write_surface((dir / "ring.off").string(), s.surface);
-  std::ofstream(dir / "ring.json") << s.config_json;
-  RunConfig rc;
-  rc.input = (dir / "ring.off").string();
-  rc.config_file = (dir / "ring.json").string();
-  rc.output_dir = (dir / "out").string();
-  const RunResult r = run_pipeline(rc, [](const std::string&) {});
+  const RunResult r = run_shape(shapes::cut_shapes(), "armed_ring", dir);
   EXPECT_TRUE(r.quality_ok) << r.quality_problem;
   const RunReport back = read_report_file((dir / "out" / "report.json").string());
   ASSERT_TRUE(back.hex && back.hex->branching);
@@ -280,8 +281,7 @@ TEST(BranchingSweep, RunWithACutReportsAndDrawsTheClosure) {
   EXPECT_EQ(b.branches[size_t(c.to)].start, "cut cuts[0]");
   EXPECT_GT(b.branches[size_t(c.from)].u[1], 0.9);  // it ends near u = 1 ...
   EXPECT_LT(b.branches[size_t(c.to)].u[0], 0.1);    // ... and the other starts near u = 0
-  std::ifstream page(dir / "out" / "report.html");
-  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  const std::string html = read_text(dir / "out" / "report.html");
   EXPECT_NE(html.find("<path class=\"closure\" data-cut=\"cuts[0]\""), std::string::npos);
   EXPECT_NE(html.find("<caption>closures across cuts</caption>"), std::string::npos);
   fs::remove_all(dir);

@@ -30,6 +30,17 @@ namespace {
 
 using hexsweep::testing::cut_at;
 
+// Runs `f`, which must throw an E whose message holds `part`.
+template <class E, class F>
+void expect_error(F&& f, const std::string& part) {
+  try {
+    f();
+    FAIL() << "no error (expected one saying: " << part << ")";
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
 HexmeshPipelineConfig torus_config() {
   HexmeshPipelineConfig config;
   config.sweep.source = "torus_cut.json";
@@ -182,14 +193,8 @@ TEST(ClosedSweep, TwistedEllipticRing) {
 TEST(ClosedSweep, CutThroughACylinderDoesNotSeparateAHandle) {
   HexmeshPipelineConfig config = torus_config();
   config.sweep.cuts = {cut_at({0, 0, 2}, {0, 0, 1}, 1.5)};
-  try {
-    run_hexmesh_pipeline(shapes::cylinder(1.0, 4.0, 24), "cylinder", config);
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("torus_cut.json: cuts[0]: the cut does not separate a handle"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_error<ConfigError>([&] { run_hexmesh_pipeline(shapes::cylinder(1.0, 4.0, 24), "cylinder", config); },
+                            "torus_cut.json: cuts[0]: the cut does not separate a handle");
 }
 
 }  // namespace
@@ -334,28 +339,15 @@ TEST(ClosedSweep, TwoCutsOnOneLoopTurnedAgainstEachOtherAreAConfigError) {
   HexmeshPipelineConfig config = torus_config();
   config.sweep.cuts = {cut_at({3, 0, 0}, {0, 1, 0}, 1.5), cut_at({-3, 0, 0}, {0, 1, 0}, 1.5)};
   config.sweep.cuts[1].where = "cuts[1]";
-  try {
-    run_hexmesh_pipeline(shapes::torus(3.0, 1.0, 32), "torus", config);
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find("turn the normals of several cuts on one loop the same way round it"),
-        std::string::npos)
-        << e.what();
-  }
+  expect_error<ConfigError>([&] { run_hexmesh_pipeline(shapes::torus(3.0, 1.0, 32), "torus", config); },
+                            "turn the normals of several cuts on one loop the same way round it");
 }
 
 TEST(ClosedSweep, ALoopThatLosesCellsToABranchItNeverGetsBackIsATopologyError) {
   // Only the arm at +60 degrees as a maximum: the loop splits it off and no
   // merge gives its cells back, so the cut's two layouts cannot be one size.
-  try {
-    run_cut_shape("armed_ring", [](SweepConfig& s) { s.min.clear(); });
-    FAIL() << "no error";
-  } catch (const TopologyError& e) {
-    EXPECT_NE(std::string(e.what()).find("a loop around a cut must get back every cell a split takes off it"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_error<TopologyError>([] { run_cut_shape("armed_ring", [](SweepConfig& s) { s.min.clear(); }); },
+                              "a loop around a cut must get back every cell a split takes off it");
 }
 
 }  // namespace
