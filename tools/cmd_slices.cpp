@@ -7,7 +7,10 @@
 // axis) and DIR/corners.vtp (the four corner chains, raw and smoothed), exactly
 // as `hexsweep run` builds them (lib/skeleton2d, lib/sweep/hexmesh_pipeline.h);
 // for a sweep that splits and merges, per branch (corners_<branch>.vtp, and
-// "branches" in slices.json with each branch's levels and layout size).
+// "branches" in slices.json with each branch's levels and layout size), and
+// the junctions' hexes as assembled (DIR/junctions.vtu: cell data
+// layout_patch 7 W-to-part stacks, 8 crotch stacks on the saddle patches, 9
+// bridges; scaled_jacobian before optimisation).
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -18,6 +21,7 @@
 #include "io/vtk_writer.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
+#include "quality/scaled_jacobian.h"
 #include "skeleton2d/layout_vtp.h"
 #include "slice/extract_slices.h"
 #include "slice/flatten.h"
@@ -80,6 +84,24 @@ nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSet
                         {"resolution", {res.n_u, res.n_v, res.n_ring}},
                         {"layouts", own.size()},
                         {"corners", corners}});
+  }
+  // The junctions as assembled (before optimisation): the W-to-part stacks,
+  // the crotch stacks on the saddle patches and the bridges.
+  const HexMesh& m = bs.hexes.mesh;
+  std::vector<int> junction;
+  for (Eigen::Index h = 0; h < m.H.rows(); ++h)
+    if (bs.hexes.hex_patch[h] >= 7) junction.push_back(int(h));
+  if (!junction.empty()) {
+    Eigen::MatrixXi cells(Eigen::Index(junction.size()), 8);
+    Eigen::MatrixXd patch(Eigen::Index(junction.size()), 1), sj(Eigen::Index(junction.size()), 1);
+    const Eigen::VectorXd all_sj = scaled_jacobians(m);
+    for (size_t k = 0; k < junction.size(); ++k) {
+      cells.row(Eigen::Index(k)) = m.H.row(junction[k]);
+      patch(Eigen::Index(k), 0) = bs.hexes.hex_patch[junction[k]];
+      sj(Eigen::Index(k), 0) = all_sj[junction[k]];
+    }
+    write_vtu(dir + "/junctions.vtu", m.V, cells, vtk_hexahedron, {},
+              {{"layout_patch", patch, true}, {"scaled_jacobian", sj, false, true}});
   }
   return branches;
 }

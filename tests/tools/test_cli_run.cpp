@@ -203,4 +203,8 @@ TEST(CliSlices, LayoutOfABranchingSweepWritesEveryBranch) {
   for (const auto& l : j["slices"]) components += l["components"].size();
   EXPECT_LE(files, components);
   EXPECT_GE(files, components - 12);
+  // The split's junction as assembled: its hexes (stacks and crotch), readable as a hex mesh.
+  const HexMesh junction = read_hex_mesh((box.dir / "sl" / "junctions.vtu").string());
+  EXPECT_GT(junction.H.rows(), 0);
+  EXPECT_LT(junction.H.rows(), 2000);
 }
