@@ -71,18 +71,13 @@ nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSet
   nlohmann::json branches = nlohmann::json::array();
   for (size_t b = 0; b < bs.layouts.size(); ++b) {
     const std::string corners = "corners_" + std::to_string(b) + ".vtp";
-    // A branch that ends at a cut has the first layout of the one that
-    // starts there appended (its last hex layer): that is no slice of its own.
-    std::vector<SliceLayout> own = bs.layouts[b];
-    for (const SweepClosure& c : bs.summary.closures)
-      if (c.from == int(b) && !own.empty()) own.pop_back();
-    write_layouts_vtp(dir, own, &bs.stats[b], &bs.slices[b], corners);
+    write_layouts_vtp(dir, bs.layouts[b], &bs.stats[b], &bs.slices[b], corners);
     const LayoutResolution& res = bs.summary.resolution[b];
     const SweepBranch& br = bs.summary.structure.branches[b];
     branches.push_back({{"branch", b},
                         {"levels", {br.slices.front()[0], br.slices.back()[0]}},
                         {"resolution", {res.n_u, res.n_v, res.n_ring}},
-                        {"layouts", own.size()},
+                        {"layouts", bs.layouts[b].size()},
                         {"corners", corners}});
   }
   // The junctions as assembled (before optimisation): the W-to-part stacks,

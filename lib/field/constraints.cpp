@@ -310,8 +310,7 @@ SweepConstraints resolve_constraints(const SweepConfig& config, const SurfaceMes
                             (low_here ? "away from" : "to") + " has no " +
                             (has_min[k] ? "u = 1 (max)" : "u = 0 (min)") +
                             " region (cut through a handle, turn the normals of several cuts on one loop the "
-                            "same way round it, or add "
-                            "min/max regions)");
+                            "same way round it, or add min/max regions)");
       }
       int v0 = int(std::find(comp.begin(), comp.end(), k) - comp.begin());
       const Vec3 p = tet.V.row(v0);

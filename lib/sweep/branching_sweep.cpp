@@ -153,10 +153,14 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
     double d_to = 1e300, d_from = 1e300;
     for (int b = 0; b < nb; ++b) {
       const SweepBranch& br = S.branches[size_t(b)];
-      if (br.start_event < 0 && closure_at_start[size_t(b)] < 0 && distance(br.slices.front()) < d_to)
-        d_to = distance(br.slices.front()), c.to = b;
-      if (br.end_event < 0 && closure_at_end[size_t(b)] < 0 && distance(br.slices.back()) < d_from)
-        d_from = distance(br.slices.back()), c.from = b;
+      if (br.start_event < 0 && closure_at_start[size_t(b)] < 0) {
+        const double d = distance(br.slices.front());
+        if (d < d_to) d_to = d, c.to = b;
+      }
+      if (br.end_event < 0 && closure_at_end[size_t(b)] < 0) {
+        const double d = distance(br.slices.back());
+        if (d < d_from) d_from = d, c.from = b;
+      }
     }
     if (c.to < 0 || c.from < 0 || d_to > radius || d_from > radius)
       throw TopologyError(cut.where + ": no level set " +
@@ -450,20 +454,22 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
   AssembleConfig ac = assemble;
   ac.n_w = 0;  // every branch its own count from its length
   std::vector<SweepHexes> parts(static_cast<size_t>(nb));
-  // A branch that ends at a cut gets the first layout of the branch that
-  // starts there as its last.
-  for (const SweepClosure& c : out.summary.closures)
-    append_closing_layout(out.layouts[size_t(c.from)],
-                          rotate_layout(out.layouts[size_t(c.to)].front(), c.rotation), ac);
   auto open_at = [&](int b, int end) {
     const SweepBranch& br = S.branches[size_t(b)];
     return end == 0 ? br.start_event >= 0 || closure_at_start[size_t(b)] >= 0
                     : br.end_event >= 0 || closure_at_end[size_t(b)] >= 0;
   };
   for (int b = 0; b < nb; ++b) {
+    // A branch that ends at a cut gets the first layout of the branch that
+    // starts there as its last (in the chain it is joined from; out.layouts
+    // keeps the slices' own).
+    std::vector<SliceLayout> chain = out.layouts[size_t(b)];
+    if (closure_at_end[size_t(b)] >= 0) {
+      const SweepClosure& c = out.summary.closures[size_t(closure_at_end[size_t(b)])];
+      append_closing_layout(chain, rotate_layout(out.layouts[size_t(c.to)].front(), c.rotation), ac);
+    }
     try {
-      parts[size_t(b)] =
-          assemble_chain(out.layouts[size_t(b)], &projector, ac, {open_at(b, 0), open_at(b, 1)});
+      parts[size_t(b)] = assemble_chain(std::move(chain), &projector, ac, {open_at(b, 0), open_at(b, 1)});
     } catch (const Error& err) {
       throw TopologyError(branch_name(b) + ": " + err.what());
     }
