@@ -38,6 +38,11 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "Without a config: stop starting new automatic candidates once their screening has taken "
                   "this many seconds (default 0: try them all; docs/config.md)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--search-width", s.search_width,
+                  "Without a config: how many automatic candidates run side by side (default 0: the worker "
+                  "threads, at most 4; 1: one at a time). The mesh kept does not depend on it; memory grows "
+                  "with it (docs/config.md)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", s.time_limit,
                   "Whole-run limit in seconds: the automatic search keeps the best candidate so far, the "
                   "optimiser stops with what it has, the tet mesher is stopped at half the time left; before "

@@ -150,6 +150,7 @@ SearchReport search_section(const AutomaticSearch& a) {
   x.winner = a.winner;
   x.reason = a.reason;
   x.screened = a.screened;
+  x.width = a.width;
   x.extremities = a.extremities;
   for (const CandidateRecord& c : a.candidates) {
     SearchReport::Candidate y;
@@ -158,13 +159,14 @@ SearchReport search_section(const AutomaticSearch& a) {
     y.error = c.error;
     if (c.status == "ranked") {
       y.inverted = c.inverted;
+      y.folded_inside = c.folded_inside;
       y.blocks = c.blocks;
       y.min_sj = c.min_sj;
       y.mean_sj = c.mean_sj;
       y.volume_error = c.volume_error;
       y.input_to_hex = c.input_to_hex;
     }
-    if (c.status != "not tried") y.seconds = c.seconds;
+    if (c.status == "ranked" || c.status == "failed") y.seconds = c.seconds;
     x.candidates.push_back(y);
   }
   return x;
@@ -333,6 +335,8 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   if (!(s.search_budget >= 0 && std::isfinite(s.search_budget)))
     throw ConfigError("--search-budget must be a number of seconds (0: no budget)");
   config.automatic_budget_seconds = s.search_budget;
+  if (s.search_width < 0) throw ConfigError("--search-width must be 0 (automatic) or a number of candidates");
+  config.automatic_width = s.search_width;
   if (!(s.time_limit >= 0 && std::isfinite(s.time_limit)))
     throw ConfigError("--time-limit must be a number of seconds (0: no limit)");
   // The clock starts here, when the command's work starts.

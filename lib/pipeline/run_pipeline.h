@@ -37,6 +37,7 @@ struct HexmeshSettings {
   std::string bifurcation;    // "basic" or "valence5" (sweep/assemble_hexes.h); empty: the config's, else basic
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
   double search_budget = 0;   // seconds of automatic-candidate screening (automatic_budget_seconds); 0: none
+  int search_width = 0;  // automatic candidates side by side (automatic_width); 0: the threads, at most 4
   double time_limit = 0;      // --time-limit: whole-run limit in seconds (HexmeshPipelineConfig::deadline);
                               // 0: the config's "time_limit", else none
   bool ascii = false;         // .vtu/.vtp with ASCII data arrays instead of zlib-compressed binary

@@ -488,20 +488,26 @@ void search_section(std::ostringstream& out, const RunReport& r) {
       << "</b>: " << escape(a.reason) << ".</p>";
   if (!a.extremities.empty()) out << "<p class=\"muted\">" << escape(a.extremities) << "</p>";
   out << "<p class=\"muted\">Ranked" << (a.screened ? " on a run without the global untangler" : "")
-      << ": fewest inverted hexes, then fidelity (volume error and input&rarr;hex distance), then fewest blocks, then "
-         "the highest minimum scaled Jacobian (docs/config.md). The run's sweep design is in sweep.json.</p>"
-      << "<table id=\"search-table\" class=\"data\"><thead><tr><th class=\"l\">candidate</th><th class=\"l\">status</th>"
-         "<th>inverted</th><th>blocks</th><th>min SJ</th><th>mean SJ</th><th>volume error</th><th>input&rarr;hex</th>"
+      << ": fewest inverted hexes, then fewest folded inside, then fidelity (volume error and input&rarr;hex "
+         "distance), then fewest blocks, then the highest minimum scaled Jacobian (docs/config.md)"
+      << (a.width && *a.width > 1 ? "; " + std::to_string(*a.width) + " candidates ran side by side"
+                                  : std::string())
+      << ". The run's sweep design is in sweep.json.</p>"
+      << "<table id=\"search-table\" class=\"data\"><thead><tr><th class=\"l\">candidate</th><th "
+         "class=\"l\">status</th>"
+         "<th>inverted</th><th>folded inside</th><th>blocks</th><th>min SJ</th><th>mean SJ</th><th>volume "
+         "error</th><th>input&rarr;hex</th>"
          "<th>seconds</th></tr></thead><tbody>";
   auto num = [](const std::optional<double>& x, int digits) { return x ? format_number(*x, digits) : std::string(); };
   auto pct = [](const std::optional<double>& x) { return x ? percent(*x) : std::string(); };
   auto cnt = [](const std::optional<long long>& x) { return x ? count_text(*x) : std::string(); };
   for (const SearchReport::Candidate& c : a.candidates)
     out << "<tr" << (c.label == a.winner ? " class=\"total\"" : "") << "><td class=\"l\">" << escape(c.label)
-        << "</td><td class=\"l\">" << escape(c.status) << (c.error.empty() ? "" : ": " + escape(c.error)) << "</td><td>"
-        << cnt(c.inverted) << "</td><td>" << cnt(c.blocks) << "</td><td>" << num(c.min_sj, 3) << "</td><td>"
-        << num(c.mean_sj, 3) << "</td><td>" << pct(c.volume_error) << "</td><td>" << pct(c.input_to_hex) << "</td><td>"
-        << num(c.seconds, 3) << "</td></tr>";
+        << "</td><td class=\"l\">" << escape(c.status) << (c.error.empty() ? "" : ": " + escape(c.error))
+        << "</td><td>" << cnt(c.inverted) << "</td><td>" << cnt(c.folded_inside) << "</td><td>"
+        << cnt(c.blocks) << "</td><td>" << num(c.min_sj, 3) << "</td><td>" << num(c.mean_sj, 3) << "</td><td>"
+        << pct(c.volume_error) << "</td><td>" << pct(c.input_to_hex) << "</td><td>" << num(c.seconds, 3)
+        << "</td></tr>";
   out << "</tbody></table></section>";
 }
 

@@ -326,6 +326,7 @@ nlohmann::json to_json(const RunReport& r) {
                       {"status", c.status},
                       {"error", c.error.empty() ? json(nullptr) : json(c.error)},
                       {"inverted", opt_int(c.inverted)},
+                      {"folded_inside", opt_int(c.folded_inside)},
                       {"blocks", opt_int(c.blocks)},
                       {"min_sj", optional_number(c.min_sj)},
                       {"mean_sj", optional_number(c.mean_sj)},
@@ -336,6 +337,7 @@ nlohmann::json to_json(const RunReport& r) {
                              {"winner", a.winner},
                              {"reason", a.reason},
                              {"screened", a.screened},
+                             {"width", opt_int(a.width)},
                              {"extremities", a.extremities.empty() ? json(nullptr) : json(a.extremities)}};
   } else {
     j["automatic_search"] = nullptr;
@@ -719,6 +721,10 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
     x.winner = rd.text(*a, "automatic_search", "winner");
     x.reason = rd.text(*a, "automatic_search", "reason");
     x.screened = rd.boolean(*a, "automatic_search", "screened");
+    if (const json* w = rd.maybe(*a, "width")) {
+      if (!w->is_number_integer()) rd.fail("automatic_search.width", "must be an integer or null");
+      x.width = w->get<long long>();
+    }
     if (const json* e = rd.maybe(*a, "extremities")) {
       if (!e->is_string()) rd.fail("automatic_search.extremities", "must be a string or null");
       x.extremities = e->get<std::string>();
@@ -734,7 +740,8 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
         if (!e->is_string()) rd.fail(path + ".error", "must be a string or null");
         y.error = e->get<std::string>();
       }
-      for (auto [key, out] : {std::pair{"inverted", &y.inverted}, std::pair{"blocks", &y.blocks}})
+      for (auto [key, out] : {std::pair{"inverted", &y.inverted},
+                              std::pair{"folded_inside", &y.folded_inside}, std::pair{"blocks", &y.blocks}})
         if (const json* n = rd.maybe(c, key)) {
           if (!n->is_number_integer()) rd.fail(path + "." + key, "must be an integer or null");
           *out = n->get<long long>();

@@ -237,16 +237,18 @@ struct ReportError {
 struct SearchReport {
   struct Candidate {
     std::string label;
-    std::string status;  // "ranked", "failed", "not tried"
-    std::string error;   // failed / not tried: why (empty for ranked)
-    // ranked only (the screening run's figures):
-    std::optional<long long> inverted, blocks;
+    std::string status;  // "ranked", "failed", "not tried", "not ranked"
+    std::string error;   // failed / not tried / not ranked: why (empty for ranked)
+    // ranked only (the screening run's figures; folded_inside absent in
+    // reports written before 2026-12-25):
+    std::optional<long long> inverted, folded_inside, blocks;
     std::optional<double> min_sj, mean_sj, volume_error, input_to_hex;
     std::optional<double> seconds;  // ranked and failed
   };
   std::vector<Candidate> candidates;
   std::string winner, reason;
   bool screened = false;    // ranked without the global untangler
+  std::optional<long long> width;  // candidates run side by side (absent before 2026-12-25)
   std::string extremities;  // what the extremity detection found (empty: not run)
 };
 

@@ -227,15 +227,17 @@ CandidateRank candidate_rank(const HexStageResult& h, const RankLimits& limits) 
   const bool fills = fills_shape(h.fidelity, limits.fidelity);
   const double miss = missed(h);
   const int blocks = int(h.base_complex.blocks.size());
-  return std::make_tuple(within_gross_miss(h, limits), -h.quality.inverted, fills, fills ? 0.0 : -miss,
-                         fills ? -blocks : 0, h.quality.min);
+  return std::make_tuple(within_gross_miss(h, limits), -h.quality.inverted, -int(h.folded_inside.size()),
+                         fills, fills ? 0.0 : -miss, fills ? -blocks : 0, h.quality.min);
 }
 
 std::string candidate_figures(const HexStageResult& h) {
   std::ostringstream s;
-  s << h.quality.inverted << " inverted, min SJ " << h.quality.min << ", mean SJ " << h.quality.mean
-    << ", volume error " << 100 * h.fidelity.volume_error << "%, input->hex " << 100 * h.fidelity.input_to_hex
-    << "%, " << h.base_complex.blocks.size() << " blocks";
+  s << h.quality.inverted << " inverted";
+  if (!h.folded_inside.empty()) s << ", " << h.folded_inside.size() << " folded inside";
+  s << ", min SJ " << h.quality.min << ", mean SJ " << h.quality.mean << ", volume error "
+    << 100 * h.fidelity.volume_error << "%, input->hex " << 100 * h.fidelity.input_to_hex << "%, "
+    << h.base_complex.blocks.size() << " blocks";
   return s.str();
 }
 
@@ -250,6 +252,9 @@ std::string why_better(const HexStageResult& a, const HexStageResult& b, const R
       << 100 * a.fidelity.input_to_hex << "%)";
   else if (a.quality.inverted != b.quality.inverted)
     s << "fewer inverted hexes (" << a.quality.inverted << " against " << b.quality.inverted << ")";
+  else if (a.folded_inside.size() != b.folded_inside.size())
+    s << "fewer hexes folded inside (" << a.folded_inside.size() << " against " << b.folded_inside.size()
+      << "; a patch through one cannot be certified)";
   else if (fa != fb)
     s << "it fills the shape (volume error and input->hex distance within " << 100 * limit
       << "%), the other does not";

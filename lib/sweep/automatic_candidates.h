@@ -26,12 +26,17 @@
 //     larger of volume error and input->hex distance) beats one that misses
 //     more, whatever their inverted hexes: a mesh without two thirds of the
 //     femur is no mesh of it, one inverted hex is a local defect; then
-//     fewest inverted hexes; then fidelity: a mesh that fills the shape
+//     fewest inverted hexes; then fewest folded inside (valid at the corners,
+//     trilinear det J not proven positive: quality/trilinear_jacobian.h, a
+//     degenerate corner or a warped face), which no certified patch can
+//     interpolate (after inverted ones, since the screening's inverted hexes
+//     may still go in the untangler and folded ones rarely do); then fidelity: a mesh that fills the shape
 //     (fills_shape with limits.fidelity), else the one missing least of it (the larger
 //     of volume error and input->hex distance); then fewest blocks of the base
 //     complex; then the highest minimum scaled Jacobian.
 //   candidate_figures(hex) -> "3 inverted, min SJ -0.12, mean SJ 0.93, volume
-//     error 0.4%, input->hex 0.2%, 7 blocks".
+//     error 0.4%, input->hex 0.2%, 7 blocks" (", 1 folded inside" after the
+//     inverted count when there are any).
 //   describe_extremities(e) -> one line: how many, where, persistence, region.
 //   why_better(winner, runner_up, limits) -> the first criterion of candidate_rank
 //     on which they differ, in words with both figures.
@@ -66,7 +71,7 @@ struct RankLimits {
   double fidelity = 0.05;
   double gross_miss = 0.2;
 };
-using CandidateRank = std::tuple<bool, int, bool, double, int, double>;
+using CandidateRank = std::tuple<bool, int, int, bool, double, int, double>;
 CandidateRank candidate_rank(const HexStageResult& hex, const RankLimits& limits);
 
 std::string candidate_figures(const HexStageResult& hex);

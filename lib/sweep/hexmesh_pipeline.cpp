@@ -1,10 +1,15 @@
 #include "sweep/hexmesh_pipeline.h"
 
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <iomanip>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -88,6 +93,18 @@ TimeLimitError time_limit_error(const std::string& stage, const Deadline& deadli
   return TimeLimitError(m.str());
 }
 
+namespace {
+// Candidates side by side: automatic_width, else the threads TBB may use
+// (--threads), at most 4; never more than there are candidates.
+size_t search_width(const HexmeshPipelineConfig& config, size_t candidates) {
+  size_t w = config.automatic_width > 0
+                 ? size_t(config.automatic_width)
+                 : std::min<size_t>(
+                       4, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  return std::max<size_t>(1, std::min(w, candidates));
+}
+}  // namespace
+
 HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
                                            const HexmeshPipelineConfig& given) {
   using Clock = std::chrono::steady_clock;
@@ -139,17 +156,29 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
 
   // One stiffness matrix for every candidate, and one factorisation for the
   // candidates that constrain the same vertices (field/harmonic_field.h).
+  // The automatic search runs candidates side by side: the cache and the
+  // progress callback are shared, so each is used under its own lock (the
+  // solve inside an isolated task arena, so that a thread waiting in it
+  // never picks up another candidate that would wait for the same lock).
   HarmonicCache harmonic_cache;
-  // The stage that ran last (the failure report's stage when the limit comes
-  // before the next one starts).
-  std::string ran = "tetrahedralize";  // (a cut is part of it in the progress lines)
-  // Stages 3-6 for one set of sweep constraints.
-  auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag) {
+  std::mutex harmonic_mutex, progress_mutex;
+  // Stages 3-6 for one set of sweep constraints, announced as stages
+  // first_stage + 1, ...; re-entrant (everything it changes is in `r` or
+  // its own locals), so candidates can run concurrently.
+  auto run_sweep = [&](HexmeshPipelineResult& r, const SweepConfig& sweep, const std::string& tag,
+                       int first_stage) {
+    auto t = Clock::now();
+    int stage = first_stage;
+    // The stage that ran last (the failure report's stage when the limit
+    // comes before the next one starts; a cut is part of tetrahedralize in
+    // the progress lines).
+    std::string ran = "tetrahedralize";
     auto starting = [&](const char* what) {
       // No sweep stage starts after the time limit (the search keeps the best
       // candidate so far; without one the run ends here).
       if (deadline.expired()) throw time_limit_error(ran, deadline, "", what);
       ran = what;
+      const std::lock_guard<std::mutex> lock(progress_mutex);
       if (config.progress)
         config.progress(tag.empty() ? std::string(what) : std::string(what) + " " + tag, ++stage,
                         hexmesh_pipeline_stages);
@@ -165,8 +194,13 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     r.warnings.insert(r.warnings.end(), r.constraints.notes.begin(), r.constraints.notes.end());
     r.sweep_used = explicit_sweep_config(sweep, r.constraints, r.surface.mesh, r.tets);
     r.sweep_used.repair = config.validation.repair;
-    r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices,
-                             SparseSolver::cholmod_supernodal, &harmonic_cache);
+    {
+      const std::lock_guard<std::mutex> lock(harmonic_mutex);
+      tbb::this_task_arena::isolate([&] {
+        r.field = solve_harmonic(r.tets, r.constraints.min_vertices, r.constraints.max_vertices,
+                                 SparseSolver::cholmod_supernodal, &harmonic_cache);
+      });
+    }
     {
       std::vector<char> constrained(size_t(r.tets.V.rows()), 0);
       for (int v : r.constraints.min_vertices) constrained[size_t(v)] = 1;
@@ -277,19 +311,27 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // threshold 120): capped 2 inverted, padded 0. Clean meshes are never
     // remeshed.
     const std::array<bool, 2> borderline = r.hex.sweep.borderline;
-    // Inverted hexes near an end (near_sweep_end): only those can come from its style.
-    auto inverted_near = [](const HexStageResult& h, int end) {
+    // Hexes near an end (near_sweep_end) that no certified patch can
+    // interpolate, inverted or folded inside: only those can come from its
+    // style (a cap on a rim where the surface does not bend leaves corners
+    // whose three edges lie on the surface, degenerate: folded inside).
+    auto invalid_near = [](const HexStageResult& h, int end) {
       int count = 0;
-      for (Eigen::Index e = 0; e < h.scaled_jacobian.size() && e < h.sweep.hex_layer.size(); ++e)
-        count += h.scaled_jacobian[e] <= 0 && near_sweep_end(h.sweep.hex_layer[e], h.sweep.n_w, end);
+      auto near = [&](Eigen::Index e) {
+        return e < h.sweep.hex_layer.size() && near_sweep_end(h.sweep.hex_layer[e], h.sweep.n_w, end);
+      };
+      for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e)
+        count += h.scaled_jacobian[e] <= 0 && near(e);
+      for (int e : h.folded_inside) count += near(e);
       return count;
     };
+    auto invalid = [](const HexStageResult& h) { return h.quality.inverted + int(h.folded_inside.size()); };
     // (Not while screening automatic candidates: the full run of the winner does it.)
     if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
       for (int end = 0; end < 2; ++end) {
         // A try takes about as long as the first build: none the time left cannot hold.
         const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
-        if (!borderline[size_t(end)] || inverted_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
+        if (!borderline[size_t(end)] || invalid_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
           continue;
         HexStageConfig other = hc;
         for (int e = 0; e < 2; ++e)
@@ -309,14 +351,19 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         } catch (const TopologyError&) {
           continue;  // that style cannot be built here: the first choice stands
         }
-        const bool better =
-            alt.quality.inverted < r.hex.quality.inverted ||
-            (alt.quality.inverted == r.hex.quality.inverted && alt.quality.min > r.hex.quality.min);
+        const bool better = invalid(alt) < invalid(r.hex) ||
+                            (invalid(alt) == invalid(r.hex) && alt.quality.min > r.hex.quality.min);
+        const bool any_folded = !alt.folded_inside.empty() || !r.hex.folded_inside.empty();
+        auto count = [&](const HexStageResult& h) {
+          return std::to_string(h.quality.inverted) +
+                 (any_folded ? " + " + std::to_string(h.folded_inside.size()) : std::string());
+        };
         std::ostringstream note;
         note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
-             << r.hex.quality.inverted << " inverted hexes (min scaled Jacobian " << r.hex.quality.min
-             << "), " << (was_padded ? "capped" : "padded") << " " << alt.quality.inverted << " ("
-             << alt.quality.min << "): kept " << ((better != was_padded) ? "padded" : "capped");
+             << count(r.hex) << (any_folded ? " inverted + folded inside" : " inverted")
+             << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
+             << (was_padded ? "capped" : "padded") << " " << count(alt) << " (" << alt.quality.min
+             << "): kept " << ((better != was_padded) ? "padded" : "capped");
         if (better) {
           alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
           r.hex = std::move(alt);
@@ -341,18 +388,19 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     for (const std::string& n : x.time_limit_notes) x.warnings.push_back("time limit: " + n);
   };
   if (!config.sweep.automatic()) {
-    run_sweep(r, config.sweep, "");
+    run_sweep(r, config.sweep, "", stage);
     note_time_limit(r);
     return r;
   }
   // Automatic constraints: the end regions' size decides how the sweep starts
   // and ends (tiny regions give tiny bowl-shaped end slices, large ones cut
   // into the shape), and no single size suits every shape. Try the candidates
-  // (automatic_candidates.h) in order and keep the first with no inverted hex,
-  // a minimum scaled Jacobian of at least automatic_good_enough and a mesh
-  // that fills the shape, else the best seen (candidate_rank); a candidate
-  // that fails (a bifurcation, a layout) is skipped; if all fail, the first
-  // one's error stands.
+  // (automatic_candidates.h) in order until one has no inverted hex, a
+  // minimum scaled Jacobian of at least automatic_good_enough and a mesh that
+  // fills the shape, and keep the best of those tried (candidate_rank: that
+  // one, unless an earlier one has fewer blocks); a candidate that fails (a
+  // slice with holes, a layout) is skipped; if all fail, the first one's
+  // error stands.
   // Screening: the candidates run without the global untangler, which on
   // shapes that keep inverted hexes costs more than the rest of the search
   // (CGAL fandisk: over 300 s at defaults when every candidate ran it). A
@@ -363,7 +411,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config, &extremities);
   if (candidates.size() < 2) {
     // One candidate (or none: the default end regions): no search.
-    run_sweep(r, candidates.empty() ? config.sweep : candidates.front().sweep, "");
+    run_sweep(r, candidates.empty() ? config.sweep : candidates.front().sweep, "", stage);
     note_time_limit(r);
     return r;
   }
@@ -384,98 +432,138 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   CandidateRank filling_rank;
   std::exception_ptr first_error;
   std::ostringstream tried;
-  double other_seconds = 0;
   bool good_enough = false;
+  size_t good_index = 0;  // with good_enough: the candidate that stopped the search
   size_t skipped = 0;
   bool skipped_at_limit = false;  // the last `skipped` candidates were not tried: time limit (else: budget)
   const auto search_started = Clock::now();
   auto seconds_since = [](Clock::time_point from) {
     return std::chrono::duration<double>(Clock::now() - from).count();
   };
-  for (size_t i = 0; i < candidates.size(); ++i) {
+  // Candidates run in waves of `width` side by side (each one's own stages
+  // are parallel too; a wave overlaps their serial parts), then are ranked
+  // one after the other in the order given, exactly as if they had run one
+  // at a time: the kept mesh does not depend on the width. The candidates of
+  // a wave after the first good enough one are discarded unranked.
+  struct Outcome {
+    std::optional<HexmeshPipelineResult> result;
+    std::exception_ptr error;
+    double seconds = 0;
+  };
+  const size_t width = search_width(config, candidates.size());
+  search.width = int(width);
+  size_t next = 0;  // the first candidate not yet run
+  bool stop = false;
+  while (next < candidates.size() && !stop) {
     if (best && config.automatic_budget_seconds > 0 &&
         seconds_since(search_started) >= config.automatic_budget_seconds) {
-      skipped = candidates.size() - i;
+      skipped = candidates.size() - next;
       break;
     }
     if (best && deadline.expired()) {
-      skipped = candidates.size() - i;
+      skipped = candidates.size() - next;
       skipped_at_limit = true;
       break;
     }
-    const SweepConfig& sweep = candidates[i].sweep;
-    HexmeshPipelineResult candidate = base;
-    stage = base_stage;
-    std::ostringstream tag;
-    tag << "(automatic, " << candidates[i].label << ", " << i + 1 << " of " << candidates.size() << ")";
-    const auto started = Clock::now();
-    t = started;
-    tried << (i ? "; " : "") << candidates[i].label << ": ";
-    CandidateRecord record;
-    record.label = candidates[i].label;
-    try {
-      run_sweep(candidate, sweep, tag.str());
-    } catch (const Error& e) {
-      if (e.code() == ExitCode::time_limit && best) {
-        // Caught by the limit mid-way: dropped; the ones ranked so far compete.
-        record.status = "failed";
-        record.error = "stopped by the time limit";
-        record.seconds = seconds_since(started);
-        search.candidates.push_back(record);
-        tried << "stopped by the time limit";
-        other_seconds += seconds_since(started);
-        skipped = candidates.size() - i - 1;
-        skipped_at_limit = true;
-        r.time_limit_notes.push_back("automatic search: candidate " + candidates[i].label +
-                                     " stopped by the time limit and dropped");
-        break;
+    // The budget and the limit are checked between waves.
+    const size_t wave = std::min(width, candidates.size() - next);
+    std::vector<Outcome> outcomes(wave);
+    auto run_one = [&](size_t k) {
+      const size_t i = next + k;
+      std::ostringstream tag;
+      tag << "(automatic, " << candidates[i].label << ", " << i + 1 << " of " << candidates.size() << ")";
+      const auto started = Clock::now();
+      // Isolated: a thread waiting inside this candidate's parallel loops
+      // works only on them, not on another candidate of the wave.
+      tbb::this_task_arena::isolate([&] {
+        try {
+          HexmeshPipelineResult candidate = base;
+          run_sweep(candidate, candidates[i].sweep, tag.str(), base_stage);
+          outcomes[k].result = std::move(candidate);
+        } catch (...) {
+          outcomes[k].error = std::current_exception();
+        }
+      });
+      outcomes[k].seconds = seconds_since(started);
+    };
+    if (wave == 1)
+      run_one(0);
+    else
+      tbb::parallel_for(size_t(0), wave, run_one, tbb::simple_partitioner());
+    for (size_t k = 0; k < wave && !stop; ++k) {
+      const size_t i = next + k;
+      Outcome& o = outcomes[k];
+      tried << (i ? "; " : "") << candidates[i].label << ": ";
+      CandidateRecord record;
+      record.label = candidates[i].label;
+      record.seconds = o.seconds;
+      if (o.error) {
+        try {
+          std::rethrow_exception(o.error);
+        } catch (const Error& e) {
+          if (e.code() == ExitCode::time_limit && best) {
+            // Caught by the limit mid-way: dropped; the ones ranked so far compete.
+            record.status = "failed";
+            record.error = "stopped by the time limit";
+            search.candidates.push_back(record);
+            tried << "stopped by the time limit";
+            skipped = candidates.size() - i - 1;
+            skipped_at_limit = true;
+            r.time_limit_notes.push_back("automatic search: candidate " + candidates[i].label +
+                                         " stopped by the time limit and dropped");
+            stop = true;
+            continue;
+          }
+          if (e.code() != ExitCode::unsupported_topology && e.code() != ExitCode::bad_config) throw;
+          if (!first_error) first_error = o.error;
+          tried << e.what();
+          record.status = "failed";
+          record.error = e.what();
+          search.candidates.push_back(record);
+          continue;
+        }
       }
-      if (e.code() != ExitCode::unsupported_topology && e.code() != ExitCode::bad_config) throw;
-      if (!first_error) first_error = std::current_exception();
-      tried << e.what();
-      other_seconds += seconds_since(started);
-      record.status = "failed";
-      record.error = e.what();
-      record.seconds = seconds_since(started);
-      search.candidates.push_back(record);
-      continue;
+      HexmeshPipelineResult& candidate = *o.result;
+      tried << candidate_figures(candidate.hex) << " (" << std::setprecision(3) << o.seconds << " s)"
+            << std::setprecision(6);
+      {
+        const HexStageResult& h = candidate.hex;
+        record.status = "ranked";
+        record.inverted = h.quality.inverted;
+        record.folded_inside = int(h.folded_inside.size());
+        record.blocks = int(h.base_complex.blocks.size());
+        record.min_sj = h.quality.min;
+        record.mean_sj = h.quality.mean;
+        record.volume_error = h.fidelity.volume_error;
+        record.input_to_hex = h.fidelity.input_to_hex;
+        search.candidates.push_back(record);
+      }
+      if (fills_shape(candidate.hex.fidelity, config.fidelity_limit) &&
+          (!filling_index || rank(candidate) > filling_rank)) {
+        filling_index = i;
+        filling_rank = rank(candidate);
+      }
+      const QualitySummary& q = candidate.hex.quality;
+      good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
+                    fills_shape(candidate.hex.fidelity, config.fidelity_limit);
+      if (!best || rank(candidate) > rank(*best)) {
+        runner_up = std::move(best);
+        best = std::move(candidate);
+        best_index = i;
+      } else if (!runner_up || rank(candidate) > rank(*runner_up)) {
+        runner_up = std::move(candidate);
+      }
+      if (good_enough) {
+        good_index = i;
+        for (size_t j = i + 1; j < candidates.size(); ++j)
+          search.candidates.push_back({candidates[j].label, j < next + wave ? "not ranked" : "not tried",
+                                       j < next + wave
+                                           ? "run beside an earlier candidate that was good enough"
+                                           : "an earlier candidate was good enough"});
+        stop = true;
+      }
     }
-    tried << candidate_figures(candidate.hex) << " (" << std::setprecision(3) << seconds_since(started) << " s)"
-          << std::setprecision(6);
-    {
-      const HexStageResult& h = candidate.hex;
-      record.status = "ranked";
-      record.inverted = h.quality.inverted;
-      record.blocks = int(h.base_complex.blocks.size());
-      record.min_sj = h.quality.min;
-      record.mean_sj = h.quality.mean;
-      record.volume_error = h.fidelity.volume_error;
-      record.input_to_hex = h.fidelity.input_to_hex;
-      record.seconds = seconds_since(started);
-      search.candidates.push_back(record);
-    }
-    if (fills_shape(candidate.hex.fidelity, config.fidelity_limit) &&
-        (!filling_index || rank(candidate) > filling_rank)) {
-      filling_index = i;
-      filling_rank = rank(candidate);
-    }
-    const QualitySummary& q = candidate.hex.quality;
-    good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
-                  fills_shape(candidate.hex.fidelity, config.fidelity_limit);
-    if (!best || rank(candidate) > rank(*best)) {
-      if (best) other_seconds += best->total_seconds() - base.total_seconds();
-      runner_up = std::move(best);
-      best = std::move(candidate);
-      best_index = i;
-    } else {
-      if (!runner_up || rank(candidate) > rank(*runner_up)) runner_up = std::move(candidate);
-      other_seconds += seconds_since(started);
-    }
-    if (good_enough) {
-      for (size_t k = i + 1; k < candidates.size(); ++k)
-        search.candidates.push_back({candidates[k].label, "not tried", "an earlier candidate was good enough"});
-      break;
-    }
+    next += wave;
   }
   for (size_t k = candidates.size() - skipped; k < candidates.size(); ++k)
     search.candidates.push_back({candidates[k].label, "not tried",
@@ -489,12 +577,18 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   const std::string& best_label = candidates[best_index].label;
   std::ostringstream kept;
   kept << "kept " << best_label << ": ";
-  if (good_enough)
+  if (good_enough && good_index == best_index) {
     kept << "the first with no inverted hex, min SJ >= " << config.automatic_good_enough << " and filling the shape";
-  else if (runner_up)
-    kept << why_better(best->hex, runner_up->hex, rank_limits) << " than the next best";
-  else
-    kept << "the only one that gave a hex mesh";
+  } else {
+    kept << (runner_up ? why_better(best->hex, runner_up->hex, rank_limits) + " than the next best"
+                       : std::string("the only one that gave a hex mesh"));
+    // The search stops at the first good enough candidate, but an earlier
+    // one can still rank above it (fewer blocks).
+    if (good_enough)
+      kept << " (the search stopped after " << candidates[good_index].label
+           << ", the first with no inverted hex, min SJ >= " << config.automatic_good_enough
+           << " and filling the shape)";
+  }
   if (skipped > 0) {
     kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: ";
     if (skipped_at_limit)
@@ -506,8 +600,6 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // screened result.
   auto rerun = [&](HexmeshPipelineResult& full, const SweepConfig& sweep, const std::string& tag,
                    const std::string& what) {
-    stage = base_stage;
-    t = Clock::now();
     const std::string note =
         "automatic search: " + what + " not run again with the global untangler (the time limit was reached)";
     if (deadline.expired()) {
@@ -515,24 +607,22 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       return false;
     }
     try {
-      run_sweep(full, sweep, tag);
+      run_sweep(full, sweep, tag, base_stage);
     } catch (const TimeLimitError&) {
       r.time_limit_notes.push_back(note);
       return false;
     }
     return true;
   };
-  if (screening && best->hex.quality.inverted > 0) {
-    // The winner keeps inverted hexes: its full run, with the untangler.
-    const auto started = Clock::now();
+  if (screening && best->hex.quality.inverted + best->hex.folded_inside.size() > 0) {
+    // The winner keeps inverted or folded hexes: its full run, with the
+    // untangler (and the other style at a borderline end).
     HexmeshPipelineResult full = base;
     if (rerun(full, candidates[best_index].sweep, "(automatic, " + best_label + ", with the untangler)",
               "the winner " + best_label)) {
-      other_seconds += best->total_seconds() - base.total_seconds();
       kept << "; run again with the global untangler: " << candidate_figures(full.hex);
       best = std::move(full);
     } else {
-      other_seconds += seconds_since(started);  // a re-run the limit caught mid-way
       kept << "; not run again with the global untangler: the time limit was reached";
     }
   }
@@ -544,14 +634,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // lost on inverted hexes counted before the untangler (branching
     // junctions): its full run, with the untangler, may have none left.
     const std::string& label = candidates[*filling_index].label;
-    const auto started = Clock::now();
     HexmeshPipelineResult full = base;
     if (!rerun(full, candidates[*filling_index].sweep, "(automatic, " + label + ", with the untangler)",
                label + ", the best candidate filling the shape,")) {
       kept << "; " << label
            << ", the best candidate filling the shape, not run with the global untangler: the time "
               "limit was reached";
-      other_seconds += seconds_since(started);
     } else {
       kept << "; " << label << ", the best candidate filling the shape, run with the global untangler: "
            << candidate_figures(full.hex);
@@ -559,16 +647,17 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         kept << ", kept instead: " << why_better(full.hex, best->hex, rank_limits);
         reason = "run with the global untangler, " + why_better(full.hex, best->hex, rank_limits) + " than " +
                  best_label + ", the best screened candidate, which misses part of the shape";
-        other_seconds += best->total_seconds() - base.total_seconds();
         best = std::move(full);
         kept_index = *filling_index;
       } else {
         kept << ", not kept: " << best_label << " has " << why_better(best->hex, full.hex, rank_limits);
-        other_seconds += seconds_since(started);
       }
     }
   }
   const std::string& winner_label = candidates[kept_index].label;
+  // The search's wall time beyond the stages of the mesh kept (which ran
+  // within it): the other candidates, the screened run of a re-run winner.
+  const double other_seconds = seconds_since(search_started) - (best->total_seconds() - base.total_seconds());
   // The search's own notes, then those of the mesh kept (its optimiser's).
   std::vector<std::string> notes = std::move(r.time_limit_notes);
   r = std::move(*best);

@@ -43,9 +43,10 @@ struct HexmeshPipelineConfig {
   // Automatic in-slice cell size: sqrt(median slice area) / cells_across.
   double cells_across = 12;
   // Automatic constraints only (sweep.automatic()): end-region radii (relative
-  // to the bounding-box diagonal) tried in order; the first candidate with no
-  // inverted hex and min scaled Jacobian >= automatic_good_enough is kept, else
-  // the best (fewest inverted, then highest minimum). One entry: no search.
+  // to the bounding-box diagonal) tried in order, until a candidate has no
+  // inverted hex, min scaled Jacobian >= automatic_good_enough and fills the
+  // shape; the best of those tried is kept (candidate_rank). One entry and no
+  // other candidate: no search.
   std::vector<double> automatic_radii = {0.02, 0.05, 0.08};
   // Then (automatic_axes) slabs of automatic_slab x the extent at both ends of
   // each principal axis of the surface, largest spread first.
@@ -95,6 +96,13 @@ struct HexmeshPipelineConfig {
   // good candidate late in the order is never tried), so it is opt-in
   // (--search-budget).
   double automatic_budget_seconds = 0;
+  // How many candidates run side by side (0: as many as TBB has worker
+  // threads, --threads, at most 4). They are ranked in the order given as if
+  // run one at a time, so the mesh kept does not depend on it; a wider
+  // search ends sooner on more cores and holds that many candidates' meshes
+  // in memory at once. The budget and the time limit are checked between
+  // waves of candidates.
+  int automatic_width = 0;
   // The whole run's time limit (mesh/deadline.h; none: no limit). The tet
   // stage's mesher is killed at half of the time left when it starts; no
   // stage of a sweep starts after it while no hex mesh exists (TimeLimitError,
@@ -133,9 +141,11 @@ struct StageTime {
 // One candidate of the automatic search, as report.json lists it.
 struct CandidateRecord {
   std::string label;
-  std::string status;  // "ranked", "failed" (error), "not tried" (reason in error)
+  // "ranked", "failed" (error), "not tried" or "not ranked" (run beside the
+  // first good enough candidate, then discarded; reason in error)
+  std::string status;
   std::string error;   // failed / not tried: why
-  int inverted = 0, blocks = 0;
+  int inverted = 0, folded_inside = 0, blocks = 0;
   double min_sj = 0, mean_sj = 0, volume_error = 0, input_to_hex = 0;
   double seconds = 0;
 };
@@ -145,6 +155,7 @@ struct AutomaticSearch {
   std::string winner;                       // its label
   std::string reason;                       // why it won
   bool screened = false;                    // ranked without the global untangler
+  int width = 1;                            // candidates run side by side (automatic_width)
   std::string extremities;                  // describe_extremities (sweep/automatic_candidates.h)
 };
 

@@ -27,13 +27,17 @@ SearchReport sample_search() {
   a.screened = true;
   a.extremities =
       "3 extremities (24 local maxima of the mean geodesic distance; geodesic diameter 5.08): ...";
-  SearchReport::Candidate won{a.winner, "ranked", "", 0, 22, 0.44, 0.85, 0.029, 0.006, 3.8};
-  SearchReport::Candidate lost{"end regions 5%", "ranked", "", 0, 7, 0.47, 0.87, 0.206, 0.24, 2.0};
+  a.width = 2;
+  // label, status, error, inverted, folded_inside, blocks, min SJ, mean SJ,
+  // volume error, input->hex, seconds
+  SearchReport::Candidate won{a.winner, "ranked", "", 0, 0, 22, 0.44, 0.85, 0.029, 0.006, 3.8};
+  SearchReport::Candidate lost{"end regions 5%", "ranked", "", 0, 3, 7, 0.47, 0.87, 0.206, 0.24, 2.0};
   SearchReport::Candidate failed{
-      "end regions 2%", "failed", "level set 12 has 2 boundary loops", {}, {}, {}, {}, {}, {}, 1.5};
+      "end regions 2%", "failed", "level set 12 has 2 boundary loops", {}, {}, {}, {}, {}, {}, {}, 1.5};
   SearchReport::Candidate skipped{"slabs across principal axis 1 (0, 0, 1)",
                                   "not tried",
                                   "an earlier candidate was good enough",
+                                  {},
                                   {},
                                   {},
                                   {},
@@ -52,6 +56,8 @@ TEST(SearchReport, RoundTripsAndShowsEveryCandidate) {
   const nlohmann::json& a = j["automatic_search"];
   ASSERT_EQ(a["candidates"].size(), 4u);
   EXPECT_EQ(a["candidates"][0]["blocks"], 22);
+  EXPECT_EQ(a["candidates"][1]["folded_inside"], 3);
+  EXPECT_EQ(a["width"], 2);
   EXPECT_TRUE(a["candidates"][2]["inverted"].is_null());  // failed: no figures, never zeros
   EXPECT_EQ(a["candidates"][2]["error"], "level set 12 has 2 boundary loops");
   EXPECT_TRUE(a["candidates"][3]["seconds"].is_null());
@@ -63,6 +69,8 @@ TEST(SearchReport, RoundTripsAndShowsEveryCandidate) {
   EXPECT_EQ(to_json(back), j);
   const std::string page = render_report_html(r, ReportPictures{}, ReportHtmlOptions{});
   EXPECT_NE(page.find("id=\"automatic-search\""), std::string::npos);
+  EXPECT_NE(page.find("2 candidates ran side by side"), std::string::npos);
+  EXPECT_NE(page.find("<th>folded inside</th>"), std::string::npos);
   for (const auto& c : r.automatic_search->candidates)
     EXPECT_NE(page.find(c.label), std::string::npos) << c.label;
 }
@@ -73,6 +81,17 @@ TEST(SearchReport, AbsentOrNullReadsAsNone) {
   EXPECT_TRUE(j["automatic_search"].is_null());
   j.erase("automatic_search");
   EXPECT_FALSE(report_from_json(j, "old.json").automatic_search);
+  // A search written before folded_inside and width existed reads as unknown.
+  RunReport with = sample();
+  with.automatic_search = sample_search();
+  nlohmann::json old = to_json(with);
+  old["automatic_search"].erase("width");
+  for (nlohmann::json& c : old["automatic_search"]["candidates"]) c.erase("folded_inside");
+  const RunReport read = report_from_json(old, "old.json");
+  ASSERT_TRUE(read.automatic_search);
+  EXPECT_FALSE(read.automatic_search->width);
+  EXPECT_FALSE(read.automatic_search->candidates[1].folded_inside);
+  EXPECT_EQ(read.automatic_search->candidates[1].blocks, 7);
   j["automatic_search"] = {{"winner", 3}};
   EXPECT_ANY_THROW(report_from_json(j, "bad.json"));
 }

@@ -115,6 +115,7 @@ TEST(AutomaticSearch, BudgetStopsStartingCandidates) {
   config.automatic_faces = false;
   config.automatic_good_enough = 2;  // unreachable: without a budget, all three run
   config.automatic_budget_seconds = 1e-6;
+  config.automatic_width = 1;  // one at a time (side by side, the first wave would run in full)
   const HexmeshPipelineResult r = run_hexmesh_pipeline(box, "box", config);
   const std::string& why = r.warnings.back();
   std::cout << why << "\n";
@@ -134,6 +135,7 @@ TEST(AutomaticSearch, TimeLimitKeepsTheBestSoFarAndStartsNoMoreCandidates) {
   config.automatic_radii = {};  // the three slabs only
   config.automatic_faces = false;
   config.automatic_good_enough = 2;  // unreachable: without a limit, all three run
+  config.automatic_width = 1;        // one at a time: the limit is checked between waves
   config.deadline = Deadline::in_seconds(3);
   const Deadline limit = config.deadline;
   bool waited = false;
@@ -275,6 +277,51 @@ TEST(AutomaticSearch, EndFacesOfABeamComeFirstAndWin) {
   // A smooth surface has no crease-bounded end face.
   for (const AutomaticCandidate& c : automatic_candidates(shapes::torus(3.0, 1.0, 24), config))
     EXPECT_NE(c.kind, AutomaticCandidate::Kind::end_faces) << c.label;
+}
+
+// Candidates side by side (automatic_width) are ranked in the order given as
+// if run one at a time: the same candidates ranked with the same figures,
+// the same winner, the same mesh. The beam's first candidate (its end faces)
+// is good enough, so in a wave of three the other two ran but are discarded
+// unranked, and the rest are not tried.
+TEST(AutomaticSearch, CandidatesSideBySideKeepTheMeshOfOneAtATime) {
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  const SurfaceMesh beam = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_width = 1;
+  const HexmeshPipelineResult narrow = run_hexmesh_pipeline(beam, "beam", config);
+  config.automatic_width = 3;
+  const HexmeshPipelineResult wide = run_hexmesh_pipeline(beam, "beam", config);
+  ASSERT_TRUE(narrow.search && wide.search);
+  EXPECT_EQ(narrow.search->width, 1);
+  EXPECT_EQ(wide.search->width, 3);
+  EXPECT_EQ(wide.search->winner, narrow.search->winner);
+  EXPECT_EQ(wide.search->reason, narrow.search->reason);
+  const std::vector<CandidateRecord>& a = narrow.search->candidates;
+  const std::vector<CandidateRecord>& b = wide.search->candidates;
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 4u);
+  size_t ranked = 0;
+  while (ranked < a.size() && a[ranked].status == "ranked") ++ranked;
+  ASSERT_GE(ranked, 1u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].label, b[i].label);
+    if (i < ranked) {
+      EXPECT_EQ(b[i].status, "ranked");
+      EXPECT_EQ(a[i].inverted, b[i].inverted);
+      EXPECT_EQ(a[i].folded_inside, b[i].folded_inside);
+      EXPECT_EQ(a[i].blocks, b[i].blocks);
+      EXPECT_NEAR(a[i].min_sj, b[i].min_sj, 0.01);
+    } else {
+      EXPECT_EQ(a[i].status, "not tried") << a[i].label;
+      // In the good one's wave: run, not ranked.
+      const bool same_wave = i < (ranked + 2) / 3 * 3;
+      EXPECT_EQ(b[i].status, same_wave ? "not ranked" : "not tried") << b[i].label;
+    }
+  }
+  EXPECT_EQ(a[ranked - 1].label, narrow.search->winner);
+  expect_same_mesh(narrow.hex, wide.hex);
+  EXPECT_EQ(wide.hex.quality.inverted, 0);
 }
 
 }  // namespace

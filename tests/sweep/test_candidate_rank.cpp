@@ -46,6 +46,27 @@ TEST(CandidateRank, BelowTheGrossMissInvertedHexesComeFirst) {
   EXPECT_EQ(why_better(missing_some, inverted, limits).rfind("fewer inverted hexes", 0), 0u);
 }
 
+// The torus of ../shared at defaults: its 5 % end regions gave 33 blocks,
+// no inverted hex, but 18 folded inside (one with a corner whose three edges
+// lay on the surface, scaled Jacobian 2e-14) and 5 patches that could not be
+// certified; the 2 % end regions gave 35 blocks, none folded, every patch
+// certified. Folded hexes come right after the inverted count, before
+// fidelity and blocks.
+TEST(CandidateRank, HexesFoldedInsideComeAfterInvertedAndBeforeBlocks) {
+  HexStageResult folded = result(0, 0.011, 0.011, 33, 2e-14);
+  folded.folded_inside = std::vector<int>(18, 0);
+  const HexStageResult clean = result(0, 0.016, 0.007, 35, 0.26);
+  EXPECT_TRUE(better(clean, folded));
+  EXPECT_FALSE(better(folded, clean));
+  const std::string why = why_better(clean, folded, limits);
+  EXPECT_EQ(why.rfind("fewer hexes folded inside (0 against 18", 0), 0u) << why;
+  // An inverted hex still counts for more than any number folded.
+  EXPECT_TRUE(better(folded, result(1, 0.011, 0.011, 33, -0.01)));
+  EXPECT_NE(candidate_figures(folded).find("0 inverted, 18 folded inside,"), std::string::npos)
+      << candidate_figures(folded);
+  EXPECT_EQ(candidate_figures(clean).find("folded"), std::string::npos);
+}
+
 TEST(CandidateRank, ThenFillingThenBlocksThenMinimum) {
   // Same inverted count: filling the shape wins over missing 6 %.
   EXPECT_TRUE(better(result(0, 0.01, 0.01, 30, 0.1), result(0, 0.06, 0.01, 5, 0.9)));
