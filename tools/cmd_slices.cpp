@@ -10,7 +10,10 @@
 // "branches" in slices.json with each branch's levels and layout size), and
 // the junctions' hexes as assembled (DIR/junctions.vtu: cell data
 // layout_patch 7 W-to-part stacks, 8 crotch stacks on the saddle patches, 9
-// bridges; scaled_jacobian before optimisation).
+// bridges; scaled_jacobian before optimisation), the saddle patches as quads
+// (DIR/saddle_patches.vtp) and their top rows, the separatrices across the
+// saddles, as polylines (DIR/separatrices.vtp), both with cell data event,
+// cut, arch ("saddle_patches" in slices.json).
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -44,8 +47,57 @@ struct SlicesOptions {
 // with splits and merges (or several cuts) per branch (branching_sweep.h), the
 // corner chains then in corners_<branch>.vtp. Returns the branches for
 // slices.json (empty for one chain).
-nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSetup& s,
-                             const std::string& dir) {
+// The saddle patches as quads (saddle_patches.vtp) and their top rows, the
+// separatrices across the saddles, as polylines (separatrices.vtp), with
+// cell data event, cut and arch (bifurcation_junction.h); only the points
+// they use. Returns the slices.json entry.
+nlohmann::json write_saddle_patches(const BranchingSweep& bs, const std::string& dir) {
+  const Eigen::MatrixXd& V = bs.hexes.mesh.V;
+  std::vector<std::int64_t> compact(size_t(V.rows()), -1);
+  std::vector<int> used;
+  auto point = [&](int v) {
+    if (compact[size_t(v)] < 0) compact[size_t(v)] = std::int64_t(used.size()), used.push_back(v);
+    return compact[size_t(v)];
+  };
+  VtkPolyData quads, curves;
+  std::vector<double> qe, qc, qa, ce, cc, ca;
+  nlohmann::json list = nlohmann::json::array();
+  for (const SaddlePatch& sp : bs.saddle_patches) {
+    const Eigen::Index nr = sp.grid.rows() - 1, nv = sp.grid.cols() - 1;
+    for (Eigen::Index r = 0; r < nr; ++r)
+      for (Eigen::Index i = 0; i < nv; ++i) {
+        quads.polys.push_back({point(sp.grid(r, i)), point(sp.grid(r, i + 1)), point(sp.grid(r + 1, i + 1)),
+                               point(sp.grid(r + 1, i))});
+        qe.push_back(sp.event), qc.push_back(sp.cut), qa.push_back(sp.arch);
+      }
+    std::vector<std::int64_t> line;
+    for (Eigen::Index i = 0; i <= nv; ++i) line.push_back(point(sp.grid(nr, i)));
+    curves.lines.push_back(std::move(line));
+    ce.push_back(sp.event), cc.push_back(sp.cut), ca.push_back(sp.arch);
+    const SweepEvent& e = bs.summary.structure.events[size_t(sp.event)];
+    list.push_back({{"event", sp.event},
+                    {"kind", e.kind == SweepEvent::Kind::split ? "split" : "merge"},
+                    {"u", e.value},
+                    {"cut", sp.cut},
+                    {"arch", sp.arch},
+                    {"cells", {nv, nr}}});
+  }
+  Eigen::MatrixX3d P(Eigen::Index(used.size()), 3);
+  for (size_t k = 0; k < used.size(); ++k) P.row(Eigen::Index(k)) = V.row(used[k]);
+  auto column = [](const std::vector<double>& x) {
+    return Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(x.data(), Eigen::Index(x.size())));
+  };
+  quads.points = P;
+  curves.points = P;
+  quads.cell_data = {{"event", column(qe), true}, {"cut", column(qc), true}, {"arch", column(qa), true}};
+  curves.cell_data = {{"event", column(ce), true}, {"cut", column(cc), true}, {"arch", column(ca), true}};
+  write_vtp(dir + "/saddle_patches.vtp", quads);
+  write_vtp(dir + "/separatrices.vtp", curves);
+  return {{"file", "saddle_patches.vtp"}, {"separatrices", "separatrices.vtp"}, {"patches", list}};
+}
+
+nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSetup& s, const std::string& dir,
+                             nlohmann::json* saddle_patches) {
   std::vector<SliceComponent> all;
   bool chain = true;
   for (const LevelSet& ls : levels) {
@@ -98,6 +150,7 @@ nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSet
     write_vtu(dir + "/junctions.vtu", m.V, cells, vtk_hexahedron, {},
               {{"layout_patch", patch, true}, {"scaled_jacobian", sj, false, true}});
   }
+  if (!bs.saddle_patches.empty()) *saddle_patches = write_saddle_patches(bs, dir);
   return branches;
 }
 
@@ -181,7 +234,11 @@ void run_slices(const SlicesOptions& o, const GlobalOptions& global) {
     }
     j["slices"].push_back(lj);
   }
-  if (o.layout) j["branches"] = write_layouts(levels, s, o.output);
+  if (o.layout) {
+    nlohmann::json saddle_patches;
+    j["branches"] = write_layouts(levels, s, o.output, &saddle_patches);
+    if (!saddle_patches.is_null()) j["saddle_patches"] = saddle_patches;
+  }
   const std::string summary = (std::filesystem::path(o.output) / "slices.json").string();
   write_file_atomically(summary, [&](std::ostream& out) { out << std::setw(1) << j << "\n"; });
   const auto t3 = clock::now();

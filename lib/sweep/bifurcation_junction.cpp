@@ -23,7 +23,8 @@ std::array<int, 2> inner_ij(const LayoutTopology& t, int id) {
 }  // namespace
 
 JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& projector, std::vector<Vec3>& V,
-                           std::vector<std::array<int, 8>>& H, std::vector<int>& hex_patch) {
+                           std::vector<std::array<int, 8>>& H, std::vector<int>& hex_patch,
+                           std::vector<SaddlePatch>* saddle_patches) {
   const LayoutTopology TW = layout_topology(spec.whole.resolution);
   const int nu = TW.resolution.n_u, nv = TW.resolution.n_v, nr = TW.resolution.n_ring;
   const int n_parts = int(spec.parts.size());
@@ -163,6 +164,17 @@ JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& pro
           A[size_t(r)][size_t(i)] = new_vertex(p);
         }
     }
+  if (saddle_patches)
+    for (size_t c = 0; c < arch.size(); ++c)
+      for (size_t a = 0; a < arch[c].size(); ++a) {
+        SaddlePatch sp;
+        sp.cut = int(c);
+        sp.arch = int(a);
+        sp.grid.resize(nr + 1, nv + 1);
+        for (int r = 0; r <= nr; ++r)
+          for (int i = 0; i <= nv; ++i) sp.grid(r, i) = arch[c][a][size_t(r)][size_t(i)];
+        saddle_patches->push_back(std::move(sp));
+      }
 
   // W-to-part stacks: layer k of part m's vertex v (k = 0: W, k = K: part).
   std::vector<std::vector<std::vector<int>>> stack(static_cast<size_t>(n_parts));  // [m][v][k]

@@ -54,15 +54,30 @@ struct JunctionSpec {
   int bridge = 0;  // W columns between the two parts at each cut: 0 basic, >= 1 valence-5 (Fig. 8)
 };
 
+// A saddle patch ("arch") as add_junction built it. grid(r, i) is the mesh
+// vertex at ring row r = 0..n_ring (0: W's column s, pushed back into W's
+// branch; n_ring: on the surface, the separatrix across the saddle) and
+// column i = 0..n_v (0 and n_v: W's ring columns, ending at R0 and R1).
+// cut: between parts cut and cut + 1; arch: 0 in the basic style, 0..bridge
+// across the bridge in the valence-5 one. event: set by the caller
+// (branching_sweep: the index into its events; -1 here).
+struct SaddlePatch {
+  int event = -1, cut = 0, arch = 0;
+  Eigen::MatrixXi grid;
+};
+
 struct JunctionStats {
   int hexes = 0, crotch_hexes = 0, bridge_hexes = 0, new_vertices = 0, ray_misses = 0;
 };
 
 // Appends the junction's new vertices to V (moving W's cut columns back by half
 // a layer) and its hexes to H and hex_patch (7: W-to-part stacks, 8: crotch
-// stacks, 9: bridges). Preconditions: the mesh vertex ids in `spec` index V; `projector`
-// built on the closed surface. Throws InternalError on inconsistent sizes.
+// stacks, 9: bridges), and, when `saddle_patches` is not null, its saddle
+// patches (cut by cut, arch by arch) to it. Preconditions: the mesh vertex ids
+// in `spec` index V; `projector` built on the closed surface. Throws
+// InternalError on inconsistent sizes.
 JunctionStats add_junction(const JunctionSpec& spec, const SurfaceProjector& projector, std::vector<Vec3>& V,
-                           std::vector<std::array<int, 8>>& H, std::vector<int>& hex_patch);
+                           std::vector<std::array<int, 8>>& H, std::vector<int>& hex_patch,
+                           std::vector<SaddlePatch>* saddle_patches = nullptr);
 
 }  // namespace hexsweep

@@ -546,7 +546,9 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
     spec.layers = std::max(1, int(std::lround(gap / (h * std::max(1e-6, assemble.layer_scale)))));
     spec.bridge = bridge;
     try {
-      out.summary.junctions.push_back(add_junction(spec, projector, V, H, patch));
+      const size_t first_patch = out.saddle_patches.size();
+      out.summary.junctions.push_back(add_junction(spec, projector, V, H, patch, &out.saddle_patches));
+      for (size_t k = first_patch; k < out.saddle_patches.size(); ++k) out.saddle_patches[k].event = int(ei);
     } catch (const InternalError& err) {
       std::ostringstream msg;
       msg << "the " << (split ? "split" : "merge") << " at u = " << S.events[ei].value << " could not be joined ("
@@ -594,7 +596,10 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
     R.seam_faces.resize(rows, 4);
     rows = 0;
     for (const auto& q : seams) R.seam_faces.middleRows(rows, q.rows()) = q, rows += q.rows();
-    merge_vertices(R, from, to);
+    const std::vector<int> renumbered = merge_vertices(R, from, to);
+    for (SaddlePatch& sp : out.saddle_patches)
+      for (Eigen::Index k = 0; k < sp.grid.size(); ++k)
+        sp.grid.data()[k] = renumbered[size_t(sp.grid.data()[k])];
     R.closed = true;
     for (const SweepClosure& c : out.summary.closures)
       if (R.seam_rotation == 0)

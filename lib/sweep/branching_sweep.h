@@ -84,6 +84,9 @@ struct BranchingSweep {
   std::vector<std::vector<SliceLayout>> layouts;    // per branch
   std::vector<LayoutStats> stats;                   // per branch
   SweepHexes hexes;                                 // the whole mesh, consistently oriented
+  // Every event's saddle patches as built (bifurcation_junction.h; event:
+  // index into summary.structure.events, grid: vertex ids of hexes.mesh).
+  std::vector<SaddlePatch> saddle_patches;
   std::vector<std::string> warnings;
   double seconds_layouts = 0, seconds_assemble = 0;
 };

@@ -9,6 +9,7 @@
 #include "cli_sandbox.h"
 #include "geometry/surface_projector.h"
 #include "iga_export/multipatch_io.h"
+#include "io/read_vtk_xml.h"
 #include "io/volume_mesh_io.h"
 #include "pipeline/builtin_example.h"
 #include "quality/compute_base_complex.h"
@@ -207,4 +208,35 @@ TEST(CliSlices, LayoutOfABranchingSweepWritesEveryBranch) {
   const HexMesh junction = read_hex_mesh((box.dir / "sl" / "junctions.vtu").string());
   EXPECT_GT(junction.H.rows(), 0);
   EXPECT_LT(junction.H.rows(), 2000);
+  // One split, basic style: one saddle patch, its quads in saddle_patches.vtp
+  // and its top row, the separatrix, on the surface in separatrices.vtp.
+  const nlohmann::json& sp = j["saddle_patches"];
+  ASSERT_EQ(sp["patches"].size(), 1u) << sp.dump();
+  const nlohmann::json& p0 = sp["patches"][0];
+  EXPECT_EQ(p0["kind"], "split");
+  EXPECT_EQ(p0["cut"], 0);
+  const long long nv = p0["cells"][0], nr = p0["cells"][1];
+  EXPECT_GE(nv, 2);
+  EXPECT_GE(nr, 1);
+  const VtkXmlFile quads = read_vtk_xml_file((box.dir / "sl" / sp["file"].get<std::string>()).string());
+  EXPECT_EQ(quads.count("NumberOfPolys"), nv * nr);
+  const VtkXmlFile curves =
+      read_vtk_xml_file((box.dir / "sl" / sp["separatrices"].get<std::string>()).string());
+  ASSERT_EQ(curves.count("NumberOfLines"), 1);
+  const VtkXmlArray* event = curves.find("CellData", "event");
+  ASSERT_NE(event, nullptr);
+  EXPECT_EQ(event->values.at(0), p0["event"].get<double>());
+  const VtkXmlArray* offsets = curves.find("Lines", "offsets");
+  const VtkXmlArray* ids = curves.find("Lines", "connectivity");
+  ASSERT_TRUE(offsets && ids);
+  EXPECT_EQ(offsets->values.at(0), double(nv + 1));
+  const VtkXmlArray* points = curves.find("Points", "");
+  ASSERT_NE(points, nullptr);
+  const SurfaceProjector on(y.surface);
+  const double diagonal = (y.surface.V.colwise().maxCoeff() - y.surface.V.colwise().minCoeff()).norm();
+  for (double id : ids->values) {
+    const size_t k = size_t(id) * 3;
+    const Vec3 q(points->values.at(k), points->values.at(k + 1), points->values.at(k + 2));
+    EXPECT_LT(on.closest(q).distance, 1e-6 * diagonal) << q.transpose();
+  }
 }
