@@ -78,8 +78,10 @@ struct SweepConfig {
   // their outer caps (field/trim_regions.h); "trim_regions" in the JSON file.
   bool trim_regions = true;
   // Junctions of a branching sweep: "basic" or "valence5" ("bifurcation" in
-  // the JSON file, --bifurcation on the command line; sweep/assemble_hexes.h).
-  std::string bifurcation = "basic";
+  // the JSON file, --bifurcation on the command line; sweep/assemble_hexes.h);
+  // empty (not given): basic, and valence5 tried where the basic junctions
+  // leave hexes no patch can interpolate (sweep/hexmesh_pipeline.h).
+  std::string bifurcation;
   std::string source = "<config>";  // file name used in error messages
   // Automatic default only: end-region radius relative to the bounding-box
   // diagonal (field/constraints.h). Not read from the JSON file.

@@ -72,7 +72,7 @@ json sweep_config_json(const SweepConfig& config, const std::string& description
   j["allow_holes"] = config.allow_holes;
   j["repair"] = config.repair;
   j["trim_regions"] = config.trim_regions;
-  j["bifurcation"] = config.bifurcation;
+  if (!config.bifurcation.empty()) j["bifurcation"] = config.bifurcation;  // else not chosen
   return j;
 }
 

@@ -374,6 +374,65 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         r.warnings.push_back("borderline sweep end, both styles tried: " + note.str());
         r.hex.sweep.borderline = borderline;  // of the automatic choice, whichever mesh was kept
       }
+    // Junctions left with hexes no patch can interpolate (inverted or folded
+    // inside, hex_patch 7-9): the valence-5 style (paper Fig. 8) is tried
+    // and the mesh that ranks higher (candidate_rank) kept, unless the style
+    // was chosen (config "bifurcation" or --bifurcation). The basic style's
+    // valence-6 boundary nodes are where the folds gather: CGAL's knot1 at
+    // defaults, 4 folded hexes around one, 2 of 30 patches not certified;
+    // valence-5, none, 40 / 40. Not while screening (the winner's full run
+    // does it).
+    if (branching && sweep.bifurcation.empty() && hc.optimize.untangle) {
+      auto in_junctions = [](const HexStageResult& h) {
+        int count = 0;
+        auto junction = [&](Eigen::Index e) {
+          return e < h.sweep.hex_patch.size() && h.sweep.hex_patch[e] >= 7;
+        };
+        for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e)
+          count += h.scaled_jacobian[e] <= 0 && junction(e);
+        for (int e : h.folded_inside) count += junction(e);
+        return count;
+      };
+      const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
+      const int bad = in_junctions(r.hex);
+      if (bad > 0 && deadline.remaining() >= seconds_first) {
+        HexStageConfig other = hc;
+        other.assemble.bifurcation = BifurcationStyle::valence5;
+        for (int e = 0; e < 2; ++e)
+          other.assemble.end_style[size_t(e)] =
+              r.hex.sweep.padded[size_t(e)] ? SweepEnd::padded : SweepEnd::cap;
+        std::ostringstream note;
+        note << "junctions: basic left " << bad << " hexes inverted or folded inside at the junctions ("
+             << candidate_figures(r.hex) << "); valence5 ";
+        try {
+          BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, other.assemble,
+                                              sweep_cuts(r.tets, r.cuts));
+          HexStageResult alt =
+              finish_hex_stage(std::move(bs.hexes), bs.seconds_assemble, r.surface.mesh, projector, other);
+          const RankLimits limits{config.fidelity_limit, config.automatic_gross_miss};
+          note << in_junctions(alt) << " (" << candidate_figures(alt) << "): kept ";
+          if (candidate_rank(alt, limits) > candidate_rank(r.hex, limits)) {
+            note << "valence5, " << why_better(alt, r.hex, limits);
+            alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
+            r.hex = std::move(alt);
+            r.layouts.clear();
+            for (auto& b : bs.layouts)
+              for (auto& L : b) r.layouts.push_back(std::move(L));
+            r.layout_stats = std::move(bs.stats.front());
+            r.branching = bs.summary;
+          } else {
+            note << "basic";
+            r.hex.seconds_assemble += alt.seconds_assemble + alt.seconds_optimize + alt.seconds_quality;
+          }
+        } catch (const TopologyError& e) {
+          note << "cannot be built here (" << e.what() << "): kept basic";
+        }
+        r.warnings.push_back(note.str());
+      }
+    }
+    // The junction style used, so that sweep.json reproduces the run (a
+    // sweep without junctions keeps what was given).
+    if (r.branching) r.sweep_used.bifurcation = r.branching->bifurcation;
     if (!r.hex.optimization.stopped_at_deadline.empty())
       r.time_limit_notes.push_back("the optimiser stopped in its " + r.hex.optimization.stopped_at_deadline +
                                    " at the time limit, with " + std::to_string(r.hex.quality.inverted) +

@@ -42,7 +42,7 @@ TEST(SweepConfig, ParsesAllSelectors) {
   EXPECT_TRUE(c.allow_holes);
   EXPECT_TRUE(c.trim_regions);  // the default
   EXPECT_FALSE(parse_sweep_config(nlohmann::json::parse(R"({"trim_regions": false})"), "x").trim_regions);
-  EXPECT_EQ(c.bifurcation, "basic");  // the default
+  EXPECT_EQ(c.bifurcation, "");  // the default: not chosen (basic, valence5 where it ranks higher)
   EXPECT_EQ(parse_sweep_config(nlohmann::json::parse(R"({"bifurcation": "valence5"})"), "x").bifurcation, "valence5");
   EXPECT_FALSE(c.automatic());
   EXPECT_TRUE(parse_sweep_config(nlohmann::json::parse("{}"), "x").automatic());

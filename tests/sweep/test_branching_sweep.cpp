@@ -3,27 +3,26 @@
 // with no inverted hex, every boundary face on the input surface (so no gap
 // or T-junction opened inside) and the volume filled.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
-#include <array>
 #include <iostream>
 #include <map>
-#include <numeric>
-
 #include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "field/sweep_config.h"
 #include "geometry/surface_projector.h"
-#include "shapes/robust_shapes.h"
 #include "io/write_surface.h"
 #include "pipeline/run_pipeline.h"
 #include "quality/block_conflicts.h"
 #include "quality/hex_faces.h"
 #include "report/run_report.h"
+#include "shapes/robust_shapes.h"
+#include "sweep/automatic_candidates.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep {
@@ -155,6 +154,60 @@ TEST(BranchingSweep, Valence5JunctionSplitsEachValence6NodeIntoTwo) {
   EXPECT_EQ(count_patch(c.r.hex, 9), res[size_t(a)].n_v * res[size_t(w)].n_ring);  // one bridge column
   expect_clean(c, 0.15);
   EXPECT_FALSE(multipatch_conflict(c.r.hex.base_complex.blocks).has_value());
+}
+
+// Hexes no patch can interpolate (inverted or folded inside) among the
+// junctions' hexes (layout_patch 7-9).
+int bad_in_junctions(const HexStageResult& h) {
+  int count = 0;
+  for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e)
+    count += h.scaled_jacobian[e] <= 0 && h.sweep.hex_patch[e] >= 7;
+  for (int e : h.folded_inside) count += h.sweep.hex_patch[e] >= 7;
+  return count;
+}
+
+// With the junction style not chosen, basic junctions that leave bad hexes
+// are built again in the valence-5 style and the mesh that ranks higher is
+// kept: the same mesh as choosing that style, and sweep.json says which. The
+// theta (genus 2, two cuts, two splits and two merges) without optimisation
+// keeps its junctions as assembled, which are not all valid (docs/layout.md:
+// 25 of 860 inverted); a chosen style is never switched.
+TEST(BranchingSweep, AnUnchosenJunctionStyleTriesValence5WhereBasicLeavesBadHexes) {
+  const auto shapes_list = shapes::cut_shapes();
+  const auto y = std::find_if(shapes_list.begin(), shapes_list.end(),
+                              [](const shapes::RobustShape& s) { return s.name == "theta"; });
+  ASSERT_NE(y, shapes_list.end());
+  HexmeshPipelineConfig config;
+  config.sweep = parse_sweep_config(nlohmann::json::parse(y->config_json), "theta");
+  config.hex.optimize_mesh = false;
+  config.cells_across = 8;  // coarser than the default 12: three runs
+  auto run_with = [&](const std::string& style) {
+    HexmeshPipelineConfig c = config;
+    c.sweep.bifurcation = style;
+    return run_hexmesh_pipeline(y->surface, "theta", c);
+  };
+  const HexmeshPipelineResult basic = run_with("basic"), valence5 = run_with("valence5"),
+                              unchosen = run_with("");
+  const int bad = bad_in_junctions(basic.hex);
+  ASSERT_GT(bad, 0) << "the theta's junctions as assembled are all valid: this test needs a bad one";
+  for (const std::string& w : basic.warnings) EXPECT_EQ(w.rfind("junctions:", 0), std::string::npos) << w;
+  const RankLimits limits;
+  const bool v5_better = candidate_rank(valence5.hex, limits) > candidate_rank(basic.hex, limits);
+  const HexmeshPipelineResult& expected = v5_better ? valence5 : basic;
+  ASSERT_TRUE(unchosen.branching);
+  EXPECT_EQ(unchosen.branching->bifurcation, v5_better ? "valence5" : "basic");
+  EXPECT_EQ(unchosen.sweep_used.bifurcation, unchosen.branching->bifurcation);
+  EXPECT_TRUE(unchosen.hex.mesh.H == expected.hex.mesh.H);
+  EXPECT_EQ(unchosen.hex.quality.inverted, expected.hex.quality.inverted);
+  EXPECT_EQ(unchosen.hex.folded_inside.size(), expected.hex.folded_inside.size());
+  const auto note =
+      std::find_if(unchosen.warnings.begin(), unchosen.warnings.end(),
+                   [](const std::string& w) { return w.rfind("junctions: basic left ", 0) == 0; });
+  ASSERT_NE(note, unchosen.warnings.end());
+  EXPECT_NE(note->find("junctions: basic left " + std::to_string(bad) + " hexes"), std::string::npos)
+      << *note;
+  EXPECT_NE(note->find(v5_better ? "kept valence5, " : "kept basic"), std::string::npos) << *note;
+  std::cout << *note << "\n";
 }
 
 TEST(BranchingSweep, YMergesTwoBranchesIntoOne) {
