@@ -153,9 +153,9 @@ Extremities find_extremities(const SurfaceMesh& s, const ExtremityOptions& o) {
   }
   persistence[size_t(b)] = f[size_t(b)] - f[size_t(order.back())];  // the global maximum: above the minimum
 
+  const double floor = o.min_region > 0 ? o.min_region : 2 * mean_edge;
   auto region = [&](double p) {
-    return std::clamp(o.region_fraction * p, 2 * mean_edge,
-                      std::max(2 * mean_edge, o.max_region * out.diameter));
+    return std::clamp(o.region_fraction * p, floor, std::max(floor, o.max_region * out.diameter));
   };
   std::vector<int> others;
   for (int v : order)
@@ -166,6 +166,16 @@ Extremities find_extremities(const SurfaceMesh& s, const ExtremityOptions& o) {
   });
   for (int v : others)
     out.tips.push_back({v, s.V.row(v).transpose(), persistence[size_t(v)], region(persistence[size_t(v)])});
+  // No two regions meet: each keeps at most options.apart x the geodesic
+  // distance to the nearest other tip (the floor can be large on a coarse
+  // surface: CGAL's tripod, 0.62 against tips 1 apart, so that min and max
+  // overlapped and every extremity design failed).
+  for (size_t i = 0; i < out.tips.size(); ++i) {
+    const std::vector<double> d = distances(adj, len, out.tips[i].vertex);
+    for (size_t j = 0; j < out.tips.size(); ++j)
+      if (j != i && std::isfinite(d[size_t(out.tips[j].vertex)]))
+        out.tips[i].radius = std::min(out.tips[i].radius, o.apart * d[size_t(out.tips[j].vertex)]);
+  }
   return out;
 }
 

@@ -15,10 +15,12 @@
 //     (persistence max f - min f). A finger's tip stands about its length
 //     above the palm; a bump stands its small height and is ignored.
 //     Each extremity's region is the geodesic disk around its tip of radius
-//     clamp(options.region_fraction x persistence, 2 x the mean edge length,
-//     options.max_region x D): a quarter of a protrusion's length stays on
-//     its tip (it never reaches the saddle where the protrusion starts), and
-//     the region is never so small that it is a point source.
+//     clamp(options.region_fraction x persistence, floor, options.max_region
+//     x D), floor = options.min_region (0: 2 x the mean edge length): a
+//     quarter of a protrusion's length stays on its tip (it never reaches the
+//     saddle where the protrusion starts), and the region is never so small
+//     that it is a point source; then at most options.apart x the geodesic
+//     distance (along edges) to the nearest other tip, so no two regions meet.
 //   Order: decreasing persistence (ties: vertex id).
 //
 // Inputs: a closed, manifold surface (validated). Degenerate input (no
@@ -34,6 +36,12 @@ struct ExtremityOptions {
   double region_fraction = 0.25;  // of the extremity's persistence
   double max_region = 0.05;       // of the geodesic diameter
   int samples = 12;               // farthest-point samples of the mean distance
+  // Smallest region radius in model units (0: 2 x the surface's mean edge
+  // length). The pipeline passes 2 x the tet mesh's mean boundary edge: the
+  // regions are selected on that finer surface, and a coarse input (a CAD
+  // part's long triangles) would otherwise make them huge.
+  double min_region = 0;
+  double apart = 0.4;  // of the geodesic distance to the nearest other tip
 };
 
 struct Extremity {

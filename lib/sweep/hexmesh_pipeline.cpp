@@ -325,7 +325,6 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       for (int e : h.folded_inside) count += near(e);
       return count;
     };
-    auto invalid = [](const HexStageResult& h) { return h.quality.inverted + int(h.folded_inside.size()); };
     // (Not while screening automatic candidates: the full run of the winner does it.)
     if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
       for (int end = 0; end < 2; ++end) {
@@ -351,17 +350,21 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         } catch (const TopologyError&) {
           continue;  // that style cannot be built here: the first choice stands
         }
-        const bool better = invalid(alt) < invalid(r.hex) ||
-                            (invalid(alt) == invalid(r.hex) && alt.quality.min > r.hex.quality.min);
+        // Fewer inverted, then fewer folded inside, then the higher minimum
+        // (the automatic search's order, automatic_candidates.h).
+        auto order = [](const HexStageResult& h) {
+          return std::make_tuple(-h.quality.inverted, -int(h.folded_inside.size()), h.quality.min);
+        };
+        const bool better = order(alt) > order(r.hex);
         const bool any_folded = !alt.folded_inside.empty() || !r.hex.folded_inside.empty();
         auto count = [&](const HexStageResult& h) {
-          return std::to_string(h.quality.inverted) +
-                 (any_folded ? " + " + std::to_string(h.folded_inside.size()) : std::string());
+          return std::to_string(h.quality.inverted) + " inverted" +
+                 (any_folded ? " and " + std::to_string(h.folded_inside.size()) + " folded inside"
+                             : std::string());
         };
         std::ostringstream note;
         note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
-             << count(r.hex) << (any_folded ? " inverted + folded inside" : " inverted")
-             << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
+             << count(r.hex) << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
              << (was_padded ? "capped" : "padded") << " " << count(alt) << " (" << alt.quality.min
              << "): kept " << ((better != was_padded) ? "padded" : "capped");
         if (better) {
@@ -467,6 +470,15 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // is (the untangler would not run); a winner that keeps some runs once more
   // with the untangler, so the result is that of its constraints run directly.
   Extremities extremities;
+  if (config.extremity_options.min_region <= 0) {
+    // The extremity regions are selected on the tet mesh's boundary (finer
+    // than a coarse input): at least two of its edges across.
+    double sum = 0;
+    const auto& F = r.tets.boundary_faces;
+    for (Eigen::Index f = 0; f < F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) sum += (r.tets.V.row(F(f, k)) - r.tets.V.row(F(f, (k + 1) % 3))).norm();
+    if (F.rows() > 0) config.extremity_options.min_region = 2 * sum / double(3 * F.rows());
+  }
   const std::vector<AutomaticCandidate> candidates = automatic_candidates(r.surface.mesh, config, &extremities);
   if (candidates.size() < 2) {
     // One candidate (or none: the default end regions): no search.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "field/constraints.h"
 #include "field/extremities.h"
 #include "shapes/branching.h"
 #include "shapes/procedural.h"
@@ -53,6 +54,30 @@ TEST(Extremities, YShapeHasItsThreeEnds) {
   for (const Extremity& x : e.tips) {
     EXPECT_GT(x.radius, 0.1);
     EXPECT_LT(x.radius, 0.05 * e.diameter + 1e-12);
+  }
+}
+
+// The region floor (options.min_region; the pipeline passes two tet-boundary
+// edges) is what it says, and no region reaches more than options.apart of
+// the way to the nearest other tip, however large the floor: on CGAL's
+// coarse tripod two input edges were half its geodesic diameter, min and max
+// overlapped and every extremity design failed.
+TEST(Extremities, RegionsKeepTheirFloorAndNeverMeet) {
+  const SurfaceMesh y = shapes::y_shape(0.08);
+  ExtremityOptions o;
+  o.min_region = 0.3;
+  const Extremities floored = find_extremities(y, o);
+  ASSERT_EQ(floored.tips.size(), 3u);
+  for (const Extremity& x : floored.tips) EXPECT_NEAR(x.radius, 0.3, 1e-12);
+  o.min_region = 10;  // larger than the Y
+  const Extremities e = find_extremities(y, o);
+  ASSERT_EQ(e.tips.size(), 3u);
+  for (size_t i = 0; i < e.tips.size(); ++i) {
+    const std::vector<double> d = surface_edge_distances(y, {e.tips[i].vertex});
+    double nearest = 1e300;
+    for (size_t j = 0; j < e.tips.size(); ++j)
+      if (j != i) nearest = std::min(nearest, d[size_t(e.tips[j].vertex)]);
+    EXPECT_NEAR(e.tips[i].radius, o.apart * nearest, 1e-9 * nearest);
   }
 }
 
