@@ -174,17 +174,23 @@ std::vector<AutomaticCandidate> automatic_candidates(const SurfaceMesh& surface,
   std::vector<AutomaticCandidate> candidates;
   // More than two extremities: the end-region and slab designs leave the
   // other protrusions as dead-end bulges (holes in the slices, missed
-  // volume), so the extremity designs go first. Two: the end regions are
-  // that design already.
+  // volume), so the extremity designs go before them (after the end faces).
+  // Two: the end regions are that design already.
   Extremities e;
   if (config.automatic_extremities) e = find_extremities(surface, config.extremity_options);
   if (found) *found = e;
-  if (e.tips.size() > 2) candidates = extremity_candidates(e, config);
-  // Crease-bounded end faces: the design a CAD part with flat end faces
-  // wants (a cap on each face), before the geodesic end regions, which cut
-  // across such faces and its creases.
-  if (config.automatic_faces)
-    for (AutomaticCandidate& f : end_face_candidates(surface, config)) candidates.push_back(std::move(f));
+  // Crease-bounded end faces first: the design a CAD part with flat end
+  // faces wants (a cap on each face), and the cheapest. The search stops at
+  // the first good enough candidate, which must fill the shape, so a part
+  // whose other protrusions these leave out still goes on to the extremity
+  // designs; the other way round, the extremity designs (regions around
+  // corner vertices, level sets crowded at those tiny sources, fine meshes)
+  // spent CGAL's u.off time limit before its end faces were tried. They come
+  // before the geodesic end regions, which cut across such faces and their
+  // creases.
+  if (config.automatic_faces) candidates = end_face_candidates(surface, config);
+  if (e.tips.size() > 2)
+    for (AutomaticCandidate& x : extremity_candidates(e, config)) candidates.push_back(std::move(x));
   for (double radius : config.automatic_radii) {
     AutomaticCandidate c{config.sweep, "", AutomaticCandidate::Kind::end_regions};
     c.sweep.automatic_radius = radius;

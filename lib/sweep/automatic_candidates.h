@@ -4,17 +4,17 @@
 // meshes are ranked, and the lines that say so in the run's warnings.
 //
 //   automatic_candidates(surface, config, found) -> candidates in the order tried:
+//     with config.automatic_faces, first the end faces: at each end of the
+//     input surface's geodesic diameter, the two crease-bounded faces around
+//     the end vertex (field/crease_faces.h, creases: config.hex.feature_angle)
+//     of at most config.automatic_face_area x the surface area that lie
+//     farthest from the other end on average, paired (up to four candidates,
+//     disjoint pairs, face selectors; a smooth end has no such face); then,
 //     when config.automatic_extremities finds more than two extremities of
 //     `surface` (field/extremities.h; `found` receives them when not null),
-//     first the extremity designs: for each of the first
+//     the extremity designs: for each of the first
 //     config.automatic_extremity_mins extremities, the min on its region and
-//     the max on every other one (geodesic selectors); then, with
-//     config.automatic_faces, the end faces: at each end of the input
-//     surface's geodesic diameter, the two crease-bounded faces around the
-//     end vertex (field/crease_faces.h, creases: config.hex.feature_angle) of
-//     at most config.automatic_face_area x the surface area that lie farthest
-//     from the other end on average, paired (up to four candidates, disjoint
-//     pairs, face selectors; a smooth end has no such face); then
+//     the max on every other one (geodesic selectors); then
 //     geodesic-diameter end regions of each radius in config.automatic_radii,
 //     then (config.automatic_axes) slabs config.automatic_slab x the extent
 //     thick at both ends of each principal axis of `surface` (area-weighted,

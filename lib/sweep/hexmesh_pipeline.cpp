@@ -325,6 +325,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       for (int e : h.folded_inside) count += near(e);
       return count;
     };
+    // The hex-stage settings of the mesh kept (the end styles a borderline
+    // retry below may switch).
+    HexStageConfig kept_config = hc;
     // (Not while screening automatic candidates: the full run of the winner does it.)
     if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
       for (int end = 0; end < 2; ++end) {
@@ -370,6 +373,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         if (better) {
           alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
           r.hex = std::move(alt);
+          kept_config = other;
         } else {
           r.hex.seconds_assemble += alt.seconds_assemble + alt.seconds_optimize + alt.seconds_quality;
         }
@@ -399,11 +403,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
       const int bad = in_junctions(r.hex);
       if (bad > 0 && deadline.remaining() >= seconds_first) {
-        HexStageConfig other = hc;
+        // The ends as kept (a borderline retry may have switched one).
+        HexStageConfig other = kept_config;
         other.assemble.bifurcation = BifurcationStyle::valence5;
-        for (int e = 0; e < 2; ++e)
-          other.assemble.end_style[size_t(e)] =
-              r.hex.sweep.padded[size_t(e)] ? SweepEnd::padded : SweepEnd::cap;
         std::ostringstream note;
         note << "junctions: basic left " << bad << " hexes inverted or folded inside at the junctions ("
              << candidate_figures(r.hex) << "); valence5 ";
@@ -415,7 +417,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
           const RankLimits limits{config.fidelity_limit, config.automatic_gross_miss};
           note << in_junctions(alt) << " (" << candidate_figures(alt) << "): kept ";
           if (candidate_rank(alt, limits) > candidate_rank(r.hex, limits)) {
-            note << "valence5, " << why_better(alt, r.hex, limits);
+            note << "valence5, " << why_better(alt, r.hex, limits) << "; layouts";
+            for (size_t b = 0; b < bs.summary.resolution.size(); ++b) {
+              const LayoutResolution& res = bs.summary.resolution[b];
+              note << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
+            }
             alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
             r.hex = std::move(alt);
             r.layouts.clear();
