@@ -385,10 +385,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // inside, hex_patch 7-9): the valence-5 style (paper Fig. 8) is tried
     // and the mesh that ranks higher (candidate_rank) kept, unless the style
     // was chosen (config "bifurcation" or --bifurcation). The basic style's
-    // valence-6 boundary nodes are where the folds gather: CGAL's knot1 at
-    // defaults, 4 folded hexes around one, 2 of 30 patches not certified;
-    // valence-5, none, 40 / 40. Not while screening (the winner's full run
-    // does it).
+    // valence-6 boundary nodes are where folds gather: CGAL's knot1 with its
+    // 5 % end regions, 4 folded hexes (3 at the junctions), valence5 3; the
+    // theta without optimisation, 22 inverted at the junctions, valence5 0.
+    // Not while screening (the winner's full run does it).
     if (branching && sweep.bifurcation.empty() && hc.optimize.untangle) {
       auto in_junctions = [](const HexStageResult& h) {
         int count = 0;
