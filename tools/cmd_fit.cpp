@@ -15,6 +15,7 @@
 #include "io/read_surface.h"
 #include "io/volume_mesh_io.h"
 #include "mesh/error.h"
+#include "number_validators.h"
 #include "quality/compute_base_complex.h"
 #include "spline/fit_multipatch.h"
 
@@ -44,12 +45,15 @@ void add_fit_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   cmd->add_option("-o,--output", opt->output, "Multipatch file (.xml G+Smo, .mfem, .txt GeoPDEs, .vtu Bezier, .h5)")
       ->required();
   cmd->add_option("--degree", opt->config.degree, "Spline degree per direction (default 3)")->check(CLI::Range(1, 10));
-  cmd->add_option("--spans", opt->config.spans, "Knot spans per edge class (default: cells / --cells-per-span)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--cells-per-span", opt->config.cells_per_span, "Target hex cells per knot span (default 2)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--fairness", opt->config.fairness, "Weight of the control-net fairness term (default 1e-3)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--spans", opt->config.spans,
+                  "Knot spans per edge class (default: cells / --cells-per-span)")
+      ->check(non_negative_number);
+  cmd->add_option("--cells-per-span", opt->config.cells_per_span,
+                  "Target hex cells per knot span (default 2)")
+      ->check(positive_number);
+  cmd->add_option("--fairness", opt->config.fairness,
+                  "Weight of the control-net fairness term (default 1e-3)")
+      ->check(non_negative_number);
   cmd->add_option("--boundary-weight", opt->config.boundary_weight, "Weight of samples on outer faces (default 10)")
       ->check(CLI::Range(1.0, 1e6));
   cmd->add_flag("--ascii", opt->ascii, "Write a .vtu output as ASCII text instead of zlib-compressed binary");

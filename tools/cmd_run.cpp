@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "hexmesh_options.h"
 #include "mesh/error.h"
+#include "number_validators.h"
 #include "pipeline/run_pipeline.h"
 
 namespace hexsweep::cli {
@@ -56,7 +57,7 @@ void add_run_command(CLI::App& app, Runner& run, const GlobalOptions& global) {
   cmd->add_option("-o,--output", opts->output_dir, "Output folder (default ./hexsweep-out)");
   cmd->add_option("--degree", opts->degree, "Spline degree per direction (default 3)")->check(CLI::Range(1, 6));
   cmd->add_option("--spans", opts->spans, "Knot spans per edge class (0: from the block resolution)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->callback([opts, &run, &global] {
     run = [opts, &global] {
       auto say = [&global](const std::string& line) {

@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "number_validators.h"
+
 namespace hexsweep::cli {
 
 void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
@@ -15,7 +17,7 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
   cmd->add_option("--element-size", s.element_size,
                   "Target hex edge length in model units, in the slices and along the sweep (default: "
                   "sqrt(median slice area) / 12); --resolution overrides the directions it gives")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--slices", s.slices, "Number of level sets (overrides the config)")->check(CLI::Range(2, 100000));
   cmd->add_option("--tet-size", s.tet_size, "Tet edge length relative to the bounding-box diagonal")
       ->check(CLI::Range(0.002, 1.0));
@@ -37,17 +39,17 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
   cmd->add_option("--search-budget", s.search_budget,
                   "Without a config: stop starting new automatic candidates once their screening has taken "
                   "this many seconds (default 0: try them all; docs/config.md)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--search-width", s.search_width,
                   "Without a config: how many automatic candidates run side by side (default 0: the worker "
                   "threads, at most 4; 1: one at a time). The mesh kept does not depend on it; memory grows "
                   "with it (docs/config.md)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--time-limit", s.time_limit,
                   "Whole-run limit in seconds: the automatic search keeps the best candidate so far, the "
                   "optimiser stops with what it has, the tet mesher is stopped at half the time left; before "
                   "any hex mesh exists the run ends with exit 8 (default 0: none; docs/exit-codes.md)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_flag("--ascii", s.ascii,
                 "Write .vtu/.vtp data arrays as ASCII text instead of zlib-compressed binary (larger, slower, "
                 "readable by eye)");

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "mesh/error.h"
+#include "number_validators.h"
 
 int main(int argc, char** argv) {
   using namespace hexsweep;
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   cli::GlobalOptions global;
   global.argv.assign(argv, argv + argc);
   app.add_flag("--quiet", global.quiet, "No progress output on stderr");
-  app.add_option("--threads", global.threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", global.threads, "Worker threads (0: all cores)")
+      ->check(cli::non_negative_number);
 
   cli::Runner run;
   cli::add_tetmesh_command(app, run, global);

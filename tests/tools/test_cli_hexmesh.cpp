@@ -66,6 +66,20 @@ TEST(CliHexmesh, UsageErrorsNameTheOption) {
   }
   const test::CliResult r = box.run("hexmesh --ends round -o a.vtu");
   EXPECT_NE(r.err.find("--ends"), std::string::npos) << r.err;
+  // Numbers out of range: the option, the value and the rule, in one short
+  // line (not the 300-digit range of a double).
+  for (const auto& [args, says] : std::vector<std::pair<const char*, const char*>>{
+           {"hexmesh --element-size -1 -o a.vtu", "--element-size: -1: must be greater than 0"},
+           {"hexmesh --element-size abc -o a.vtu", "--element-size: abc: not a number"},
+           {"run --search-width -1 -o out", "--search-width: -1: must be 0 or more"},
+           {"run --time-limit -5 -o out", "--time-limit: -5: must be 0 or more"},
+           {"--threads -2 run -o out", "--threads: -2: must be 0 or more"}}) {
+    const test::CliResult bad = box.run(args);
+    EXPECT_EQ(bad.code, 1) << args << ": " << bad.err;
+    EXPECT_NE(bad.err.find(says), std::string::npos) << args << ": " << bad.err;
+    EXPECT_LT(bad.err.size(), 200u) << args << ": " << bad.err;
+    EXPECT_FALSE(fs::exists(box.dir / "out")) << args;
+  }
 }
 
 TEST(CliHexmesh, MissingOutputFolderFailsBeforeAnyWork) {
