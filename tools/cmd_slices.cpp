@@ -43,10 +43,6 @@ struct SlicesOptions {
   bool layout = false;
 };
 
-// Layouts of the sweep as `run` builds them, written as .vtp: one chain, or
-// with splits and merges (or several cuts) per branch (branching_sweep.h), the
-// corner chains then in corners_<branch>.vtp. Returns the branches for
-// slices.json (empty for one chain).
 // The saddle patches as quads (saddle_patches.vtp) and their top rows, the
 // separatrices across the saddles, as polylines (separatrices.vtp), with
 // cell data event, cut and arch (bifurcation_junction.h); only the points
@@ -96,6 +92,11 @@ nlohmann::json write_saddle_patches(const BranchingSweep& bs, const std::string&
   return {{"file", "saddle_patches.vtp"}, {"separatrices", "separatrices.vtp"}, {"patches", list}};
 }
 
+// Layouts of the sweep as `run` builds them, written as .vtp: one chain, or
+// with splits and merges (or several cuts) per branch (branching_sweep.h), the
+// corner chains then in corners_<branch>.vtp, the junctions' hexes and (into
+// *saddle_patches, the slices.json entry) the saddle patches. Returns the
+// branches for slices.json (empty for one chain).
 nlohmann::json write_layouts(const std::vector<LevelSet>& levels, const SweepSetup& s, const std::string& dir,
                              nlohmann::json* saddle_patches) {
   std::vector<SliceComponent> all;

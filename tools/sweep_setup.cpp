@@ -69,13 +69,11 @@ SweepSetup prepare_sweep(const SweepSetupOptions& o, const std::function<void(co
 
 std::string describe_point(const CriticalPoint& p) {
   char line[256];
-  const char* kind = p.type == CriticalType::saddle
-                         ? (p.split_multiplicity && p.merge_multiplicity ? "split+merge saddle"
-                            : p.split_multiplicity                       ? "split saddle"
-                                                                         : "merge saddle")
-                         : critical_type_name(p.type);
-  std::snprintf(line, sizeof line, "%s at vertex %d, u = %.6f, (%.6g, %.6g, %.6g)%s", kind, p.vertex, p.value,
-                p.position.x(), p.position.y(), p.position.z(), p.on_boundary ? " on the surface" : " inside");
+  const std::string kind =
+      p.type == CriticalType::saddle ? std::string(saddle_kind(p)) + " saddle" : critical_type_name(p.type);
+  std::snprintf(line, sizeof line, "%s at vertex %d, u = %.6f, (%.6g, %.6g, %.6g)%s", kind.c_str(), p.vertex,
+                p.value, p.position.x(), p.position.y(), p.position.z(),
+                p.on_boundary ? " on the surface" : " inside");
   std::string s = line;
   if (p.split_multiplicity > 1 || p.merge_multiplicity > 1)
     s += " (multiplicity " + std::to_string(std::max(p.split_multiplicity, p.merge_multiplicity)) + ")";

@@ -93,6 +93,11 @@ const char* critical_type_name(CriticalType t) {
   return "?";
 }
 
+const char* saddle_kind(const CriticalPoint& saddle) {
+  if (saddle.split_multiplicity > 0 && saddle.merge_multiplicity > 0) return "split+merge";
+  return saddle.split_multiplicity > 0 ? "split" : "merge";
+}
+
 CriticalPoints classify_critical_points(const TetMesh& tet, const Eigen::VectorXd& u,
                                         const std::vector<char>& constrained) {
   const int n = int(tet.V.rows());

@@ -53,6 +53,10 @@ CriticalPoints classify_critical_points(const TetMesh& tet, const Eigen::VectorX
 
 const char* critical_type_name(CriticalType t);
 
+// What a saddle does to the level sets going up: "split", "merge" or
+// "split+merge" (both multiplicities positive).
+const char* saddle_kind(const CriticalPoint& saddle);
+
 // Discrete fields often show a split saddle and a merge saddle a few vertices
 // apart with nearly equal u (a cancelling pair: no topology change of the
 // slices between levels). Groups saddles that are within `radius` in space

@@ -42,12 +42,9 @@ constexpr int kLaterStages = 4;  // fit + certify, export, report, commit
 void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
   SlicesReport sl;
   sl.count = int(r.levels.size());
-  for (const CriticalPoint& s : r.critical.saddles) {
-    const std::string kind = s.split_multiplicity > 0 && s.merge_multiplicity > 0 ? "split+merge"
-                             : s.split_multiplicity > 0                           ? "split"
-                                                                                  : "merge";
-    sl.saddles.push_back({s.value, {s.position.x(), s.position.y(), s.position.z()}, kind, s.on_boundary});
-  }
+  for (const CriticalPoint& s : r.critical.saddles)
+    sl.saddles.push_back(
+        {s.value, {s.position.x(), s.position.y(), s.position.z()}, saddle_kind(s), s.on_boundary});
   rep.slices = sl;
 
   const HexStageResult& h = r.hex;

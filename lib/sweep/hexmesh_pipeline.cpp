@@ -103,6 +103,31 @@ size_t search_width(const HexmeshPipelineConfig& config, size_t candidates) {
                        4, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   return std::max<size_t>(1, std::min(w, candidates));
 }
+
+// Hexes no certified patch can interpolate (inverted, or folded inside)
+// among those `where` holds for (a hex id).
+template <typename Where>
+int unprovable_hexes(const HexStageResult& h, Where where) {
+  int count = 0;
+  for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e) count += h.scaled_jacobian[e] <= 0 && where(e);
+  for (int e : h.folded_inside) count += where(Eigen::Index(e));
+  return count;
+}
+
+// The hex stage's own time (assembly, optimisation, quality).
+double hex_stage_seconds(const HexStageResult& h) {
+  return h.seconds_assemble + h.seconds_optimize + h.seconds_quality;
+}
+
+// " n_u x n_v + n_ring" per branch, comma separated (after "layouts").
+std::string layout_sizes(const BranchingSummary& b) {
+  std::ostringstream s;
+  for (size_t k = 0; k < b.resolution.size(); ++k) {
+    const LayoutResolution& res = b.resolution[k];
+    s << (k ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
+  }
+  return s.str();
+}
 }  // namespace
 
 HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::string& name,
@@ -278,11 +303,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       r.layout_stats = std::move(bs.stats.front());
       r.warnings.insert(r.warnings.end(), bs.warnings.begin(), bs.warnings.end());
       std::ostringstream what;
-      what << "the sweep branches: " << describe(bs.summary.structure) << "; layouts";
-      for (size_t b = 0; b < bs.summary.resolution.size(); ++b) {
-        const LayoutResolution& res = bs.summary.resolution[b];
-        what << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
-      }
+      what << "the sweep branches: " << describe(bs.summary.structure) << "; layouts"
+           << layout_sizes(bs.summary);
       for (const SweepClosure& c : bs.summary.closures)
         what << "; closed across " << c.where << " (branch " << c.from << " meets branch " << c.to
              << (c.rotation ? ", turned by " + std::to_string(c.rotation) + " quarter(s)" : std::string())
@@ -316,14 +338,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // style (a cap on a rim where the surface does not bend leaves corners
     // whose three edges lie on the surface, degenerate: folded inside).
     auto invalid_near = [](const HexStageResult& h, int end) {
-      int count = 0;
-      auto near = [&](Eigen::Index e) {
+      return unprovable_hexes(h, [&](Eigen::Index e) {
         return e < h.sweep.hex_layer.size() && near_sweep_end(h.sweep.hex_layer[e], h.sweep.n_w, end);
-      };
-      for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e)
-        count += h.scaled_jacobian[e] <= 0 && near(e);
-      for (int e : h.folded_inside) count += near(e);
-      return count;
+      });
     };
     // The hex-stage settings of the mesh kept (the end styles a borderline
     // retry below may switch).
@@ -332,7 +349,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
       for (int end = 0; end < 2; ++end) {
         // A try takes about as long as the first build: none the time left cannot hold.
-        const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
+        const double seconds_first = hex_stage_seconds(r.hex);
         if (!borderline[size_t(end)] || invalid_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
           continue;
         HexStageConfig other = hc;
@@ -375,7 +392,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
           r.hex = std::move(alt);
           kept_config = other;
         } else {
-          r.hex.seconds_assemble += alt.seconds_assemble + alt.seconds_optimize + alt.seconds_quality;
+          r.hex.seconds_assemble += hex_stage_seconds(alt);
         }
         r.hex.sweep.end_reason[size_t(end)] += "; " + note.str();
         r.warnings.push_back("borderline sweep end, both styles tried: " + note.str());
@@ -391,16 +408,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     // Not while screening (the winner's full run does it).
     if (branching && sweep.bifurcation.empty() && hc.optimize.untangle) {
       auto in_junctions = [](const HexStageResult& h) {
-        int count = 0;
-        auto junction = [&](Eigen::Index e) {
-          return e < h.sweep.hex_patch.size() && h.sweep.hex_patch[e] >= 7;
-        };
-        for (Eigen::Index e = 0; e < h.scaled_jacobian.size(); ++e)
-          count += h.scaled_jacobian[e] <= 0 && junction(e);
-        for (int e : h.folded_inside) count += junction(e);
-        return count;
+        return unprovable_hexes(
+            h, [&](Eigen::Index e) { return e < h.sweep.hex_patch.size() && h.sweep.hex_patch[e] >= 7; });
       };
-      const double seconds_first = r.hex.seconds_assemble + r.hex.seconds_optimize + r.hex.seconds_quality;
+      const double seconds_first = hex_stage_seconds(r.hex);
       const int bad = in_junctions(r.hex);
       if (bad > 0 && deadline.remaining() >= seconds_first) {
         // The ends as kept (a borderline retry may have switched one).
@@ -417,11 +428,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
           const RankLimits limits{config.fidelity_limit, config.automatic_gross_miss};
           note << in_junctions(alt) << " (" << candidate_figures(alt) << "): kept ";
           if (candidate_rank(alt, limits) > candidate_rank(r.hex, limits)) {
-            note << "valence5, " << why_better(alt, r.hex, limits) << "; layouts";
-            for (size_t b = 0; b < bs.summary.resolution.size(); ++b) {
-              const LayoutResolution& res = bs.summary.resolution[b];
-              note << (b ? ", " : " ") << res.n_u << "x" << res.n_v << "+" << res.n_ring;
-            }
+            note << "valence5, " << why_better(alt, r.hex, limits) << "; layouts" << layout_sizes(bs.summary);
             alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
             r.hex = std::move(alt);
             r.layouts.clear();
@@ -431,7 +438,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
             r.branching = bs.summary;
           } else {
             note << "basic";
-            r.hex.seconds_assemble += alt.seconds_assemble + alt.seconds_optimize + alt.seconds_quality;
+            r.hex.seconds_assemble += hex_stage_seconds(alt);
           }
         } catch (const TopologyError& e) {
           note << "cannot be built here (" << e.what() << "): kept basic";
