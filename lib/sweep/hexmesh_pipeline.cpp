@@ -470,9 +470,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // Automatic constraints: the end regions' size decides how the sweep starts
   // and ends (tiny regions give tiny bowl-shaped end slices, large ones cut
   // into the shape), and no single size suits every shape. Try the candidates
-  // (automatic_candidates.h) in order until one has no inverted hex, a
-  // minimum scaled Jacobian of at least automatic_good_enough and a mesh that
-  // fills the shape, and keep the best of those tried (candidate_rank: that
+  // (automatic_candidates.h) in order until one has no inverted or folded
+  // hex, a minimum scaled Jacobian of at least automatic_good_enough and a
+  // mesh that fills the shape (or automatic_after_valid candidates after the
+  // first that is all that but the minimum), and keep the best of those
+  // tried (candidate_rank: that
   // one, unless an earlier one has fewer blocks); a candidate that fails (a
   // slice with holes, a layout) is skipped; if all fail, the first one's
   // error stands.
@@ -518,6 +520,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   std::ostringstream tried;
   bool good_enough = false;
   size_t good_index = 0;  // with good_enough: the candidate that stopped the search
+  std::optional<size_t> valid_index;  // the first valid candidate (automatic_after_valid)
+  int ranked_after_valid = 0;         // candidates ranked after it (failed ones do not count)
+  bool stopped_after_valid = false;
   size_t skipped = 0;
   bool skipped_at_limit = false;  // the last `skipped` candidates were not tried: time limit (else: budget)
   const auto search_started = Clock::now();
@@ -628,8 +633,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         filling_rank = rank(candidate);
       }
       const QualitySummary& q = candidate.hex.quality;
-      good_enough = q.inverted == 0 && q.min >= config.automatic_good_enough &&
-                    fills_shape(candidate.hex.fidelity, config.fidelity_limit);
+      const bool valid = q.inverted == 0 && candidate.hex.folded_inside.empty() &&
+                         fills_shape(candidate.hex.fidelity, config.fidelity_limit);
+      good_enough = valid && q.min >= config.automatic_good_enough;
+      if (valid_index) ++ranked_after_valid;
+      if (valid && !valid_index) valid_index = i;
       if (!best || rank(candidate) > rank(*best)) {
         runner_up = std::move(best);
         best = std::move(candidate);
@@ -637,13 +645,19 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       } else if (!runner_up || rank(candidate) > rank(*runner_up)) {
         runner_up = std::move(candidate);
       }
-      if (good_enough) {
+      const bool enough_after_valid = !good_enough && valid_index && config.automatic_after_valid >= 0 &&
+                                      ranked_after_valid >= config.automatic_after_valid;
+      if (good_enough || enough_after_valid) {
         good_index = i;
+        stopped_after_valid = !good_enough;
+        const std::string why = good_enough ? "an earlier candidate was good enough"
+                                            : "an earlier candidate was valid, and " +
+                                                  std::to_string(config.automatic_after_valid) +
+                                                  " more were ranked after it";
         for (size_t j = i + 1; j < candidates.size(); ++j)
-          search.candidates.push_back({candidates[j].label, j < next + wave ? "not ranked" : "not tried",
-                                       j < next + wave
-                                           ? "run beside an earlier candidate that was good enough"
-                                           : "an earlier candidate was good enough"});
+          search.candidates.push_back(
+              {candidates[j].label, j < next + wave ? "not ranked" : "not tried",
+               j < next + wave ? "run beside the candidate that stopped the search: " + why : why});
         stop = true;
       }
     }
@@ -661,17 +675,24 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   const std::string& best_label = candidates[best_index].label;
   std::ostringstream kept;
   kept << "kept " << best_label << ": ";
+  std::ostringstream rule;  // the rule that stopped the search, if one did
+  rule.precision(6);
+  if (good_enough)
+    rule << "the first with no inverted or folded hex, min SJ >= " << config.automatic_good_enough
+         << " and filling the shape";
+  else if (stopped_after_valid)
+    rule << config.automatic_after_valid << " candidate" << (config.automatic_after_valid == 1 ? "" : "s")
+         << " ranked after " << candidates[*valid_index].label
+         << ", the first valid one (no inverted or folded hex, filling the shape)";
   if (good_enough && good_index == best_index) {
-    kept << "the first with no inverted hex, min SJ >= " << config.automatic_good_enough << " and filling the shape";
+    kept << rule.str();
   } else {
     kept << (runner_up ? why_better(best->hex, runner_up->hex, rank_limits) + " than the next best"
                        : std::string("the only one that gave a hex mesh"));
-    // The search stops at the first good enough candidate, but an earlier
-    // one can still rank above it (fewer blocks).
-    if (good_enough)
-      kept << " (the search stopped after " << candidates[good_index].label
-           << ", the first with no inverted hex, min SJ >= " << config.automatic_good_enough
-           << " and filling the shape)";
+    // The search stops at the first good enough candidate (or a few after
+    // the first valid one), but an earlier one can still rank above it.
+    if (good_enough || stopped_after_valid)
+      kept << " (the search stopped after " << candidates[good_index].label << ": " << rule.str() << ")";
   }
   if (skipped > 0) {
     kept << "; " << skipped << " candidate" << (skipped > 1 ? "s" : "") << " not tried: ";

@@ -44,8 +44,9 @@ struct HexmeshPipelineConfig {
   double cells_across = 12;
   // Automatic constraints only (sweep.automatic()): end-region radii (relative
   // to the bounding-box diagonal) tried in order, until a candidate has no
-  // inverted hex, min scaled Jacobian >= automatic_good_enough and fills the
-  // shape; the best of those tried is kept (candidate_rank). One entry and no
+  // inverted or folded hex, min scaled Jacobian >= automatic_good_enough and
+  // fills the shape (or automatic_after_valid more after the first valid
+  // one); the best of those tried is kept (candidate_rank). One entry and no
   // other candidate: no search.
   std::vector<double> automatic_radii = {0.02, 0.05, 0.08};
   // Then (automatic_axes) slabs of automatic_slab x the extent at both ends of
@@ -70,6 +71,13 @@ struct HexmeshPipelineConfig {
   double automatic_face_area = 0.25;
   ExtremityOptions extremity_options;
   double automatic_good_enough = 0.3;
+  // Once a candidate is valid (no inverted hex, none folded inside, fills the
+  // shape: what exit 0 asks of the hex mesh) but not good enough, the search
+  // ranks at most this many candidates after it, then stops (-1: no such
+  // stop). Without it a shape whose candidates are all valid but none reaches
+  // automatic_good_enough runs them all: the torus of ../shared 5x, knot1
+  // 16x the time of its winner alone (issue 14 asks for 3x).
+  int automatic_after_valid = 1;
   // A candidate missing more than this fraction of the shape (the larger of
   // volume error and input->hex distance) ranks below every candidate that
   // does not, whatever their inverted hexes (candidate_rank): at defaults the
@@ -142,7 +150,7 @@ struct StageTime {
 struct CandidateRecord {
   std::string label;
   // "ranked", "failed" (error), "not tried" or "not ranked" (run beside the
-  // first good enough candidate, then discarded; reason in error)
+  // candidate that stopped the search, then discarded; reason in error)
   std::string status;
   std::string error;   // failed / not tried: why
   int inverted = 0, folded_inside = 0, blocks = 0;

@@ -326,3 +326,48 @@ TEST(AutomaticSearch, CandidatesSideBySideKeepTheMeshOfOneAtATime) {
 
 }  // namespace
 }  // namespace hexsweep
+
+namespace hexsweep {
+namespace {
+
+// A valid candidate (no inverted or folded hex, filling the shape) that is
+// not good enough stops the search automatic_after_valid candidates later:
+// with a good-enough bar no mesh reaches, the beam's end faces (valid) and
+// one candidate after them are ranked, the rest not tried, and the reason
+// names the rule. With the rule off (-1) every candidate is ranked.
+TEST(AutomaticSearch, SearchStopsSoonAfterTheFirstValidCandidate) {
+  const auto threads = one_thread();
+  const SurfaceMesh beam = shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6);
+  HexmeshPipelineConfig config = coarse();
+  config.automatic_good_enough = 2;  // above any scaled Jacobian
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(beam, "beam", config);
+  ASSERT_TRUE(r.search);
+  const std::vector<CandidateRecord>& c = r.search->candidates;
+  ASSERT_GE(c.size(), 4u);
+  size_t first_valid = c.size();
+  for (size_t i = 0; i < c.size() && first_valid == c.size(); ++i)
+    if (c[i].status == "ranked" && c[i].inverted == 0 && c[i].folded_inside == 0 &&
+        std::max(c[i].volume_error, c[i].input_to_hex) <= config.fidelity_limit)
+      first_valid = i;
+  ASSERT_LT(first_valid, c.size()) << "the beam has a valid candidate";
+  // Then candidates that failed (they do not count), one more ranked, and
+  // the rest not tried.
+  size_t next_ranked = first_valid + 1;
+  while (next_ranked < c.size() && c[next_ranked].status == "failed") ++next_ranked;
+  ASSERT_LT(next_ranked + 1, c.size()) << "the beam's first valid candidate should come early";
+  EXPECT_EQ(c[next_ranked].status, "ranked");
+  for (size_t i = next_ranked + 1; i < c.size(); ++i) {
+    EXPECT_EQ(c[i].status, "not tried") << c[i].label;
+    EXPECT_NE(c[i].error.find("was valid"), std::string::npos) << c[i].error;
+  }
+  EXPECT_NE(r.search->reason.find("the first valid one"), std::string::npos) << r.search->reason;
+  EXPECT_EQ(r.hex.quality.inverted, 0);
+
+  config.automatic_after_valid = -1;
+  const HexmeshPipelineResult all = run_hexmesh_pipeline(beam, "beam", config);
+  ASSERT_TRUE(all.search);
+  for (const CandidateRecord& k : all.search->candidates) EXPECT_NE(k.status, "not tried") << k.label;
+}
+
+}  // namespace
+}  // namespace hexsweep
