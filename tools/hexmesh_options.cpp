@@ -45,6 +45,12 @@ void add_hexmesh_options(CLI::App* cmd, HexmeshSettings& s) {
                   "threads, at most 4; 1: one at a time). The mesh kept does not depend on it; memory grows "
                   "with it (docs/config.md)")
       ->check(non_negative_number);
+  cmd->add_option(
+         "--search-after-valid", s.search_after_valid,
+         "Without a config: once a candidate is valid (no inverted or folded hex, filling the shape) "
+         "but its min scaled Jacobian is below 0.3, rank this many more and stop (default 1; -1: "
+         "rank every candidate, slower, sometimes a higher minimum; docs/config.md)")
+      ->check(CLI::Range(-1, 1000000));
   cmd->add_option("--time-limit", s.time_limit,
                   "Whole-run limit in seconds: the automatic search keeps the best candidate so far, the "
                   "optimiser stops with what it has, the tet mesher is stopped at half the time left; before "

@@ -334,6 +334,9 @@ HexmeshPipelineConfig hexmesh_config(const HexmeshSettings& s) {
   config.automatic_budget_seconds = s.search_budget;
   if (s.search_width < 0) throw ConfigError("--search-width must be 0 (automatic) or a number of candidates");
   config.automatic_width = s.search_width;
+  if (s.search_after_valid < -1)
+    throw ConfigError("--search-after-valid must be -1 (rank every candidate) or a number of candidates");
+  config.automatic_after_valid = s.search_after_valid;
   if (!(s.time_limit >= 0 && std::isfinite(s.time_limit)))
     throw ConfigError("--time-limit must be a number of seconds (0: no limit)");
   // The clock starts here, when the command's work starts.

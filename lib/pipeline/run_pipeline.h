@@ -38,6 +38,7 @@ struct HexmeshSettings {
   double feature_angle = 45;  // degrees: input creases the hex boundary snaps onto; 0: none
   double search_budget = 0;   // seconds of automatic-candidate screening (automatic_budget_seconds); 0: none
   int search_width = 0;  // automatic candidates side by side (automatic_width); 0: the threads, at most 4
+  int search_after_valid = 1;  // candidates ranked after the first valid one (automatic_after_valid); -1: all
   double time_limit = 0;      // --time-limit: whole-run limit in seconds (HexmeshPipelineConfig::deadline);
                               // 0: the config's "time_limit", else none
   bool ascii = false;         // .vtu/.vtp with ASCII data arrays instead of zlib-compressed binary

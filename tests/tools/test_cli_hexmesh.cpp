@@ -72,6 +72,7 @@ TEST(CliHexmesh, UsageErrorsNameTheOption) {
            {"hexmesh --element-size -1 -o a.vtu", "--element-size: -1: must be greater than 0"},
            {"hexmesh --element-size abc -o a.vtu", "--element-size: abc: not a number"},
            {"run --search-width -1 -o out", "--search-width: -1: must be 0 or more"},
+           {"run --search-after-valid -2 -o out", "--search-after-valid: Value -2 not in range"},
            {"run --time-limit -5 -o out", "--time-limit: -5: must be 0 or more"},
            {"--threads -2 run -o out", "--threads: -2: must be 0 or more"}}) {
     const test::CliResult bad = box.run(args);
