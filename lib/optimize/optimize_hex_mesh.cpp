@@ -50,11 +50,12 @@ std::vector<std::vector<int>> colour_vertices(const HexMesh& mesh, const HexStru
 }
 
 // Mean length of the mesh edges at v (0 for an isolated vertex).
-double mean_edge_at(const HexMesh& mesh, const HexStructure& s, int v) {
+double mean_edge_at(const Eigen::MatrixX3d& V, const HexStructure& s, int v) {
   double sum = 0;
-  for (int w : s.neighbours[size_t(v)]) sum += (mesh.V.row(w) - mesh.V.row(v)).norm();
+  for (int w : s.neighbours[size_t(v)]) sum += (V.row(w) - V.row(v)).norm();
   return s.neighbours[size_t(v)].empty() ? 0.0 : sum / double(s.neighbours[size_t(v)].size());
 }
+double mean_edge_at(const HexMesh& mesh, const HexStructure& s, int v) { return mean_edge_at(mesh.V, s, v); }
 
 // Hexes whose corner scaled Jacobian is at least this are taken as valid
 // inside without the trilinear test (27 triple products where the scaled
@@ -249,10 +250,13 @@ Eigen::VectorXd all_quality(const HexMesh& mesh) {
   return q;
 }
 
-}  // namespace
-
-OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config,
-                                 const std::vector<char>* locked, const FeatureCurves* features) {
+// One round of the phases in the header (1-3b), from the mesh as it is.
+// `guard_start`: the positions the travel and edge guards count from; empty:
+// the mesh's own once its boundary is on the surface (then stored there, so
+// that a later round keeps the first round's guards).
+OptimizeResult optimize_round(HexMesh& mesh, const SurfaceProjector* projector, const OptimizeConfig& config,
+                              const std::vector<char>* locked, const FeatureCurves* features,
+                              Eigen::MatrixX3d& guard_start) {
   OptimizeResult r;
   const int nv = int(mesh.V.rows()), nh = int(mesh.H.rows());
   if (nh == 0) return r;
@@ -321,9 +325,10 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   }
   const VertexMotion motion(mesh, s, projector, features, snap.vertex_chain.empty() ? nullptr : &snap);
   Context ctx{mesh, s, motion, config.free_singular_curves, {}, {}, 0};
-  ctx.start = mesh.V;
+  if (guard_start.rows() != mesh.V.rows()) guard_start = mesh.V;
+  ctx.start = guard_start;
   ctx.start_edge.resize(size_t(nv));
-  tbb::parallel_for(0, nv, [&](int v) { ctx.start_edge[size_t(v)] = mean_edge_at(mesh, s, v); });
+  tbb::parallel_for(0, nv, [&](int v) { ctx.start_edge[size_t(v)] = mean_edge_at(ctx.start, s, v); });
   ctx.max_travel = config.max_travel_edges;
   ctx.min_edge_fraction = config.min_edge_fraction;
 
@@ -499,6 +504,59 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
         [](double a, double b) { return std::max(a, b); });
   r.seconds_smoothing = std::chrono::duration<double>(t1 - t0).count();
   r.seconds_optimization = std::chrono::duration<double>(t2 - t1).count() - r.seconds_untangle;
+  return r;
+}
+
+// Fewest inverted, then fewest folded inside, then the higher minimum.
+bool better_result(const OptimizeResult& a, const OptimizeResult& b) {
+  if (a.inverted != b.inverted) return a.inverted < b.inverted;
+  if (a.folded_inside != b.folded_inside) return a.folded_inside < b.folded_inside;
+  return a.min_quality > b.min_quality;
+}
+
+}  // namespace
+
+OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projector,
+                                 const OptimizeConfig& config, const std::vector<char>* locked,
+                                 const FeatureCurves* features) {
+  Eigen::MatrixX3d guard_start;
+  OptimizeResult r = optimize_round(mesh, projector, config, locked, features, guard_start);
+  // Another round from the result when it keeps hexes no patch can
+  // interpolate. The first round classified the vertices on the raw mesh,
+  // where tangles make boundary creases that hold vertices on curves; a
+  // second round classifies them on the untangled mesh (the travel and edge
+  // guards still count from the first round's start). CGAL's kitten at defaults: 1 folded,
+  // min SJ 0.029 after one round, 0 folded, 0.191 after two (the patch
+  // then certifies).
+  for (int round = 1;
+       round < config.max_rounds && (r.inverted > 0 || r.folded_inside > 0) && !config.deadline.expired();
+       ++round) {
+    const Eigen::MatrixX3d before = mesh.V;
+    OptimizeResult next = optimize_round(mesh, projector, config, locked, features, guard_start);
+    if (!better_result(next, r)) {
+      mesh.V = before;
+      r.rounds = round + 1;
+      break;
+    }
+    // The run's figures: the start of the first round, the end of this one.
+    next.initial_inverted = r.initial_inverted;
+    next.initial_min_quality = r.initial_min_quality;
+    next.initial_mean_quality = r.initial_mean_quality;
+    next.seconds_smoothing += r.seconds_smoothing;
+    next.seconds_optimization += r.seconds_optimization;
+    next.seconds_untangle += r.seconds_untangle;
+    if (!next.untangle_ran && r.untangle_ran) {
+      next.untangle_ran = true;
+      next.untangle_inverted_before = r.untangle_inverted_before;
+      next.untangle_inverted_after = r.untangle_inverted_after;
+      next.untangle_steps = r.untangle_steps;
+      next.untangle_vertices = r.untangle_vertices;
+      next.untangle_regions = r.untangle_regions;
+    }
+    if (next.stopped_at_deadline.empty()) next.stopped_at_deadline = r.stopped_at_deadline;
+    r = std::move(next);
+    r.rounds = round + 1;
+  }
   return r;
 }
 

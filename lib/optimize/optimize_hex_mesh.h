@@ -21,7 +21,12 @@
 // 3b. Hexes whose corners are valid but whose trilinear map folds inside (a
 //    warped face; quality/trilinear_jacobian.h): their vertices search once
 //    more, now with those hexes counted right after the inverted ones.
-// 4. The result names every hex that is still inverted (scaled Jacobian <= 0);
+// 4. When inverted or folded hexes remain, 1-3b again from the result (up to
+//    max_rounds rounds, kept only while a round improves: fewer inverted, then
+//    fewer folded, then a higher minimum), with the vertices classified anew
+//    on the untangled mesh (the travel and edge guards still count from the
+//    positions the first round started from).
+// 5. The result names every hex that is still inverted (scaled Jacobian <= 0);
 //    nothing is hidden.
 #include <string>
 #include <vector>
@@ -73,6 +78,8 @@ struct OptimizeConfig {
   // instead of along themselves (the input is smooth there).
   bool release_smooth_creases = true;
   UntangleConfig untangle_config;
+  // Rounds of 1-3b at most (4. above); 1: one round.
+  int max_rounds = 2;
   // No smoothing iteration, optimisation pass or untangler step starts after
   // it, nor a vertex's search within a pass (mesh/deadline.h; none: no
   // limit); the mesh is then what they had.
@@ -103,6 +110,7 @@ struct OptimizeResult {
   int untangle_steps = 0, untangle_vertices = 0;
   std::vector<UntangleRegion> untangle_regions;  // one per round
   double seconds_smoothing = 0, seconds_optimization = 0, seconds_untangle = 0;
+  int rounds = 1;  // rounds of 1-3b run (the last one kept or undone)
   // The phase config.deadline stopped ("smoothing", "optimisation",
   // "untangler"); empty: every phase ran to its end.
   std::string stopped_at_deadline;

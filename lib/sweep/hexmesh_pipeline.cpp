@@ -505,7 +505,11 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   search.screened = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
   if (config.automatic_extremities) search.extremities = describe_extremities(extremities);
   const bool screening = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
-  if (screening) config.hex.optimize.untangle = false;
+  if (screening) {
+    // Nor a second optimiser round: both are for the mesh kept.
+    config.hex.optimize.untangle = false;
+    config.hex.optimize.max_rounds = 1;
+  }
   const HexmeshPipelineResult base = r;
   const int base_stage = stage;
   std::optional<HexmeshPipelineResult> best, runner_up;

@@ -86,8 +86,9 @@ struct HexmeshPipelineConfig {
   double automatic_gross_miss = 0.2;
   // The search ranks candidates on a screening run of the hex stage without
   // the global untangler (hex.optimize.untangle; the local optimiser still
-  // runs), the untangler being most of the time on shapes that keep inverted
-  // hexes. Only the winner, if it keeps inverted hexes, runs again with the
+  // runs, one round: hex.optimize.max_rounds), the untangler being most of
+  // the time on shapes that keep inverted hexes. Only the winner, if it
+  // keeps inverted or folded hexes, runs again with the
   // full hex stage, so the result is exactly that of running its constraints
   // directly. When that winner misses part of the shape (fills_shape) and a
   // candidate that fills it lost on its screened inverted hexes, that one

@@ -282,3 +282,53 @@ TEST(OptimizeHexMesh, UnfoldsAHexThatIsValidAtItsCorners) {
 }
 }  // namespace
 }  // namespace hexsweep
+
+namespace hexsweep {
+namespace {
+
+// A second round of the optimiser (OptimizeConfig::max_rounds) runs only when
+// the first leaves inverted or folded hexes, is kept only if it improves on
+// it (fewest inverted, then folded, then the minimum), and keeps the edge
+// guard counted from the very start. Strongly perturbed box grids with the
+// local search alone (no untangler), so that inversions remain.
+TEST(OptimizeHexMesh, SecondRoundOnlyImprovesAndKeepsTheGuards) {
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), 6);
+  const SurfaceProjector projector(box);
+  OptimizeConfig one;
+  one.untangle = false;
+  one.max_rounds = 1;
+  OptimizeConfig two = one;
+  two.max_rounds = 2;
+  int improved = 0, with_defects = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const HexMesh start = perturbed_box(6, 0.9, seed);
+    HexMesh a = start, b = start;
+    const OptimizeResult ra = optimize_hex_mesh(a, &projector, one);
+    const OptimizeResult rb = optimize_hex_mesh(b, &projector, two);
+    EXPECT_EQ(ra.rounds, 1);
+    const bool defects = ra.inverted > 0 || ra.folded_inside > 0;
+    with_defects += defects;
+    EXPECT_EQ(rb.rounds, defects ? 2 : 1) << seed;
+    EXPECT_LE(rb.inverted, ra.inverted) << seed;
+    if (rb.inverted == ra.inverted) {
+      EXPECT_LE(rb.folded_inside, ra.folded_inside) << seed;
+    }
+    if (rb.inverted == ra.inverted && rb.folded_inside == ra.folded_inside) {
+      EXPECT_GE(rb.min_quality, ra.min_quality - 1e-12) << seed;
+    }
+    improved +=
+        rb.inverted < ra.inverted || (rb.inverted == ra.inverted && rb.folded_inside < ra.folded_inside);
+    EXPECT_EQ(rb.initial_inverted, ra.initial_inverted);
+    EXPECT_GE(min_edge_shrink(b, start.V), two.min_edge_fraction - 1e-12) << seed;
+    std::cout << "seed " << seed << ": " << ra.inverted << " inverted, " << ra.folded_inside
+              << " folded, min " << ra.min_quality << " -> " << rb.inverted << ", " << rb.folded_inside
+              << ", " << rb.min_quality << "\n";
+  }
+  EXPECT_GT(with_defects, 0) << "no grid kept a defect after one round: perturb more";
+  std::cout << improved << " of " << with_defects << " improved by the second round\n";
+  // Measured: 3 of 6 (seeds 4-6 lose inverted hexes, seed 1 only raises its minimum).
+  EXPECT_GT(improved, 0) << "the second round removed no inverted or folded hex on any grid";
+}
+
+}  // namespace
+}  // namespace hexsweep
