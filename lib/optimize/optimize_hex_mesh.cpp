@@ -250,6 +250,17 @@ Eigen::VectorXd all_quality(const HexMesh& mesh) {
   return q;
 }
 
+// The untangler's figures in the optimiser's result (it ran).
+void record_untangle(OptimizeResult& r, int inverted_before, int inverted_after, int steps, int vertices,
+                     const std::vector<UntangleRegion>& regions) {
+  r.untangle_ran = true;
+  r.untangle_inverted_before = inverted_before;
+  r.untangle_inverted_after = inverted_after;
+  r.untangle_steps = steps;
+  r.untangle_vertices = vertices;
+  r.untangle_regions = regions;
+}
+
 // One round of the phases in the header (1-3b), from the mesh as it is.
 // `guard_start`: the positions the travel and edge guards count from; empty:
 // the mesh's own once its boundary is on the surface (then stored there, so
@@ -442,12 +453,7 @@ OptimizeResult optimize_round(HexMesh& mesh, const SurfaceProjector* projector, 
       uc.deadline = config.deadline;
       const UntangleResult u = untangle_hex_mesh(mesh, s.vertex_hexes, motion, uc);
       if (u.stopped_at_deadline && r.stopped_at_deadline.empty()) r.stopped_at_deadline = "untangler";
-      r.untangle_ran = true;
-      r.untangle_inverted_before = u.initial_inverted;
-      r.untangle_inverted_after = u.inverted;
-      r.untangle_steps = u.steps;
-      r.untangle_vertices = u.movable_vertices;
-      r.untangle_regions = u.regions;
+      record_untangle(r, u.initial_inverted, u.inverted, u.steps, u.movable_vertices, u.regions);
       optimisation_passes();
     }
     r.seconds_untangle = std::chrono::duration<double>(Clock::now() - tu).count();
@@ -545,14 +551,9 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
     next.seconds_smoothing += r.seconds_smoothing;
     next.seconds_optimization += r.seconds_optimization;
     next.seconds_untangle += r.seconds_untangle;
-    if (!next.untangle_ran && r.untangle_ran) {
-      next.untangle_ran = true;
-      next.untangle_inverted_before = r.untangle_inverted_before;
-      next.untangle_inverted_after = r.untangle_inverted_after;
-      next.untangle_steps = r.untangle_steps;
-      next.untangle_vertices = r.untangle_vertices;
-      next.untangle_regions = r.untangle_regions;
-    }
+    if (!next.untangle_ran && r.untangle_ran)  // the first round's untangler is the run's
+      record_untangle(next, r.untangle_inverted_before, r.untangle_inverted_after, r.untangle_steps,
+                      r.untangle_vertices, r.untangle_regions);
     if (next.stopped_at_deadline.empty()) next.stopped_at_deadline = r.stopped_at_deadline;
     r = std::move(next);
     r.rounds = round + 1;
