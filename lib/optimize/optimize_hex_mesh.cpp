@@ -527,6 +527,7 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
                                  const FeatureCurves* features) {
   Eigen::MatrixX3d guard_start;
   OptimizeResult r = optimize_round(mesh, projector, config, locked, features, guard_start);
+  r.rounds = 1;
   // Another round from the result when it keeps hexes no patch can
   // interpolate. The first round classified the vertices on the raw mesh,
   // where tangles make boundary creases that hold vertices on curves; a

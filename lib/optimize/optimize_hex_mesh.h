@@ -110,7 +110,7 @@ struct OptimizeResult {
   int untangle_steps = 0, untangle_vertices = 0;
   std::vector<UntangleRegion> untangle_regions;  // one per round
   double seconds_smoothing = 0, seconds_optimization = 0, seconds_untangle = 0;
-  int rounds = 1;  // rounds of 1-3b run (the last one kept or undone)
+  int rounds = 0;  // rounds of 1-3b run (the last one kept or undone); 0: the optimiser did not run
   // The phase config.deadline stopped ("smoothing", "optimisation",
   // "untangler"); empty: every phase ran to its end.
   std::string stopped_at_deadline;

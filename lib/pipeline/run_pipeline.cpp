@@ -71,6 +71,7 @@ void fill_hex_sections(const HexmeshPipelineResult& r, RunReport& rep) {
                                     h.optimization.feature_corners_snapped};
   hx.shape = HexReport::Shape{h.aspect.mean, h.aspect.max, h.aspect.edge_ratio_max, h.shear.mean_deg,
                               h.shear.max_deg};
+  hx.optimizer_rounds = h.optimization.rounds;
   if (h.optimization.untangle_ran) {
     HexReport::Untangle u{h.optimization.untangle_inverted_before,
                           h.optimization.untangle_inverted_after,

@@ -200,6 +200,7 @@ nlohmann::json to_json(const RunReport& r) {
                            {"edge_ratio_max", number(sh->edge_ratio_max)},
                            {"sweep_shear_mean_deg", number(sh->sweep_shear_mean_deg)},
                            {"sweep_shear_max_deg", number(sh->sweep_shear_max_deg)}};
+    if (r.hex->optimizer_rounds > 0) j["hex"]["optimizer_rounds"] = r.hex->optimizer_rounds;
     if (const auto& u = r.hex->untangle)
       j["hex"]["untangle"] = {{"inverted_before", u->inverted_before},
                               {"inverted_after", u->inverted_after},
@@ -494,6 +495,7 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       x_s.sweep_shear_max_deg = rd.real(*sh, "hex.shape", "sweep_shear_max_deg");
       x.shape = x_s;
     }
+    if (rd.maybe(*h, "optimizer_rounds")) x.optimizer_rounds = int(rd.integer(*h, "hex", "optimizer_rounds"));
     if (const json* u = rd.maybe(*h, "untangle")) {
       HexReport::Untangle x_u;
       x_u.inverted_before = int(rd.integer(*u, "hex.untangle", "inverted_before"));

@@ -112,6 +112,10 @@ struct HexReport {
     double seconds = 0;
   };
   std::optional<Untangle> untangle;
+  // Rounds the optimiser ran (optimize_hex_mesh.h, step 4: a second one when
+  // inverted or folded hexes remained); 0: not recorded (no optimiser, or a
+  // report from before 2026-12-25).
+  int optimizer_rounds = 0;
   // A sweep whose level sets split and merge (sweep/branching_sweep.h): its
   // branches (runs of one disk per level) and events (splits and merges).
   struct Branching {

@@ -216,6 +216,7 @@ inline RunReport sample_report(const HexMesh& mesh, int blocks, int singular_edg
   h.folded_inside = 2;
   h.folded_inside_ids = {41, 977};
   h.untangle = HexReport::Untangle{3, 0, 17, 2411, {612, 2411}, 0.84};
+  h.optimizer_rounds = 2;
   r.hex = h;
   r.base_complex = BaseComplexReport{blocks, singular_edges, 6, 8, {}};
   PatchesReport p;

@@ -39,6 +39,7 @@ TEST(RunReport, RoundTripIsExact) {
   ASSERT_TRUE(back.hex->untangle);
   EXPECT_EQ(back.hex->untangle->region_vertices, (std::vector<int>{612, 2411}));
   EXPECT_EQ(back.hex->untangle->seconds, 0.84);
+  EXPECT_EQ(back.hex->optimizer_rounds, 2);
   EXPECT_EQ(back.slices->saddles.size(), 1u);
   EXPECT_EQ(back.slices->saddles[0].position[1], 4.6);
   EXPECT_EQ(back.patches->per_patch.size(), 15u);

@@ -48,6 +48,8 @@ TEST(CliRun, BuiltInExampleDeliversCertifiedPatchesAndAnHonestReport) {
   EXPECT_EQ(q.inverted, 0);
   EXPECT_NEAR(rep["hex"]["scaled_jacobian"]["min"].get<double>(), q.min, 1e-12);
   EXPECT_NEAR(rep["hex"]["scaled_jacobian"]["mean"].get<double>(), q.mean, 1e-12);
+  // No inverted or folded hex after the first optimiser round: no second one.
+  EXPECT_EQ(rep["hex"]["optimizer_rounds"].get<int>(), 1);
   const HexMesh medit = read_hex_mesh((out / "hex.mesh").string());
   EXPECT_EQ(medit.H, hex.H);
   EXPECT_LT((medit.V - hex.V).cwiseAbs().maxCoeff(), 1e-12);
