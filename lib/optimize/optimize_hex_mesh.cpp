@@ -532,9 +532,9 @@ OptimizeResult optimize_hex_mesh(HexMesh& mesh, const SurfaceProjector* projecto
   // interpolate. The first round classified the vertices on the raw mesh,
   // where tangles make boundary creases that hold vertices on curves; a
   // second round classifies them on the untangled mesh (the travel and edge
-  // guards still count from the first round's start). CGAL's kitten at defaults: 1 folded,
-  // min SJ 0.029 after one round, 0 folded, 0.191 after two (the patch
-  // then certifies).
+  // guards still count from the first round's start). The kitten of
+  // ../shared at defaults: 1 folded, min SJ 0.029 after one round, 0
+  // folded, 0.191 after two (the patch then certifies).
   for (int round = 1;
        round < config.max_rounds && (r.inverted > 0 || r.folded_inside > 0) && !config.deadline.expired();
        ++round) {

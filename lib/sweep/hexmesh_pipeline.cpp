@@ -474,8 +474,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   // hex, a minimum scaled Jacobian of at least automatic_good_enough and a
   // mesh that fills the shape (or automatic_after_valid candidates after the
   // first that is all that but the minimum), and keep the best of those
-  // tried (candidate_rank: that
-  // one, unless an earlier one has fewer blocks); a candidate that fails (a
+  // tried (candidate_rank: that one, unless an earlier one has fewer
+  // blocks); a candidate that fails (a
   // slice with holes, a layout) is skipped; if all fail, the first one's
   // error stands.
   // Screening: the candidates run without the global untangler, which on
@@ -502,9 +502,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     return r;
   }
   AutomaticSearch search;
-  search.screened = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
-  if (config.automatic_extremities) search.extremities = describe_extremities(extremities);
   const bool screening = given.automatic_screening && given.hex.optimize_mesh && given.hex.optimize.untangle;
+  search.screened = screening;
+  if (config.automatic_extremities) search.extremities = describe_extremities(extremities);
   if (screening) {
     // Nor a second optimiser round: both are for the mesh kept.
     config.hex.optimize.untangle = false;
@@ -654,10 +654,10 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       if (good_enough || enough_after_valid) {
         good_index = i;
         stopped_after_valid = !good_enough;
+        const int n = config.automatic_after_valid;
         const std::string why = good_enough ? "an earlier candidate was good enough"
-                                            : "an earlier candidate was valid, and " +
-                                                  std::to_string(config.automatic_after_valid) +
-                                                  " more were ranked after it";
+                                            : "an earlier candidate was valid, and " + std::to_string(n) +
+                                                  (n == 1 ? " more was" : " more were") + " ranked after it";
         for (size_t j = i + 1; j < candidates.size(); ++j)
           search.candidates.push_back(
               {candidates[j].label, j < next + wave ? "not ranked" : "not tried",
