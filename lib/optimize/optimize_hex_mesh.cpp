@@ -304,10 +304,14 @@ OptimizeResult optimize_round(HexMesh& mesh, const SurfaceProjector* projector, 
     r.feature_curve_vertices = snap.curve_vertices;
   }
   // Boundary creases of the hex mesh where the input is smooth (a fillet or a
-  // rounded edge below the mesh's resolution: no input feature chain within
-  // two edges) are no constraint: their vertices slide on the surface, so the
-  // rim of a cap can settle on the middle of a fillet instead of staying where
-  // the end region ends. Only when feature detection ran (features given).
+  // rounded edge below the mesh's resolution: no matched input feature chain
+  // within two edges) are no constraint: their vertices slide on the surface,
+  // so the rim of a cap can settle on the middle of a fillet instead of staying
+  // where the end region ends. Chains too short to be matched (snap_features.h)
+  // are noise, not creases: on a coarse organic surface (the local femur's
+  // dihedral angles reach 52 degrees) such a chain held the crease of a fold
+  // in the assembled mesh, and its vertices could not open it. Only when
+  // feature detection ran (features given).
   if (features && projector && config.release_smooth_creases)
     for (int v = 0; v < nv; ++v) {
       if (s.mobility[size_t(v)] != VertexMobility::curve || s.boundary_neighbours[size_t(v)].empty()) continue;
@@ -315,6 +319,7 @@ OptimizeResult optimize_round(HexMesh& mesh, const SurfaceProjector* projector, 
       const double edge = mean_edge_at(mesh, s, v);
       bool near_crease = false;
       for (int c = 0; c < int(features->chains.size()) && !near_crease; ++c) {
+        if (!snap.chain_kept.empty() && !snap.chain_kept[size_t(c)]) continue;
         double d = 0;
         closest_on_chain(*features, c, mesh.V.row(v).transpose(), &d);
         near_crease = d <= 2 * edge;

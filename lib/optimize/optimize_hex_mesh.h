@@ -74,8 +74,9 @@ struct OptimizeConfig {
   // inverted ones (0: skip).
   int inside_rounds = 5;
   // With input features given: hex-boundary creases (dihedral above
-  // feature_angle) away from every input feature chain slide on the surface
-  // instead of along themselves (the input is smooth there).
+  // feature_angle) away from every matched input feature chain (chains too
+  // short to snap do not count) slide on the surface instead of along
+  // themselves (the input is smooth there).
   bool release_smooth_creases = true;
   UntangleConfig untangle_config;
   // Rounds of 1-3b at most (4. above); 1: one round.

@@ -21,6 +21,7 @@ constexpr double kMinChainEdges = 5.0;
 FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const FeatureCurves& f) {
   const int nv = int(mesh.V.rows());
   FeatureSnap out;
+  out.chain_kept.assign(f.chains.size(), 0);
   out.vertex_chain.assign(size_t(nv), -1);
   out.path_neighbours.assign(size_t(nv), {-1, -1});
   out.fixed.assign(size_t(nv), 0);
@@ -55,7 +56,7 @@ FeatureSnap snap_to_features(HexMesh& mesh, const HexStructure& s, const Feature
 
   // Chains shorter than a few hex edges are below the mesh's resolution (on
   // scanned surfaces mostly noise): neither they nor their corners are snapped.
-  std::vector<char> kept(f.chains.size(), 0);
+  std::vector<char>& kept = out.chain_kept;
   std::vector<char> kept_corner(size_t(f.V.rows()), 0);
   for (int c = 0; c < int(f.chains.size()); ++c) {
     kept[size_t(c)] = f.length(c) >= kMinChainEdges * h;

@@ -26,6 +26,7 @@ struct FeatureSnap {
   std::vector<int> vertex_chain;                // per vertex: chain it slides on, -1: none
   std::vector<std::array<int, 2>> path_neighbours;  // per vertex: its neighbours along that chain's path
   std::vector<char> fixed;                      // per vertex: snapped onto a feature corner
+  std::vector<char> chain_kept;                 // per chain: long enough to be matched (not short)
   int snapped_corners = 0, missed_corners = 0;  // over corners of chains long enough
   int snapped_chains = 0, missed_chains = 0;    // over chains long enough
   int short_chains = 0;                         // ignored: shorter than 5 h

@@ -330,5 +330,33 @@ TEST(OptimizeHexMesh, SecondRoundOnlyImprovesAndKeepsTheGuards) {
   EXPECT_GT(improved, 0) << "the second round removed no inverted or folded hex on any grid";
 }
 
+// Hex-boundary creases are released (slide on the surface) only where no
+// input feature chain holds them, and a chain too short to be matched holds
+// none: the box grid's 12 edges (60 crease vertices between its corners)
+// against the box's own 12 chains, then against only a one-segment piece of
+// each (noise-sized, as on a coarse organic surface).
+TEST(OptimizeHexMesh, ChainsTooShortToSnapHoldNoCrease) {
+  const int n = 6;
+  const SurfaceMesh box = shapes::box(Vec3::Zero(), Vec3::Ones(), n);
+  const SurfaceProjector projector(box);
+  const FeatureCurves full = detect_feature_curves(box);
+  ASSERT_EQ(full.chains.size(), 12u);
+  HexMesh a = box_grid(n);
+  const OptimizeResult ra = optimize_hex_mesh(a, &projector, {}, nullptr, &full);
+  EXPECT_EQ(ra.feature_chains_snapped, 12);
+  EXPECT_EQ(ra.released_crease_vertices, 0);
+
+  FeatureCurves pieces = full;
+  for (std::vector<int>& chain : pieces.chains) chain.resize(2);  // one box segment of 1/6
+  HexMesh b = box_grid(n);
+  const OptimizeResult rb = optimize_hex_mesh(b, &projector, {}, nullptr, &pieces);
+  EXPECT_EQ(rb.feature_chains_short, 12);
+  EXPECT_EQ(rb.feature_chains_snapped, 0);
+  // Each piece lies at a corner; counted as creases, the pieces held 33 of
+  // the 60 on their curves (measured before the rule).
+  EXPECT_EQ(rb.released_crease_vertices, 12 * (n - 1));
+  EXPECT_EQ(rb.inverted, 0);
+}
+
 }  // namespace
 }  // namespace hexsweep
