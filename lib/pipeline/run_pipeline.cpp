@@ -163,6 +163,7 @@ SearchReport search_section(const AutomaticSearch& a) {
       y.mean_sj = c.mean_sj;
       y.volume_error = c.volume_error;
       y.input_to_hex = c.input_to_hex;
+      y.untangled = c.untangled;
     }
     if (c.status == "ranked" || c.status == "failed") y.seconds = c.seconds;
     x.candidates.push_back(y);

@@ -487,7 +487,11 @@ void search_section(std::ostringstream& out, const RunReport& r) {
   out << "<section id=\"automatic-search\"><h2>Automatic sweep design</h2><p>Kept <b>" << escape(a.winner)
       << "</b>: " << escape(a.reason) << ".</p>";
   if (!a.extremities.empty()) out << "<p class=\"muted\">" << escape(a.extremities) << "</p>";
-  out << "<p class=\"muted\">Ranked" << (a.screened ? " on a run without the global untangler" : "")
+  out << "<p class=\"muted\">Ranked"
+      << (a.screened
+              ? " on a run without the global untangler (those marked &ldquo;with the untangler&rdquo; on "
+                "their full run)"
+              : "")
       << ": fewest inverted hexes, then fewest folded inside, then fidelity (volume error and input&rarr;hex "
          "distance), then fewest blocks, then the highest minimum scaled Jacobian (docs/config.md)"
       << (a.width && *a.width > 1 ? "; " + std::to_string(*a.width) + " candidates ran side by side"
@@ -504,10 +508,10 @@ void search_section(std::ostringstream& out, const RunReport& r) {
   for (const SearchReport::Candidate& c : a.candidates)
     out << "<tr" << (c.label == a.winner ? " class=\"total\"" : "") << "><td class=\"l\">" << escape(c.label)
         << "</td><td class=\"l\">" << escape(c.status) << (c.error.empty() ? "" : ": " + escape(c.error))
-        << "</td><td>" << cnt(c.inverted) << "</td><td>" << cnt(c.folded_inside) << "</td><td>"
-        << cnt(c.blocks) << "</td><td>" << num(c.min_sj, 3) << "</td><td>" << num(c.mean_sj, 3) << "</td><td>"
-        << pct(c.volume_error) << "</td><td>" << pct(c.input_to_hex) << "</td><td>" << num(c.seconds, 3)
-        << "</td></tr>";
+        << (c.untangled && *c.untangled ? ", with the untangler" : "") << "</td><td>" << cnt(c.inverted)
+        << "</td><td>" << cnt(c.folded_inside) << "</td><td>" << cnt(c.blocks) << "</td><td>"
+        << num(c.min_sj, 3) << "</td><td>" << num(c.mean_sj, 3) << "</td><td>" << pct(c.volume_error)
+        << "</td><td>" << pct(c.input_to_hex) << "</td><td>" << num(c.seconds, 3) << "</td></tr>";
   out << "</tbody></table></section>";
 }
 

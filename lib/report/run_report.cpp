@@ -333,7 +333,8 @@ nlohmann::json to_json(const RunReport& r) {
                       {"mean_sj", optional_number(c.mean_sj)},
                       {"volume_error", optional_number(c.volume_error)},
                       {"input_to_hex", optional_number(c.input_to_hex)},
-                      {"seconds", optional_number(c.seconds)}});
+                      {"seconds", optional_number(c.seconds)},
+                      {"untangled", c.untangled ? json(*c.untangled) : json(nullptr)}});
     j["automatic_search"] = {{"candidates", list},
                              {"winner", a.winner},
                              {"reason", a.reason},
@@ -753,6 +754,10 @@ RunReport report_from_json(const nlohmann::json& j, const std::string& source) {
       y.volume_error = rd.opt_real(c, path, "volume_error");
       y.input_to_hex = rd.opt_real(c, path, "input_to_hex");
       y.seconds = rd.opt_real(c, path, "seconds");
+      if (const json* u = rd.maybe(c, "untangled")) {
+        if (!u->is_boolean()) rd.fail(path + ".untangled", "must be a boolean or null");
+        y.untangled = u->get<bool>();
+      }
       x.candidates.push_back(y);
     }
     r.automatic_search = x;

@@ -543,6 +543,28 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     std::exception_ptr error;
     double seconds = 0;
   };
+  // A full re-run the time limit comes before (or catches) keeps the
+  // screened result.
+  auto rerun = [&](HexmeshPipelineResult& full, const SweepConfig& sweep, const std::string& tag,
+                   const std::string& what) {
+    const std::string note =
+        "automatic search: " + what + " not run again with the global untangler (the time limit was reached)";
+    if (deadline.expired()) {
+      r.time_limit_notes.push_back(note);
+      return false;
+    }
+    try {
+      run_sweep(full, sweep, tag, base_stage);
+    } catch (const TimeLimitError&) {
+      r.time_limit_notes.push_back(note);
+      return false;
+    }
+    return true;
+  };
+  // The candidate finished at once (automatic_finish) and its full run.
+  std::optional<HexmeshPipelineResult> finished_full;
+  size_t finished_index = 0;
+  std::optional<size_t> finished_at;  // finished_index, kept after finished_full is moved on
   const size_t width = search_width(config, candidates.size());
   search.width = int(width);
   size_t next = 0;  // the first candidate not yet run
@@ -619,6 +641,31 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       HexmeshPipelineResult& candidate = *o.result;
       tried << candidate_figures(candidate.hex) << " (" << std::setprecision(3) << o.seconds << " s)"
             << std::setprecision(6);
+      // What the stop rules judge: the screening run, or the full run of a
+      // candidate finished at once (automatic_finish).
+      const HexmeshPipelineResult* judged = &candidate;
+      const size_t defects = size_t(candidate.hex.quality.inverted) + candidate.hex.folded_inside.size();
+      if (screening && config.automatic_finish && !finished_full && !valid_index && defects > 0 &&
+          int(defects) <= config.automatic_finish_defects &&
+          fills_shape(candidate.hex.fidelity, config.fidelity_limit)) {
+        HexmeshPipelineResult full = base;
+        const auto started = Clock::now();
+        const HexStageConfig screening_hex = config.hex;
+        config.hex = given.hex;
+        const bool ran =
+            rerun(full, candidates[i].sweep, "(automatic, " + candidates[i].label + ", with the untangler)",
+                  candidates[i].label);
+        config.hex = screening_hex;
+        if (ran) {
+          tried << ", with the untangler " << candidate_figures(full.hex) << " (" << std::setprecision(3)
+                << seconds_since(started) << " s)" << std::setprecision(6);
+          finished_full = std::move(full);
+          finished_index = i;
+          finished_at = i;
+          judged = &*finished_full;
+          record.untangled = true;
+        }
+      }
       {
         const HexStageResult& h = candidate.hex;
         record.status = "ranked";
@@ -636,9 +683,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         filling_index = i;
         filling_rank = rank(candidate);
       }
-      const QualitySummary& q = candidate.hex.quality;
-      const bool valid = q.inverted == 0 && candidate.hex.folded_inside.empty() &&
-                         fills_shape(candidate.hex.fidelity, config.fidelity_limit);
+      const QualitySummary& q = judged->hex.quality;
+      const bool valid = q.inverted == 0 && judged->hex.folded_inside.empty() &&
+                         fills_shape(judged->hex.fidelity, config.fidelity_limit);
       good_enough = valid && q.min >= config.automatic_good_enough;
       if (valid_index) ++ranked_after_valid;
       if (valid && !valid_index) valid_index = i;
@@ -705,25 +752,13 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     else
       kept << "the search budget of " << config.automatic_budget_seconds << " s was used up";
   }
-  // A full re-run the time limit comes before (or catches) keeps the
-  // screened result.
-  auto rerun = [&](HexmeshPipelineResult& full, const SweepConfig& sweep, const std::string& tag,
-                   const std::string& what) {
-    const std::string note =
-        "automatic search: " + what + " not run again with the global untangler (the time limit was reached)";
-    if (deadline.expired()) {
-      r.time_limit_notes.push_back(note);
-      return false;
-    }
-    try {
-      run_sweep(full, sweep, tag, base_stage);
-    } catch (const TimeLimitError&) {
-      r.time_limit_notes.push_back(note);
-      return false;
-    }
-    return true;
-  };
-  if (screening && best->hex.quality.inverted + best->hex.folded_inside.size() > 0) {
+  const bool winner_finished = finished_full && finished_index == best_index;
+  if (winner_finished) {
+    // Its full run came at once (automatic_finish): not run a third time.
+    kept << "; its run with the global untangler: " << candidate_figures(finished_full->hex);
+    best = std::move(finished_full);
+    finished_full.reset();
+  } else if (screening && best->hex.quality.inverted + best->hex.folded_inside.size() > 0) {
     // The winner keeps inverted or folded hexes: its full run, with the
     // untangler (and the other style at a borderline end).
     HexmeshPipelineResult full = base;
@@ -737,7 +772,25 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   }
   std::string reason = kept.str().substr(std::string("kept ").size() + best_label.size() + 2);
   size_t kept_index = best_index;
-  if (screening && filling_index && *filling_index != best_index &&
+  if (finished_full) {
+    // A candidate finished at once lost on its screened figures: its full
+    // run against the winner's mesh, both as delivered.
+    const std::string& label = candidates[finished_index].label;
+    if (rank(*finished_full) > rank(*best)) {
+      kept << "; " << label << ", run with the global untangler at once, kept instead: "
+           << why_better(finished_full->hex, best->hex, rank_limits);
+      reason = "run with the global untangler, " + why_better(finished_full->hex, best->hex, rank_limits) +
+               " than " + best_label + ", the best screened candidate";
+      best = std::move(finished_full);
+      kept_index = finished_index;
+    } else {
+      kept << "; " << label << ", run with the global untangler at once, not kept: " << best_label << " has "
+           << why_better(best->hex, finished_full->hex, rank_limits);
+    }
+  }
+  // (A finished candidate's full run has been compared already.)
+  if (screening && filling_index && *filling_index != kept_index &&
+      !(finished_at && *finished_at == *filling_index) &&
       !fills_shape(best->hex.fidelity, config.fidelity_limit)) {
     // The winner misses part of the shape, and a candidate that fills it
     // lost on inverted hexes counted before the untangler (branching

@@ -78,6 +78,24 @@ struct HexmeshPipelineConfig {
   // automatic_good_enough runs them all: the torus of ../shared 5x, knot1
   // 16x the time of its winner alone (issue 14 asks for 3x).
   int automatic_after_valid = 1;
+  // While screening, before any candidate is valid: the first candidate that
+  // fills the shape but keeps at most automatic_finish_defects inverted or
+  // folded hexes runs again at once with the full hex stage (untangler,
+  // second optimiser round). Its full run is what the stop rules judge (so
+  // a candidate the untangler makes valid stops the search, one ranked
+  // candidate later), it still ranks on its screened figures like the
+  // others, and in the end its full run is compared with the winner's mesh
+  // as delivered (and it is not run a third time if it wins). Screened, a
+  // candidate the untangler would make valid looks invalid and every other
+  // candidate runs: the femur of ../shared screened 1 inverted hex on each
+  // end-region candidate and ran its slabs too (24 s; its winner alone 3 s).
+  // Only a few isolated defects: those the untangler removes as a rule (the
+  // femur's, CGAL's retinal's and blobby's 1 went: finished, they stopped
+  // the search), where a cluster costs a full run that often leaves some
+  // (the kitten's 8 % end regions: 7 screened, 2 folded left, 20 s; the
+  // hand's first extremity design: 102 screened, 134 s, 88 left).
+  bool automatic_finish = true;
+  int automatic_finish_defects = 4;
   // A candidate missing more than this fraction of the shape (the larger of
   // volume error and input->hex distance) ranks below every candidate that
   // does not, whatever their inverted hexes (candidate_rank): at defaults the
@@ -157,6 +175,7 @@ struct CandidateRecord {
   int inverted = 0, folded_inside = 0, blocks = 0;
   double min_sj = 0, mean_sj = 0, volume_error = 0, input_to_hex = 0;
   double seconds = 0;
+  bool untangled = false;  // also run with the untangler at once (automatic_finish); figures: screened
 };
 
 struct AutomaticSearch {

@@ -30,10 +30,10 @@ SearchReport sample_search() {
   a.width = 2;
   // label, status, error, inverted, folded_inside, blocks, min SJ, mean SJ,
   // volume error, input->hex, seconds
-  SearchReport::Candidate won{a.winner, "ranked", "", 0, 0, 22, 0.44, 0.85, 0.029, 0.006, 3.8};
-  SearchReport::Candidate lost{"end regions 5%", "ranked", "", 0, 3, 7, 0.47, 0.87, 0.206, 0.24, 2.0};
+  SearchReport::Candidate won{a.winner, "ranked", "", 0, 0, 22, 0.44, 0.85, 0.029, 0.006, 3.8, {}};
+  SearchReport::Candidate lost{"end regions 5%", "ranked", "", 0, 3, 7, 0.47, 0.87, 0.206, 0.24, 2.0, {}};
   SearchReport::Candidate failed{
-      "end regions 2%", "failed", "level set 12 has 2 boundary loops", {}, {}, {}, {}, {}, {}, {}, 1.5};
+      "end regions 2%", "failed", "level set 12 has 2 boundary loops", {}, {}, {}, {}, {}, {}, {}, 1.5, {}};
   SearchReport::Candidate skipped{"slabs across principal axis 1 (0, 0, 1)",
                                   "not tried",
                                   "an earlier candidate was good enough",
@@ -44,7 +44,10 @@ SearchReport sample_search() {
                                   {},
                                   {},
                                   {},
+                                  {},
                                   {}};
+  won.untangled = true;  // also run with the untangler at once (automatic_finish)
+  lost.untangled = false;
   a.candidates = {won, lost, failed, skipped};
   return a;
 }
@@ -62,6 +65,9 @@ TEST(SearchReport, RoundTripsAndShowsEveryCandidate) {
   EXPECT_EQ(a["candidates"][2]["error"], "level set 12 has 2 boundary loops");
   EXPECT_TRUE(a["candidates"][3]["seconds"].is_null());
   EXPECT_TRUE(a["candidates"][0]["error"].is_null());
+  EXPECT_EQ(a["candidates"][0]["untangled"], true);
+  EXPECT_EQ(a["candidates"][1]["untangled"], false);
+  EXPECT_TRUE(a["candidates"][2]["untangled"].is_null());
   const RunReport back = report_from_json(j, "report.json");
   ASSERT_TRUE(back.automatic_search);
   EXPECT_EQ(back.automatic_search->winner, r.automatic_search->winner);
@@ -71,6 +77,7 @@ TEST(SearchReport, RoundTripsAndShowsEveryCandidate) {
   EXPECT_NE(page.find("id=\"automatic-search\""), std::string::npos);
   EXPECT_NE(page.find("2 candidates ran side by side"), std::string::npos);
   EXPECT_NE(page.find("<th>folded inside</th>"), std::string::npos);
+  EXPECT_NE(page.find("ranked, with the untangler"), std::string::npos);
   for (const auto& c : r.automatic_search->candidates)
     EXPECT_NE(page.find(c.label), std::string::npos) << c.label;
 }
@@ -81,16 +88,20 @@ TEST(SearchReport, AbsentOrNullReadsAsNone) {
   EXPECT_TRUE(j["automatic_search"].is_null());
   j.erase("automatic_search");
   EXPECT_FALSE(report_from_json(j, "old.json").automatic_search);
-  // A search written before folded_inside and width existed reads as unknown.
+  // A search written before folded_inside, untangled and width existed reads as unknown.
   RunReport with = sample();
   with.automatic_search = sample_search();
   nlohmann::json old = to_json(with);
   old["automatic_search"].erase("width");
-  for (nlohmann::json& c : old["automatic_search"]["candidates"]) c.erase("folded_inside");
+  for (nlohmann::json& c : old["automatic_search"]["candidates"]) {
+    c.erase("folded_inside");
+    c.erase("untangled");
+  }
   const RunReport read = report_from_json(old, "old.json");
   ASSERT_TRUE(read.automatic_search);
   EXPECT_FALSE(read.automatic_search->width);
   EXPECT_FALSE(read.automatic_search->candidates[1].folded_inside);
+  EXPECT_FALSE(read.automatic_search->candidates[0].untangled);
   EXPECT_EQ(read.automatic_search->candidates[1].blocks, 7);
   j["automatic_search"] = {{"winner", 3}};
   EXPECT_ANY_THROW(report_from_json(j, "bad.json"));

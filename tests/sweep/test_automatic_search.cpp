@@ -369,5 +369,67 @@ TEST(AutomaticSearch, SearchStopsSoonAfterTheFirstValidCandidate) {
   for (const CandidateRecord& k : all.search->candidates) EXPECT_NE(k.status, "not tried") << k.label;
 }
 
+// While screening, before any candidate is valid, the first candidate that
+// fills the shape but keeps a few inverted or folded hexes runs again at once
+// with the full hex stage (automatic_finish): every candidate keeps its
+// screened figures (the ranking does not change), the warnings give the full
+// run's, and the stop rules judge the full run.
+TEST(AutomaticSearch, FirstFillingCandidateWithFewDefectsIsFinishedAtOnce) {
+  const auto threads = one_thread();
+  const SurfaceMesh cylinder = shapes::cylinder(1.0, 4.0, 24);
+  HexmeshPipelineConfig config = coarse();
+  // No local optimisation: the screened meshes keep inverted hexes.
+  config.hex.optimize.optimization_passes = 0;
+  config.hex.optimize.smoothing_iterations = 0;
+  config.automatic_radii = {0.05, 0.08};
+  config.automatic_faces = false;
+  config.automatic_finish_defects = 1000;  // any count, for this test
+  config.fidelity_limit = 0.08;            // the coarse end regions miss 5-6 %
+  config.automatic_finish = false;
+  const HexmeshPipelineResult screened = run_hexmesh_pipeline(cylinder, "cylinder", config);
+  ASSERT_TRUE(screened.search);
+  const std::vector<CandidateRecord>& a = screened.search->candidates;
+  size_t k = a.size();
+  for (size_t i = 0; i < a.size() && k == a.size(); ++i) {
+    EXPECT_FALSE(a[i].untangled);
+    if (a[i].status != "ranked") continue;
+    const bool fills = std::max(a[i].volume_error, a[i].input_to_hex) <= config.fidelity_limit;
+    if (fills && a[i].inverted + a[i].folded_inside == 0) break;  // valid first: nothing to finish
+    if (fills) k = i;
+  }
+  ASSERT_LT(k, a.size()) << "a candidate must fill the cylinder with inverted or folded hexes: "
+                         << screened.warnings.back();
+
+  config.automatic_finish = true;
+  const HexmeshPipelineResult r = run_hexmesh_pipeline(cylinder, "cylinder", config);
+  ASSERT_TRUE(r.search);
+  const std::vector<CandidateRecord>& b = r.search->candidates;
+  ASSERT_GT(b.size(), k);
+  for (size_t i = 0; i <= k; ++i) {
+    EXPECT_EQ(b[i].label, a[i].label);
+    EXPECT_EQ(b[i].untangled, i == k) << b[i].label;
+    EXPECT_EQ(b[i].inverted, a[i].inverted) << b[i].label;
+    EXPECT_EQ(b[i].folded_inside, a[i].folded_inside) << b[i].label;
+  }
+  for (size_t i = k + 1; i < b.size(); ++i) EXPECT_FALSE(b[i].untangled) << b[i].label;
+  const std::string& why = r.warnings.back();
+  std::cout << why << "\n";
+  EXPECT_NE(why.find(a[k].label + ": " + std::to_string(a[k].inverted) + " inverted"), std::string::npos)
+      << why;
+  EXPECT_NE(why.find(", with the untangler "), std::string::npos) << why;
+  // Kept on its full run: as the screened winner (not run a third time), or
+  // against the winner's delivered mesh (measured: the 5 % end regions, 0
+  // inverted and min SJ 0.175 finished, over the 8 %'s 0.050).
+  if (r.search->winner == a[k].label) {
+    EXPECT_TRUE(why.find("; run again with the global untangler: ") == std::string::npos ||
+                why.find(a[k].label + ", run with the global untangler at once, kept instead") !=
+                    std::string::npos)
+        << why;
+    EXPECT_NE(r.search->reason.find("run with the global untangler"), std::string::npos) << r.search->reason;
+  }
+  // The same mesh as its constraints give directly, finished or not.
+  expect_same_mesh(r.hex, run_directly(cylinder, config, r).hex);
+}
+
 }  // namespace
 }  // namespace hexsweep
