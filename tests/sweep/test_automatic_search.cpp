@@ -29,6 +29,18 @@ HexmeshPipelineConfig coarse() {
   return config;
 }
 
+// For a cylinder: no local optimisation, so the screened meshes keep
+// inverted hexes; the 5 % and 8 % end regions, no end faces (its flat caps
+// would be them).
+HexmeshPipelineConfig unoptimised_search() {
+  HexmeshPipelineConfig config = coarse();
+  config.hex.optimize.optimization_passes = 0;
+  config.hex.optimize.smoothing_iterations = 0;
+  config.automatic_radii = {0.05, 0.08};
+  config.automatic_faces = false;
+  return config;
+}
+
 // One thread: fewer ways for two runs to differ (see expect_same_mesh).
 tbb::global_control one_thread() {
   return tbb::global_control(tbb::global_control::max_allowed_parallelism, 1);
@@ -91,12 +103,8 @@ TEST(AutomaticSearch, WinnerWithInvertedHexesIsUntangledAndReproducible) {
   // keep inverted hexes, so the winner runs again with the untangler.
   const auto threads = one_thread();
   const SurfaceMesh cylinder = shapes::cylinder(1.0, 4.0, 24);
-  HexmeshPipelineConfig config = coarse();
-  config.hex.optimize.optimization_passes = 0;
-  config.hex.optimize.smoothing_iterations = 0;
-  config.automatic_radii = {0.05, 0.08};
+  HexmeshPipelineConfig config = unoptimised_search();
   config.automatic_axes = false;
-  config.automatic_faces = false;  // its flat caps would be the end faces
   // A short untangler (the path matters here, not how far it gets).
   config.hex.optimize.untangle_config.max_steps = 8;
   config.hex.optimize.untangle_config.max_region_growths = 0;
@@ -377,12 +385,7 @@ TEST(AutomaticSearch, SearchStopsSoonAfterTheFirstValidCandidate) {
 TEST(AutomaticSearch, FirstFillingCandidateWithFewDefectsIsFinishedAtOnce) {
   const auto threads = one_thread();
   const SurfaceMesh cylinder = shapes::cylinder(1.0, 4.0, 24);
-  HexmeshPipelineConfig config = coarse();
-  // No local optimisation: the screened meshes keep inverted hexes.
-  config.hex.optimize.optimization_passes = 0;
-  config.hex.optimize.smoothing_iterations = 0;
-  config.automatic_radii = {0.05, 0.08};
-  config.automatic_faces = false;
+  HexmeshPipelineConfig config = unoptimised_search();
   config.automatic_finish_defects = 1000;  // any count, for this test
   config.fidelity_limit = 0.08;            // the coarse end regions miss 5-6 %
   config.automatic_finish = false;
