@@ -489,8 +489,8 @@ void search_section(std::ostringstream& out, const RunReport& r) {
   if (!a.extremities.empty()) out << "<p class=\"muted\">" << escape(a.extremities) << "</p>";
   out << "<p class=\"muted\">Ranked"
       << (a.screened
-              ? " on a run without the global untangler (those marked &ldquo;with the untangler&rdquo; on "
-                "their full run)"
+              ? " on a run without the global untangler (those marked &ldquo;with the untangler&rdquo; also "
+                "ran with it at once; the warnings give both runs' figures)"
               : "")
       << ": fewest inverted hexes, then fewest folded inside, then fidelity (volume error and input&rarr;hex "
          "distance), then fewest blocks, then the highest minimum scaled Jacobian (docs/config.md)"

@@ -248,8 +248,9 @@ struct SearchReport {
     std::optional<long long> inverted, folded_inside, blocks;
     std::optional<double> min_sj, mean_sj, volume_error, input_to_hex;
     std::optional<double> seconds;  // ranked and failed
-    // ranked on its full run with the untangler (automatic_finish), not the
-    // screening run; absent in reports written before 2026-12-25
+    // also run with the untangler at once (automatic_finish; the figures
+    // above stay the screening run's); absent in reports written before
+    // 2026-12-25
     std::optional<bool> untangled;
   };
   std::vector<Candidate> candidates;

@@ -562,9 +562,9 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     return true;
   };
   // The candidate finished at once (automatic_finish) and its full run.
+  // (The index stays after the run has moved on to `best`.)
   std::optional<HexmeshPipelineResult> finished_full;
-  size_t finished_index = 0;
-  std::optional<size_t> finished_at;  // finished_index, kept after finished_full is moved on
+  std::optional<size_t> finished_index;
   const size_t width = search_width(config, candidates.size());
   search.width = int(width);
   size_t next = 0;  // the first candidate not yet run
@@ -645,7 +645,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       // candidate finished at once (automatic_finish).
       const HexmeshPipelineResult* judged = &candidate;
       const size_t defects = size_t(candidate.hex.quality.inverted) + candidate.hex.folded_inside.size();
-      if (screening && config.automatic_finish && !finished_full && !valid_index && defects > 0 &&
+      if (screening && config.automatic_finish && !finished_index && !valid_index && defects > 0 &&
           int(defects) <= config.automatic_finish_defects &&
           fills_shape(candidate.hex.fidelity, config.fidelity_limit)) {
         HexmeshPipelineResult full = base;
@@ -661,7 +661,6 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
                 << seconds_since(started) << " s)" << std::setprecision(6);
           finished_full = std::move(full);
           finished_index = i;
-          finished_at = i;
           judged = &*finished_full;
           record.untangled = true;
         }
@@ -752,8 +751,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     else
       kept << "the search budget of " << config.automatic_budget_seconds << " s was used up";
   }
-  const bool winner_finished = finished_full && finished_index == best_index;
-  if (winner_finished) {
+  if (finished_index == best_index) {
     // Its full run came at once (automatic_finish): not run a third time.
     kept << "; its run with the global untangler: " << candidate_figures(finished_full->hex);
     best = std::move(finished_full);
@@ -775,22 +773,21 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
   if (finished_full) {
     // A candidate finished at once lost on its screened figures: its full
     // run against the winner's mesh, both as delivered.
-    const std::string& label = candidates[finished_index].label;
+    const std::string& label = candidates[*finished_index].label;
     if (rank(*finished_full) > rank(*best)) {
       kept << "; " << label << ", run with the global untangler at once, kept instead: "
            << why_better(finished_full->hex, best->hex, rank_limits);
       reason = "run with the global untangler, " + why_better(finished_full->hex, best->hex, rank_limits) +
                " than " + best_label + ", the best screened candidate";
       best = std::move(finished_full);
-      kept_index = finished_index;
+      kept_index = *finished_index;
     } else {
       kept << "; " << label << ", run with the global untangler at once, not kept: " << best_label << " has "
            << why_better(best->hex, finished_full->hex, rank_limits);
     }
   }
   // (A finished candidate's full run has been compared already.)
-  if (screening && filling_index && *filling_index != kept_index &&
-      !(finished_at && *finished_at == *filling_index) &&
+  if (screening && filling_index && *filling_index != kept_index && filling_index != finished_index &&
       !fills_shape(best->hex.fidelity, config.fidelity_limit)) {
     // The winner misses part of the shape, and a candidate that fills it
     // lost on inverted hexes counted before the untangler (branching
