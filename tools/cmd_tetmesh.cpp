@@ -92,8 +92,11 @@ void run_tetmesh(const TetmeshOptions& o, const GlobalOptions& global) {
   const ValidatedSurface valid = validate_surface(surface, name, vopt);
   for (const auto& w : valid.warnings) say("warning: " + w);
   const auto t1 = clock::now();
-  const TetMesh tets = tetrahedralize_input(valid.mesh, o.tet, name);
+  TetStageInfo info;
+  const TetMesh tets = tetrahedralize_input(valid.mesh, o.tet, name, &info);
   const auto t2 = clock::now();
+  for (const auto& n : info.notes) say("note: " + n);
+  if (info.mesher != "TetGen") say(name + ": tets made by " + info.mesher);
   Eigen::MatrixXd on_surface = tets.vertex_surface_triangle.cast<double>();
   write_tet_mesh(o.output, tets, {{"surface_triangle", on_surface, true}});
   const auto t3 = clock::now();

@@ -23,7 +23,9 @@ struct SurfaceMesh {
 struct TetMesh {
   Eigen::MatrixX3d V;
   Eigen::MatrixX4i T;
-  // Boundary faces, outward oriented, and the input triangle each one lies in.
+  // Boundary faces, outward oriented, and the input triangle each one lies in
+  // (for TetGen's tets: the triangle holding its centroid; the face itself may
+  // straddle that triangle's coplanar neighbours, tetra/coplanar_groups.h).
   Eigen::MatrixX3i boundary_faces;
   Eigen::VectorXi boundary_face_triangle;
   // For every vertex: an input triangle it lies on, or -1 for interior vertices.

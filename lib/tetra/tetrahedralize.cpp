@@ -2,11 +2,17 @@
 
 #include <tetgen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "geometry/surface_projector.h"
 #include "mesh/error.h"
+#include "tetra/coplanar_groups.h"
 
 namespace hexsweep {
 namespace {
@@ -23,6 +29,17 @@ std::string tetgen_failure(int code) {
   }
 }
 
+// The smallest barycentric coordinate of p (projected into the triangle's
+// plane) in triangle t: >= 0 inside, the more negative the farther outside.
+double least_barycentric(const SurfaceMesh& s, int t, const Vec3& p) {
+  const Vec3 a = s.V.row(s.F(t, 0)), b = s.V.row(s.F(t, 1)), c = s.V.row(s.F(t, 2));
+  const Vec3 n = (b - a).cross(c - a);
+  const double twice_area = n.squaredNorm();
+  if (twice_area <= 0) return -std::numeric_limits<double>::infinity();
+  const double u = (c - b).cross(p - b).dot(n) / twice_area, v = (a - c).cross(p - c).dot(n) / twice_area;
+  return std::min({u, v, 1.0 - u - v});
+}
+
 }  // namespace
 
 TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
@@ -35,8 +52,27 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   in.pointlist = new REAL[size_t(nv) * 3];
   for (int i = 0; i < nv; ++i)
     for (int d = 0; d < 3; ++d) in.pointlist[3 * i + d] = surface.V(i, d);
-  // One facet per input triangle, marked with its index + 1 (0 means "none" to TetGen),
-  // so every output boundary face tells which input triangle it lies in.
+  // One facet per input triangle, marked with its flat face (coplanar group)
+  // + 1 (0 means "none" to TetGen): TetGen merges the triangles of one flat
+  // face, so only creases and curved-surface edges become segments
+  // (tetra/coplanar_groups.h says why that matters), and every output boundary
+  // face still tells which flat face, hence which input triangles, it lies in.
+  const Eigen::VectorXi flat_faces = coplanar_groups(surface);
+  const Eigen::VectorXi group =
+      config.merge_flat_faces ? flat_faces : Eigen::VectorXi::LinSpaced(nf, 0, nf - 1);
+  const int n_groups = nf > 0 ? group.maxCoeff() + 1 : 0;
+  // The share of the triangles that lie in a flat face with others: a CAD
+  // tessellation (CGAL's u.off 55 %, rotor_small 94 %) rather than a scan (the
+  // hand, femur, dino of the data sets: 0-1 %).
+  double in_flat_faces = 0;
+  {
+    std::vector<int> size(static_cast<size_t>(flat_faces.size() > 0 ? flat_faces.maxCoeff() + 1 : 0), 0);
+    for (int f = 0; f < nf; ++f) ++size[size_t(flat_faces[f])];
+    for (int f = 0; f < nf; ++f) in_flat_faces += size[size_t(flat_faces[f])] > 1;
+    if (nf > 0) in_flat_faces /= nf;
+  }
+  std::vector<std::vector<int>> group_triangles(static_cast<size_t>(n_groups));
+  for (int f = 0; f < nf; ++f) group_triangles[size_t(group[f])].push_back(f);
   in.numberoffacets = nf;
   in.facetlist = new tetgenio::facet[nf];
   in.facetmarkerlist = new int[nf];
@@ -49,19 +85,33 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
     fa.polygonlist[0].numberofvertices = 3;
     fa.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = surface.F(f, k);
-    in.facetmarkerlist[f] = f + 1;
+    in.facetmarkerlist[f] = group[f] + 1;
   }
 
   const double h = config.tet_size * bounding_box_diagonal(surface.V);
   const double max_volume = h * h * h / (6.0 * std::sqrt(2.0));  // regular tet of edge h
-  char switches[128];
-  std::snprintf(switches, sizeof switches, "pq%.3fa%.10gzQ%s", config.radius_edge, max_volume,
-                config.preserve_surface ? "Y" : "");
+  long cap = 0;
+  if (config.steiner_cap > 0 && (config.merge_flat_faces || in_flat_faces >= config.cap_flat_share)) {
+    double area = 0;
+    for (int f = 0; f < nf; ++f)
+      area += 0.5 * (surface.V.row(surface.F(f, 1)) - surface.V.row(surface.F(f, 0)))
+                        .cross(surface.V.row(surface.F(f, 2)) - surface.V.row(surface.F(f, 0)))
+                        .norm();
+    const double needed =
+        std::abs(enclosed_volume(surface)) / max_volume + area / (std::sqrt(3.0) / 4 * h * h) / 2;
+    cap = std::lround(std::min(config.steiner_cap * (needed + nv), 1e9));
+  }
+  char switches[160];
+  std::snprintf(switches, sizeof switches, "pq%.3fa%.10gzQ%s%s", config.radius_edge, max_volume,
+                config.preserve_surface ? "Y" : "", cap > 0 ? ("S" + std::to_string(cap)).c_str() : "");
   try {
     ::tetrahedralize(switches, &in, &out);
   } catch (int code) {
     throw Error(code == 3 ? ExitCode::bad_input : ExitCode::internal_error, tetgen_failure(code));
   }
+  if (cap > 0 && !config.merge_flat_faces && long(out.numberofpoints) - nv >= cap)
+    throw Error(ExitCode::bad_input, "TetGen reached its cap of " + std::to_string(cap) +
+                                         " Steiner points with one facet per triangle");
   if (out.numberoftetrahedra <= 0) throw InternalError("TetGen produced no tetrahedra");
 
   TetMesh m;
@@ -81,11 +131,31 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   m.boundary_faces.resize(nb, 3);
   m.boundary_face_triangle.resize(nb);
   m.vertex_surface_triangle = Eigen::VectorXi::Constant(m.V.rows(), -1);
+  // A face of a merged flat face may straddle its input triangles: it is filed
+  // under the one holding its centroid, and its corners under a triangle
+  // holding them (closest points; any of the group's triangles lie in its plane).
+  std::unique_ptr<SurfaceProjector> on_input;
+  if (n_groups < nf) on_input = std::make_unique<SurfaceProjector>(surface);
+  auto triangle_in_group = [&](int g, const Vec3& p) {
+    const std::vector<int>& tris = group_triangles[size_t(g)];
+    if (tris.size() == 1) return tris[0];
+    const int t = on_input->closest(p).triangle;
+    if (t >= 0 && group[t] == g) return t;
+    int best = tris[0];
+    double best_inside = -std::numeric_limits<double>::infinity();
+    for (int c : tris) {
+      const double inside = least_barycentric(surface, c, p);
+      if (inside > best_inside) best_inside = inside, best = c;
+    }
+    return best;
+  };
   for (int f = 0, b = 0; f < out.numberoftrifaces; ++f) {
     const int marker = out.trifacemarkerlist[f];
     if (marker <= 0) continue;
-    const int tri = marker - 1;
     Eigen::Vector3i face(out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2]);
+    const int g = marker - 1;
+    const Vec3 centroid = (m.V.row(face[0]) + m.V.row(face[1]) + m.V.row(face[2])).transpose() / 3.0;
+    const int tri = triangle_in_group(g, centroid);
     // Orient like the input triangle it lies in (the input is outward).
     const Vec3 n_in = (surface.V.row(surface.F(tri, 1)) - surface.V.row(surface.F(tri, 0)))
                           .cross(surface.V.row(surface.F(tri, 2)) - surface.V.row(surface.F(tri, 0)));
@@ -93,7 +163,11 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
     if (n_in.dot(n_out) < 0) std::swap(face[1], face[2]);
     m.boundary_faces.row(b) = face;
     m.boundary_face_triangle[b] = tri;
-    for (int k = 0; k < 3; ++k) m.vertex_surface_triangle[face[k]] = tri;
+    for (int k = 0; k < 3; ++k) {
+      int& t = m.vertex_surface_triangle[face[k]];
+      if (t < 0)
+        t = group_triangles[size_t(g)].size() == 1 ? tri : triangle_in_group(g, m.V.row(face[k]).transpose());
+    }
     ++b;
   }
   // TetGen keeps input points first and in order (no -j/-M merging of duplicates

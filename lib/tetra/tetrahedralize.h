@@ -31,8 +31,37 @@ struct TetrahedralizeConfig {
   // triangles are long and thin; every boundary face still lies in one input
   // triangle (TetMesh::boundary_face_triangle).
   bool preserve_surface = false;
-  // When TetGen fails: retry once with safer switches (-Y, radius-edge 2.0),
-  // then CGAL Mesh_3 (tetra/mesh3_tetrahedralize.h). Off: TetGen's error stands.
+  // Give TetGen each flat face of the input as one facet (coplanar_groups.h),
+  // so that only creases and curved-surface edges are segments. Off (the
+  // first try): one facet per input triangle, every input edge a segment.
+  bool merge_flat_faces = false;
+  // TetGen's Steiner points are capped (-S) at steiner_cap x (the points a
+  // mesh of the requested size needs, i.e. the volume in tets of edge h plus
+  // half the surface in triangles of edge h, + the input vertices, each of
+  // which draws points around it). With one facet per triangle, inputs TetGen
+  // handles well stay below 4.5 x that (the CAD-like ones of the 158 models
+  // of bench/sweep_models.sh: anchor 4.4, triceratops 3.8, pinion 3.0, u.off
+  // 0.9; the procedural capsule and U-tube of the tests 3.4 and 3.6); a CAD
+  // tessellation with thin fans in its flat faces refines for minutes or
+  // without end (CGAL's rotor_small: capped at 5.9 x it stops after 5 s, at
+  // 6.9 x it never did; turbine: 12 x, 18 s). With one facet per triangle,
+  // reaching the cap is a failure (the flat faces are merged next); with them
+  // merged the capped mesh is kept (quality refinement stopped early, every
+  // tet still valid). 0: no cap.
+  double steiner_cap = 5;
+  // With one facet per triangle the cap applies only to CAD-like inputs: at
+  // least this share of the triangles in flat faces of two or more. Fine scans
+  // of smooth shapes (few flat faces, nothing to merge) keep TetGen uncapped:
+  // (the local hand, CGAL's armadillo: up to 15 x, every input vertex
+  // drawing points around it at the default size).
+  double cap_flat_share = 0.25;
+  // One facet per triangle gets at most this long (seconds; 0: no bound)
+  // before the flat faces are merged instead: the cap bounds the points, not
+  // TetGen's time between them.
+  double per_triangle_seconds = 60;
+  // When TetGen fails (or reaches the Steiner cap) with one facet per
+  // triangle: retry with the flat faces merged, then with safer switches (-Y,
+  // radius-edge 2.0), then CGAL Mesh_3 (tetra/mesh3_tetrahedralize.h). Off: TetGen's error stands.
   bool fallback = true;
   // Inputs far finer than the tet size: when the mean input edge is shorter
   // than simplify_below x the tet edge h and the input has at least
@@ -55,7 +84,9 @@ struct TetrahedralizeConfig {
 // Precondition: `surface` is closed, manifold, outward-oriented and free of
 // self-intersections (validate it first).
 // Postconditions (checked in tests/tetra): every tet has positive volume; every
-// boundary face lies inside the input triangle named by boundary_face_triangle;
+// boundary face lies in the flat face (coplanar_groups) of the input triangle
+// named by boundary_face_triangle, which holds its centroid (on curved parts a
+// flat face is one triangle);
 // every input vertex is a tet vertex (input_vertex); the tet volume equals the
 // enclosed volume.
 // Throws InputError-like hexsweep::Error when every mesher rejects the input

@@ -99,14 +99,42 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     return m;
   };
   std::string tetgen_error;
-  try {
-    return finish(
-        run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen", config.deadline),
-        "TetGen", false);
-  } catch (const Error& e) {
-    if (!config.fallback || e.code() == ExitCode::unsupported_topology || e.code() == ExitCode::time_limit)
-      throw;
-    tetgen_error = e.what();
+  {
+    // The per-triangle try's own bound, unless the run's limit comes first.
+    const bool bounded = !config.merge_flat_faces && config.fallback && config.per_triangle_seconds > 0 &&
+                         config.deadline.remaining() > config.per_triangle_seconds;
+    const Deadline first = bounded ? Deadline::in_seconds(config.per_triangle_seconds) : config.deadline;
+    try {
+      return finish(run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen", first),
+                    "TetGen", false);
+    } catch (const Error& e) {
+      const bool own_bound = bounded && e.code() == ExitCode::time_limit && !config.deadline.expired();
+      if (!config.fallback || e.code() == ExitCode::unsupported_topology ||
+          (e.code() == ExitCode::time_limit && !own_bound))
+        throw;
+      tetgen_error = own_bound ? "it ran for more than " +
+                                     std::to_string(std::lround(config.per_triangle_seconds)) + " s"
+                               : std::string(e.what());
+    }
+  }
+  // One facet per triangle makes every input edge a segment. On CAD
+  // tessellations with thin fans in their flat faces TetGen then refines for
+  // minutes (it reaches the Steiner cap), and on a few inputs it fails where
+  // the merged faces mesh (CGAL's pipe.off: an assert).
+  if (!config.merge_flat_faces) {
+    TetrahedralizeConfig merged = config;
+    merged.merge_flat_faces = true;
+    try {
+      notes.push_back("TetGen failed with one facet per triangle (" + tetgen_error +
+                      "); tetrahedralised with the flat faces merged");
+      return finish(
+          run_isolated([&] { return tetrahedralize_in_process(work, merged); }, "TetGen", config.deadline),
+          "TetGen (flat faces merged)", false);
+    } catch (const Error& e) {
+      if (e.code() == ExitCode::time_limit) throw;
+      notes.pop_back();
+      tetgen_error += std::string("; with the flat faces merged: ") + e.what();
+    }
   }
   TetrahedralizeConfig safer = config;
   safer.preserve_surface = true;

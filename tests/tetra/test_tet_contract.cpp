@@ -1,6 +1,6 @@
 // The TetMesh contract of issue 2, checked on procedural shapes and (when
-// fetched) real models: positive tets, boundary faces inside their input
-// triangles and covering them, input vertices kept, volume preserved,
+// fetched) real models: positive tets, boundary faces inside the flat faces of
+// their input triangles and covering them, input vertices kept, volume preserved,
 // vertex_surface_triangle correct, boundary = faces used by one tet only.
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include "io/read_surface.h"
 #include "mesh/error.h"
 #include "shapes/procedural.h"
+#include "tetra/coplanar_groups.h"
 #include "tetra/tetrahedralize.h"
 
 using namespace hexsweep;
@@ -33,7 +34,10 @@ double area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).
   return ::testing::AssertionSuccess();
 }
 
-void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& what) {
+// `merged`: TetGen had the flat faces merged (TetrahedralizeConfig::
+// merge_flat_faces), so a face lies in its triangle's flat face; otherwise in
+// the triangle itself.
+void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& what, bool merged = false) {
   SCOPED_TRACE(what);
   const double diag = bounding_box_diagonal(s.V);
   const double tol = 1e-12 * diag;
@@ -86,9 +90,24 @@ void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& w
     ASSERT_TRUE(it != uses.end() && it->second == 1) << "boundary face " << b << " is not a tet face used once";
   }
 
-  // Each boundary face lies inside its input triangle, oriented like it, and
-  // the faces in a triangle add up to its area (coverage).
-  Eigen::VectorXd covered = Eigen::VectorXd::Zero(s.F.rows());
+  // Each boundary face lies in the flat face (coplanar group) of its input
+  // triangle, oriented like it, with its centroid in that triangle; the faces
+  // of each flat face add up to its area (coverage). TetGen merges the
+  // triangles of a flat face, so a face may straddle two of them.
+  const Eigen::VectorXi group =
+      merged ? coplanar_groups(s) : Eigen::VectorXi::LinSpaced(s.F.rows(), 0, int(s.F.rows()) - 1);
+  std::vector<std::vector<int>> group_triangles(size_t(group.maxCoeff() + 1));
+  for (Eigen::Index f = 0; f < s.F.rows(); ++f) group_triangles[size_t(group[f])].push_back(int(f));
+  // A flat face is flat to coplanar_groups' default tolerance (1e-6 x the
+  // diagonal: six-decimal files); a lone triangle is exact.
+  auto tol_of = [&](int g) { return group_triangles[size_t(g)].size() > 1 ? 1e-6 * diag : tol; };
+  auto in_flat_face = [&](const Vec3& p, int g) {
+    for (int t : group_triangles[size_t(g)])
+      if (inside_triangle(p, s.V.row(s.F(t, 0)), s.V.row(s.F(t, 1)), s.V.row(s.F(t, 2)), tol_of(g)))
+        return true;
+    return false;
+  };
+  Eigen::VectorXd covered = Eigen::VectorXd::Zero(Eigen::Index(group_triangles.size()));
   long outside = 0, flipped = 0;
   for (Eigen::Index b = 0; b < m.boundary_faces.rows(); ++b) {
     const int tri = m.boundary_face_triangle[b];
@@ -96,21 +115,22 @@ void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& w
     ASSERT_LT(tri, s.F.rows());
     const Vec3 a = s.V.row(s.F(tri, 0)), bb = s.V.row(s.F(tri, 1)), c = s.V.row(s.F(tri, 2));
     const Vec3 p0 = m.V.row(m.boundary_faces(b, 0)), p1 = m.V.row(m.boundary_faces(b, 1)), p2 = m.V.row(m.boundary_faces(b, 2));
+    if (!inside_triangle((p0 + p1 + p2) / 3, a, bb, c, tol_of(group[tri]))) ++outside;
     for (const Vec3& p : {p0, p1, p2})
-      if (!inside_triangle(p, a, bb, c, tol)) ++outside;
+      if (!in_flat_face(p, group[tri])) ++outside;
     if ((p1 - p0).cross(p2 - p0).dot((bb - a).cross(c - a)) <= 0) ++flipped;
-    covered[tri] += area(p0, p1, p2);
+    covered[group[tri]] += area(p0, p1, p2);
   }
   EXPECT_EQ(outside, 0);
   EXPECT_EQ(flipped, 0);
-  double input_area = 0, max_rel = 0;
-  for (Eigen::Index f = 0; f < s.F.rows(); ++f) {
-    const double A = area(s.V.row(s.F(f, 0)), s.V.row(s.F(f, 1)), s.V.row(s.F(f, 2)));
-    input_area += A;
-    max_rel = std::max(max_rel, std::abs(covered[f] - A) / A);
-  }
-  EXPECT_LT(max_rel, 1e-9) << "some input triangle is not covered exactly by its boundary faces";
-  EXPECT_NEAR(covered.sum(), input_area, 1e-12 * input_area);
+  Eigen::VectorXd group_area = Eigen::VectorXd::Zero(covered.size());
+  for (Eigen::Index f = 0; f < s.F.rows(); ++f)
+    group_area[group[f]] += area(s.V.row(s.F(f, 0)), s.V.row(s.F(f, 1)), s.V.row(s.F(f, 2)));
+  double max_rel = 0;
+  for (Eigen::Index g = 0; g < covered.size(); ++g)
+    max_rel = std::max(max_rel, std::abs(covered[g] - group_area[g]) / group_area[g]);
+  EXPECT_LT(max_rel, 1e-9) << "some flat face of the input is not covered exactly by its boundary faces";
+  EXPECT_NEAR(covered.sum(), group_area.sum(), 1e-12 * group_area.sum());
 
   // vertex_surface_triangle: boundary vertices name a triangle containing them; others are -1.
   std::vector<char> on_boundary(size_t(m.V.rows()), 0);
@@ -124,7 +144,8 @@ void check_contract(const SurfaceMesh& s, const TetMesh& m, const std::string& w
       continue;
     }
     if (tri < 0 || tri >= s.F.rows() ||
-        !inside_triangle(m.V.row(v), s.V.row(s.F(tri, 0)), s.V.row(s.F(tri, 1)), s.V.row(s.F(tri, 2)), tol))
+        !inside_triangle(m.V.row(v), s.V.row(s.F(tri, 0)), s.V.row(s.F(tri, 1)), s.V.row(s.F(tri, 2)),
+                         tol_of(group[tri])))
       ++wrong;
   }
   EXPECT_EQ(wrong, 0);
@@ -170,10 +191,11 @@ TEST(TetContract, CgalModels) {
 namespace hexsweep {
 namespace {
 
-// CGAL's pipe.off passes validation, but TetGen 1.5 fails an assert() on it,
-// which used to abort the whole program (exit 134). It runs in a child process
-// now: without the fallbacks (tests/tetra/test_tet_fallback.cpp) the failure
-// is an input error naming TetGen's message.
+// CGAL's pipe.off passes validation, but TetGen 1.5 fails an assert() on it
+// (given one facet per triangle, the first try), which used to abort the whole program
+// (exit 134). It runs in a child process now: without the fallbacks
+// (tests/tetra/test_tet_fallback.cpp) the failure is an input error naming
+// TetGen's message.
 TEST(TetContract, TetGenAssertionIsAnInputErrorNotACrash) {
   const std::string path = std::string(HEXSWEEP_FETCHED_DATA_DIR) + "/cgal/meshes/pipe.off";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not fetched";
@@ -197,3 +219,67 @@ TEST(TetContract, TetGenAssertionIsAnInputErrorNotACrash) {
 
 }  // namespace
 }  // namespace hexsweep
+
+namespace {
+
+// A 1 x 2 x 3 box as a CAD exporter writes it: the four faces along x are
+// strips of `strips` long, thin triangle pairs (aspect ratio up to 3 x
+// strips), the two end faces two triangles each.
+SurfaceMesh strip_tessellated_box(int strips) {
+  std::vector<Vec3> V;
+  std::map<std::array<long, 3>, int> index;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long, 3> key{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6),
+                                  std::lround(p.z() * 1e6)};
+    const auto [it, added] = index.emplace(key, int(V.size()));
+    if (added) V.push_back(p);
+    return it->second;
+  };
+  std::vector<Eigen::Vector3i> F;
+  // Each quad outward (away from the box's centre), whatever its corner order.
+  auto quad = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    const bool outward = (b - a).cross(c - a).dot((a + c) / 2 - Vec3(0.5, 1, 1.5)) > 0;
+    if (outward) {
+      F.emplace_back(vertex(a), vertex(b), vertex(c));
+      F.emplace_back(vertex(a), vertex(c), vertex(d));
+    } else {
+      F.emplace_back(vertex(a), vertex(c), vertex(b));
+      F.emplace_back(vertex(a), vertex(d), vertex(c));
+    }
+  };
+  const Vec3 X(1, 0, 0), Y(0, 2, 0), Z(0, 0, 3), O = Vec3::Zero();
+  for (const auto& [o, v] :
+       {std::pair{O, Y}, std::pair{Vec3(O + Z), Y}, std::pair{O, Z}, std::pair{Vec3(O + Y), Z}})
+    for (int i = 0; i < strips; ++i)
+      quad(o + X * i / strips, o + X * (i + 1) / strips, o + X * (i + 1) / strips + v,
+           o + X * i / strips + v);
+  for (const Vec3& o : {O, X}) quad(o, o + Y, o + Y + Z, o + Z);
+  return shapes::outward_surface(V, F);
+}
+
+}  // namespace
+
+// Each edge between two facets is a segment TetGen keeps and refines; with
+// one facet per triangle the strips' edges meet at angles of about a degree,
+// and quality refinement adds points along every one of them (CGAL's
+// rotor_small ran for more than ten minutes, turbine gave 786k tets instead of
+// 133k). The first try reaches its Steiner cap, and the flat faces merged
+// mesh the strip box like a plain one.
+TEST(TetContract, SliverTessellationOfFlatFacesMeshesLikeAPlainOne) {
+  const SurfaceMesh strips = strip_tessellated_box(60);
+  const SurfaceMesh plain = shapes::box(Vec3(0, 0, 0), Vec3(1, 2, 3), 1);
+  EXPECT_EQ(coplanar_groups(strips).maxCoeff() + 1, 6);
+  TetrahedralizeConfig cfg;
+  cfg.tet_size = 0.05;
+  TetStageInfo info;
+  const TetMesh m = tetrahedralize(strips, cfg, &info), reference = tetrahedralize(plain, cfg);
+  EXPECT_EQ(info.mesher, "TetGen (flat faces merged)");
+  ASSERT_FALSE(info.notes.empty());
+  EXPECT_NE(info.notes.front().find("Steiner points"), std::string::npos) << info.notes.front();
+  check_contract(strips, m, "strip-tessellated box", true);
+  EXPECT_LT(double(m.T.rows()), 1.5 * double(reference.T.rows()))
+      << m.T.rows() << " tets against " << reference.T.rows() << " for the plain box";
+  // Merged from the start: the same.
+  cfg.merge_flat_faces = true;
+  check_contract(strips, tetrahedralize(strips, cfg), "strip-tessellated box, merged", true);
+}

@@ -9,6 +9,7 @@
 #include <map>
 #include <thread>
 
+#include "field/crease_faces.h"
 #include "geometry/surface_projector.h"
 #include "io/read_surface.h"
 #include "mesh/error.h"
@@ -23,7 +24,7 @@ namespace {
 
 // Positive tets filling about the enclosed volume; boundary faces are exactly
 // the faces of one tet, outward; every link to the input is near: face
-// centroids and boundary vertices within `near` of their input triangle,
+// centroids and boundary vertices within `near` of their (named) input triangle,
 // input vertices within `near` of their tet vertex.
 void check_relinked(const SurfaceMesh& s, const TetMesh& m, double near, double volume_tol, const std::string& what) {
   SCOPED_TRACE(what);
@@ -61,7 +62,10 @@ void check_relinked(const SurfaceMesh& s, const TetMesh& m, double near, double 
     ASSERT_GE(t, 0);
     ASSERT_LT(t, s.F.rows());
     EXPECT_LE(on_input.closest(c).distance, near);
-    EXPECT_EQ(on_input.closest(c).triangle, t);
+    // The named triangle holds the centroid (to `near`): with the flat faces
+    // merged a centroid may lie on the edge between two coplanar triangles,
+    // and the closest-point query may name the other one.
+    EXPECT_LE(distance_to_triangle(s, t, c), near);
   }
   for (Eigen::Index v = 0; v < m.V.rows(); ++v) EXPECT_EQ(m.vertex_surface_triangle[v] >= 0, bool(on_boundary[size_t(v)]));
   for (Eigen::Index i = 0; i < s.V.rows(); ++i) {
