@@ -486,9 +486,12 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   // A closed sweep whose layout comes back turned has a knot-vector class
   // that meets itself reversed: G+Smo, GeoPDEs, VTK and HDF5 hold it, MFEM's
   // NURBS format (one direction for a patch's four parallel edges) cannot, so
-  // that file is left out with a warning rather than failing the run.
+  // that file is left out with a warning rather than failing the run. Open
+  // sweeps can have such a class too (CGAL's turbine, genus 11, at its
+  // time-limited automatic design): checked on every run, so the other files
+  // and the report are still written.
   bool mfem_skipped = false;
-  if (h.sweep.closed) {
+  {
     try {
       (void)mfem_nurbs_string(mp, "patches.mfem");
     } catch (const OutputError& e) {
