@@ -52,11 +52,12 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   in.pointlist = new REAL[size_t(nv) * 3];
   for (int i = 0; i < nv; ++i)
     for (int d = 0; d < 3; ++d) in.pointlist[3 * i + d] = surface.V(i, d);
-  // One facet per input triangle, marked with its flat face (coplanar group)
-  // + 1 (0 means "none" to TetGen): TetGen merges the triangles of one flat
-  // face, so only creases and curved-surface edges become segments
-  // (tetra/coplanar_groups.h says why that matters), and every output boundary
-  // face still tells which flat face, hence which input triangles, it lies in.
+  // One facet per input triangle, marked (0 means "none" to TetGen) with its
+  // index + 1, or with merge_flat_faces its flat face (coplanar group) + 1:
+  // TetGen then merges the triangles of a flat face, so only creases and
+  // curved-surface edges become segments (tetra/coplanar_groups.h says why
+  // that matters). Every output boundary face tells which triangle, or which
+  // flat face and hence which triangles, it lies in.
   const Eigen::VectorXi flat_faces = coplanar_groups(surface);
   const Eigen::VectorXi group =
       config.merge_flat_faces ? flat_faces : Eigen::VectorXi::LinSpaced(nf, 0, nf - 1);
@@ -163,11 +164,11 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
     if (n_in.dot(n_out) < 0) std::swap(face[1], face[2]);
     m.boundary_faces.row(b) = face;
     m.boundary_face_triangle[b] = tri;
-    for (int k = 0; k < 3; ++k) {
-      int& t = m.vertex_surface_triangle[face[k]];
-      if (t < 0)
-        t = group_triangles[size_t(g)].size() == 1 ? tri : triangle_in_group(g, m.V.row(face[k]).transpose());
-    }
+    // Each face files its corners (the last face at a corner wins, as before
+    // the flat faces could be merged).
+    for (int k = 0; k < 3; ++k)
+      m.vertex_surface_triangle[face[k]] =
+          group_triangles[size_t(g)].size() == 1 ? tri : triangle_in_group(g, m.V.row(face[k]).transpose());
     ++b;
   }
   // TetGen keeps input points first and in order (no -j/-M merging of duplicates
