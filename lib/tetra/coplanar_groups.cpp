@@ -73,4 +73,13 @@ Eigen::VectorXi coplanar_groups(const SurfaceMesh& surface, double tolerance) {
   return group;
 }
 
+double flat_face_share(const Eigen::VectorXi& groups) {
+  if (groups.size() == 0) return 0;
+  std::vector<int> size(static_cast<size_t>(groups.maxCoeff() + 1), 0);
+  for (Eigen::Index f = 0; f < groups.size(); ++f) ++size[size_t(groups[f])];
+  double shared = 0;
+  for (Eigen::Index f = 0; f < groups.size(); ++f) shared += size[size_t(groups[f])] > 1;
+  return shared / double(groups.size());
+}
+
 }  // namespace hexsweep

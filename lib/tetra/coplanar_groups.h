@@ -27,4 +27,10 @@ namespace hexsweep {
 // normal) stay groups of their own.
 Eigen::VectorXi coplanar_groups(const SurfaceMesh& surface, double tolerance = 1e-6);
 
+// The share (0..1) of the triangles whose coplanar group has two or more:
+// high on a CAD tessellation (CGAL's u.off 0.55, rotor_small 0.94), near 0 on
+// a scan of a smooth shape (the hand, femur and dino of the data sets:
+// 0-0.01). `groups` as coplanar_groups returns them.
+double flat_face_share(const Eigen::VectorXi& groups);
+
 }  // namespace hexsweep

@@ -62,16 +62,7 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   const Eigen::VectorXi group =
       config.merge_flat_faces ? flat_faces : Eigen::VectorXi::LinSpaced(nf, 0, nf - 1);
   const int n_groups = nf > 0 ? group.maxCoeff() + 1 : 0;
-  // The share of the triangles that lie in a flat face with others: a CAD
-  // tessellation (CGAL's u.off 55 %, rotor_small 94 %) rather than a scan (the
-  // hand, femur, dino of the data sets: 0-1 %).
-  double in_flat_faces = 0;
-  {
-    std::vector<int> size(static_cast<size_t>(flat_faces.size() > 0 ? flat_faces.maxCoeff() + 1 : 0), 0);
-    for (int f = 0; f < nf; ++f) ++size[size_t(flat_faces[f])];
-    for (int f = 0; f < nf; ++f) in_flat_faces += size[size_t(flat_faces[f])] > 1;
-    if (nf > 0) in_flat_faces /= nf;
-  }
+  const double in_flat_faces = flat_face_share(flat_faces);
   std::vector<std::vector<int>> group_triangles(static_cast<size_t>(n_groups));
   for (int f = 0; f < nf; ++f) group_triangles[size_t(group[f])].push_back(f);
   in.numberoffacets = nf;

@@ -55,9 +55,9 @@ struct TetrahedralizeConfig {
   // (the local hand, CGAL's armadillo: up to 15 x, every input vertex
   // drawing points around it at the default size).
   double cap_flat_share = 0.25;
-  // One facet per triangle gets at most this long (seconds; 0: no bound)
-  // before the flat faces are merged instead: the cap bounds the points, not
-  // TetGen's time between them.
+  // On CAD-like inputs (cap_flat_share) one facet per triangle gets at most
+  // this long (seconds; 0: no bound) before the flat faces are merged
+  // instead: the cap bounds the points, not TetGen's time between them.
   double per_triangle_seconds = 60;
   // When TetGen fails (or reaches the Steiner cap) with one facet per
   // triangle: retry with the flat faces merged, then with safer switches (-Y,

@@ -9,6 +9,7 @@
 #include "geometry/surface_projector.h"
 #include "mesh/error.h"
 #include "repair/simplify_surface.h"
+#include "tetra/coplanar_groups.h"
 #include "tetra/isolated.h"
 #include "tetra/mesh3_tetrahedralize.h"
 #include "tetra/tetrahedralize.h"
@@ -100,9 +101,11 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   };
   std::string tetgen_error;
   {
-    // The per-triangle try's own bound, unless the run's limit comes first.
+    // The per-triangle try's own bound on CAD-like inputs (where merging the
+    // flat faces changes the PLC), unless the run's limit comes first.
     const bool bounded = !config.merge_flat_faces && config.fallback && config.per_triangle_seconds > 0 &&
-                         config.deadline.remaining() > config.per_triangle_seconds;
+                         config.deadline.remaining() > config.per_triangle_seconds &&
+                         flat_face_share(coplanar_groups(work)) >= config.cap_flat_share;
     const Deadline first = bounded ? Deadline::in_seconds(config.per_triangle_seconds) : config.deadline;
     try {
       return finish(run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen", first),
@@ -112,9 +115,9 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
       if (!config.fallback || e.code() == ExitCode::unsupported_topology ||
           (e.code() == ExitCode::time_limit && !own_bound))
         throw;
-      tetgen_error = own_bound ? "it ran for more than " +
-                                     std::to_string(std::lround(config.per_triangle_seconds)) + " s"
-                               : std::string(e.what());
+      std::ostringstream ran;
+      ran << "it ran for more than " << config.per_triangle_seconds << " s";
+      tetgen_error = own_bound ? ran.str() : std::string(e.what());
     }
   }
   // One facet per triangle makes every input edge a segment. On CAD

@@ -283,3 +283,20 @@ TEST(TetContract, SliverTessellationOfFlatFacesMeshesLikeAPlainOne) {
   cfg.merge_flat_faces = true;
   check_contract(strips, tetrahedralize(strips, cfg), "strip-tessellated box, merged", true);
 }
+
+// The cap bounds TetGen's points, not its time (CGAL's rotor_small looped
+// without adding points past 6.9 x the estimate): on a CAD-like input the
+// per-triangle try also has a time bound, after which the faces are merged.
+TEST(TetContract, PerTriangleTryPastItsTimeBoundMergesTheFlatFaces) {
+  const SurfaceMesh strips = strip_tessellated_box(60);
+  TetrahedralizeConfig cfg;
+  cfg.tet_size = 0.05;
+  cfg.steiner_cap = 0;              // no cap: only the time bound can end the first try
+  cfg.per_triangle_seconds = 0.05;  // far less than TetGen needs with one facet per triangle (seconds)
+  TetStageInfo info;
+  const TetMesh m = tetrahedralize(strips, cfg, &info);
+  EXPECT_EQ(info.mesher, "TetGen (flat faces merged)");
+  ASSERT_FALSE(info.notes.empty());
+  EXPECT_NE(info.notes.front().find("it ran for more than 0.05 s"), std::string::npos) << info.notes.front();
+  check_contract(strips, m, "strip-tessellated box, time bound", true);
+}
