@@ -1,19 +1,12 @@
 #include "field/crease_faces.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <utility>
 
 namespace hexsweep {
 namespace {
-
-Vec3 triangle_normal(const SurfaceMesh& s, int f) {
-  const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
-  return (b - a).cross(c - a);
-}
 
 // Closest point to p on triangle abc (Ericson, "Real-Time Collision
 // Detection", 5.1.5: Voronoi regions of the vertices, edges and face).
@@ -40,33 +33,11 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
 
 // Triangles across each edge and unit normals, built once per query.
 struct Adjacency {
-  std::vector<std::array<int, 3>> across;  // per triangle and edge k (k, k+1): the other triangle, -1: none
-  std::vector<Vec3> normal;                // zero for degenerate triangles
+  std::vector<std::vector<int>> across;  // per triangle: the triangles across its edges
+  std::vector<Vec3> normal;              // zero for degenerate triangles
 };
 
-Adjacency adjacency(const SurfaceMesh& s) {
-  const int nf = int(s.F.rows());
-  Adjacency a;
-  a.across.assign(static_cast<size_t>(nf), {-1, -1, -1});
-  a.normal.resize(static_cast<size_t>(nf));
-  std::map<std::pair<int, int>, std::pair<int, int>> first;  // edge -> (triangle, k) that saw it first
-  for (int f = 0; f < nf; ++f) {
-    const Vec3 n = triangle_normal(s, f);
-    a.normal[size_t(f)] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const int u = s.F(f, k), v = s.F(f, (k + 1) % 3);
-      const auto key = std::make_pair(std::min(u, v), std::max(u, v));
-      auto it = first.find(key);
-      if (it == first.end()) {
-        first.emplace(key, std::make_pair(f, k));
-      } else {
-        a.across[size_t(f)][size_t(k)] = it->second.first;
-        a.across[size_t(it->second.first)][size_t(it->second.second)] = f;
-      }
-    }
-  }
-  return a;
-}
+Adjacency adjacency(const SurfaceMesh& s) { return {triangle_neighbours(s), unit_triangle_normals(s)}; }
 
 std::vector<int> flood(const Adjacency& a, int triangle, double feature_angle_deg) {
   const double cos_limit = std::cos(feature_angle_deg * M_PI / 180.0);
@@ -109,14 +80,6 @@ int nearest_triangle(const SurfaceMesh& s, const Vec3& p) {
     if (d < bd) bd = d, best = f;
   }
   return best;
-}
-
-double triangle_area(const SurfaceMesh& s, int f) { return 0.5 * triangle_normal(s, f).norm(); }
-
-double triangles_area(const SurfaceMesh& s, const std::vector<int>& triangles) {
-  double a = 0;
-  for (int f : triangles) a += triangle_area(s, f);
-  return a;
 }
 
 std::vector<std::vector<int>> crease_faces_at(const SurfaceMesh& s, int vertex, double feature_angle_deg) {

@@ -13,7 +13,7 @@
 //   crease_faces_at(surface, vertex, feature_angle) -> the distinct crease
 //     faces of the triangles around `vertex` (one at a smooth vertex, three at
 //     a box corner), each as sorted triangle ids.
-//   triangle_area(surface, triangle), triangles_area(surface, triangles) -> area.
+//   (triangle_area, triangles_area: mesh/triangle_adjacency.h, included here.)
 //   distance_to_triangle(surface, triangle, point) -> exact distance.
 //
 // Preconditions: an edge-manifold triangle surface (validated input);
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "mesh/meshes.h"
+#include "mesh/triangle_adjacency.h"
 
 namespace hexsweep {
 
@@ -31,10 +32,6 @@ int nearest_triangle(const SurfaceMesh& surface, const Vec3& point);
 
 std::vector<std::vector<int>> crease_faces_at(const SurfaceMesh& surface, int vertex,
                                               double feature_angle_deg);
-
-double triangle_area(const SurfaceMesh& surface, int triangle);
-
-double triangles_area(const SurfaceMesh& surface, const std::vector<int>& triangles);
 
 double distance_to_triangle(const SurfaceMesh& surface, int triangle, const Vec3& point);
 

@@ -6,6 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "mesh/triangle_adjacency.h"
+
 namespace hexsweep {
 
 double FeatureCurves::length(int c) const {
@@ -19,12 +21,7 @@ FeatureCurves detect_feature_curves(const SurfaceMesh& s, const FeatureOptions& 
   FeatureCurves out;
   out.V = s.V;
   const int nv = int(s.V.rows()), nf = int(s.F.rows());
-  std::vector<Vec3> normal(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    const Vec3 a = s.V.row(s.F(f, 0)), b = s.V.row(s.F(f, 1)), c = s.V.row(s.F(f, 2));
-    const Vec3 n = (b - a).cross(c - a);
-    normal[size_t(f)] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
-  }
+  const std::vector<Vec3> normal = unit_triangle_normals(s);
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {

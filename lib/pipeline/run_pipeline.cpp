@@ -1,5 +1,7 @@
 #include "pipeline/run_pipeline.h"
 
+#include <tbb/task_group.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,25 +10,25 @@
 #include <mutex>
 #include <sstream>
 
+#include "field/sweep_config_json.h"
+#include "iga_export/mfem_nurbs.h"
+#include "iga_export/multipatch_io.h"
+#include "iga_export/volume_check.h"
 #include "io/read_surface.h"
-#include "io/write_surface.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
+#include "io/write_surface.h"
+#include "mesh/atomic_file.h"
 #include "mesh/error.h"
-#include "iga_export/multipatch_io.h"
-#include "iga_export/mfem_nurbs.h"
 #include "pipeline/base_complex_polydata.h"
 #include "pipeline/builtin_example.h"
 #include "pipeline/stage_meter.h"
 #include "pipeline/staged_directory.h"
-#include "report/report_html.h"
 #include "report/report_blocks.h"
+#include "report/report_html.h"
 #include "report/report_pictures.h"
 #include "report/report_spline.h"
-#include "field/sweep_config_json.h"
 #include "spline/fit_multipatch.h"
-
-#include <tbb/task_group.h>
 
 namespace hexsweep {
 namespace {
@@ -491,9 +493,10 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
   // time-limited automatic design): checked on every run, so the other files
   // and the report are still written.
   bool mfem_skipped = false;
+  std::string mfem_text;  // checked here, written below as it is
   {
     try {
-      (void)mfem_nurbs_string(mp, "patches.mfem");
+      mfem_text = mfem_nurbs_string(mp, "patches.mfem");
     } catch (const OutputError& e) {
       mfem_skipped = true;
       const std::string w = std::string("patches.mfem left out: ") + e.what();
@@ -560,10 +563,13 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     tasks.run(file([&] {
       write_vtp(out.path("base_complex.vtp"), base_complex_polydata(h.mesh, h.base_complex), encoding);
     }));
-    for (const char* iga :
-         {"patches.xml", "patches.mfem", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
-      if (!(mfem_skipped && std::string(iga) == "patches.mfem"))
-        tasks.run(file([&, iga] { write_multipatch(out.path(iga), mp, encoding); }));
+    for (const char* iga : {"patches.xml", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
+      tasks.run(file([&, iga] { write_multipatch(out.path(iga), mp, encoding); }));
+    if (!mfem_skipped)
+      tasks.run(file([&] {
+        iga::check_multipatch_for_output(out.path("patches.mfem"), mp);
+        write_file_atomically(out.path("patches.mfem"), [&](std::ostream& o) { o << mfem_text; });
+      }));
     // The sweep design as a config: `-c sweep.json` reproduces this run's constraints.
     tasks.run(
         file([&] { write_sweep_config(out.path("sweep.json"), r.sweep_used, sweep_description(r, name)); }));

@@ -13,6 +13,7 @@
 #include "field/crease_faces.h"
 #include "field/extremities.h"
 #include "field/selectors.h"
+#include "mesh/triangle_adjacency.h"
 #include "sweep/hexmesh_pipeline.h"
 
 namespace hexsweep {
@@ -116,8 +117,7 @@ std::vector<AutomaticCandidate> end_face_candidates(const SurfaceMesh& surface,
   if (a == b) return {};
   const std::vector<double> from_b = surface_edge_distances(surface, {b});
   const double angle = config.hex.feature_angle > 0 ? config.hex.feature_angle : 45.0;
-  double total = 0;
-  for (int f = 0; f < nf; ++f) total += triangle_area(surface, f);
+  const double total = surface_area(surface);
   auto end_faces = [&](int vertex, const std::vector<double>& from_other) {
     std::vector<std::pair<double, std::vector<int>>> ranked;
     for (std::vector<int>& face : crease_faces_at(surface, vertex, angle)) {

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
+
+#include "mesh/triangle_adjacency.h"
 
 namespace hexsweep {
 
@@ -18,32 +19,8 @@ Eigen::VectorXi coplanar_groups(const SurfaceMesh& surface, double tolerance) {
   // degrees) stays out: given the same marker, TetGen refined it for minutes.
   const double min_cos = std::cos(0.05 * M_PI / 180.0);
 
-  // Triangles across each undirected edge: sort (edge, triangle) pairs.
-  std::vector<std::pair<std::pair<int, int>, int>> edges;
-  edges.reserve(size_t(3 * nf));
-  for (Eigen::Index f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = surface.F(f, k), b = surface.F(f, (k + 1) % 3);
-      edges.push_back({{std::min(a, b), std::max(a, b)}, int(f)});
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::vector<int>> neighbours(static_cast<size_t>(nf));
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    for (size_t p = i; p < j; ++p)
-      for (size_t q = i; q < j; ++q)
-        if (p != q) neighbours[size_t(edges[p].second)].push_back(edges[q].second);
-    i = j;
-  }
-
-  auto normal = [&](Eigen::Index f) -> Vec3 {
-    const Vec3 a = surface.V.row(surface.F(f, 0)), b = surface.V.row(surface.F(f, 1)),
-               c = surface.V.row(surface.F(f, 2));
-    const Vec3 n = (b - a).cross(c - a);
-    const double len = n.norm();
-    return len > 0 ? Vec3(n / len) : Vec3::Zero();
-  };
+  const std::vector<std::vector<int>> neighbours = triangle_neighbours(surface);
+  const std::vector<Vec3> normal = unit_triangle_normals(surface);
 
   Eigen::VectorXi group = Eigen::VectorXi::Constant(nf, -1);
   int n_groups = 0;
@@ -52,7 +29,7 @@ Eigen::VectorXi coplanar_groups(const SurfaceMesh& surface, double tolerance) {
     if (group[seed] >= 0) continue;
     const int g = n_groups++;
     group[seed] = g;
-    const Vec3 n = normal(seed);
+    const Vec3 n = normal[size_t(seed)];
     if (n.isZero()) continue;
     const Vec3 origin = surface.V.row(surface.F(seed, 0));
     stack.assign(1, int(seed));
@@ -60,7 +37,7 @@ Eigen::VectorXi coplanar_groups(const SurfaceMesh& surface, double tolerance) {
       const int f = stack.back();
       stack.pop_back();
       for (int h : neighbours[size_t(f)]) {
-        if (group[h] >= 0 || normal(h).dot(n) < min_cos) continue;
+        if (group[h] >= 0 || normal[size_t(h)].dot(n) < min_cos) continue;
         bool in_plane = true;
         for (int k = 0; k < 3 && in_plane; ++k)
           in_plane = std::abs((surface.V.row(surface.F(h, k)).transpose() - origin).dot(n)) <= eps;

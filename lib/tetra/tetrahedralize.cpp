@@ -12,6 +12,7 @@
 
 #include "geometry/surface_projector.h"
 #include "mesh/error.h"
+#include "mesh/triangle_adjacency.h"
 #include "tetra/coplanar_groups.h"
 
 namespace hexsweep {
@@ -42,7 +43,8 @@ double least_barycentric(const SurfaceMesh& s, int t, const Vec3& p) {
 
 }  // namespace
 
-TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config) {
+TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config,
+                                  const Eigen::VectorXi* known_flat_faces) {
   const int nv = int(surface.V.rows()), nf = int(surface.F.rows());
   if (nv < 4 || nf < 4) throw TopologyError("tetrahedralize: the surface has too few elements");
 
@@ -58,7 +60,7 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   // curved-surface edges become segments (tetra/coplanar_groups.h says why
   // that matters). Every output boundary face tells which triangle, or which
   // flat face and hence which triangles, it lies in.
-  const Eigen::VectorXi flat_faces = coplanar_groups(surface);
+  const Eigen::VectorXi flat_faces = known_flat_faces ? *known_flat_faces : coplanar_groups(surface);
   const Eigen::VectorXi group =
       config.merge_flat_faces ? flat_faces : Eigen::VectorXi::LinSpaced(nf, 0, nf - 1);
   const int n_groups = nf > 0 ? group.maxCoeff() + 1 : 0;
@@ -84,13 +86,8 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
   const double max_volume = h * h * h / (6.0 * std::sqrt(2.0));  // regular tet of edge h
   long cap = 0;
   if (config.steiner_cap > 0 && (config.merge_flat_faces || in_flat_faces >= config.cap_flat_share)) {
-    double area = 0;
-    for (int f = 0; f < nf; ++f)
-      area += 0.5 * (surface.V.row(surface.F(f, 1)) - surface.V.row(surface.F(f, 0)))
-                        .cross(surface.V.row(surface.F(f, 2)) - surface.V.row(surface.F(f, 0)))
-                        .norm();
-    const double needed =
-        std::abs(enclosed_volume(surface)) / max_volume + area / (std::sqrt(3.0) / 4 * h * h) / 2;
+    const double needed = std::abs(enclosed_volume(surface)) / max_volume +
+                          surface_area(surface) / (std::sqrt(3.0) / 4 * h * h) / 2;
     cap = std::lround(std::min(config.steiner_cap * (needed + nv), 1e9));
   }
   char switches[160];

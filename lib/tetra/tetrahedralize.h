@@ -118,6 +118,8 @@ TetMesh tetrahedralize_input(const SurfaceMesh& surface, const TetrahedralizeCon
                              TetStageInfo* info = nullptr);
 
 // TetGen alone, in this process (no protection against its assert/exit, no fallback).
-TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {});
+// `flat_faces`: coplanar_groups(surface) when the caller has it (computed here otherwise).
+TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const TetrahedralizeConfig& config = {},
+                                  const Eigen::VectorXi* flat_faces = nullptr);
 
 }  // namespace hexsweep

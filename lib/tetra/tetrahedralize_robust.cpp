@@ -99,17 +99,21 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     if (config.on_done) config.on_done(done);
     return m;
   };
+  // The flat faces: they decide the per-triangle try's bound here and the
+  // Steiner cap and merged facets inside each TetGen run.
+  const Eigen::VectorXi flat_faces = coplanar_groups(work);
   std::string tetgen_error;
   {
     // The per-triangle try's own bound on CAD-like inputs (where merging the
     // flat faces changes the PLC), unless the run's limit comes first.
     const bool bounded = !config.merge_flat_faces && config.fallback && config.per_triangle_seconds > 0 &&
                          config.deadline.remaining() > config.per_triangle_seconds &&
-                         flat_face_share(coplanar_groups(work)) >= config.cap_flat_share;
+                         flat_face_share(flat_faces) >= config.cap_flat_share;
     const Deadline first = bounded ? Deadline::in_seconds(config.per_triangle_seconds) : config.deadline;
     try {
-      return finish(run_isolated([&] { return tetrahedralize_in_process(work, config); }, "TetGen", first),
-                    "TetGen", false);
+      return finish(
+          run_isolated([&] { return tetrahedralize_in_process(work, config, &flat_faces); }, "TetGen", first),
+          "TetGen", false);
     } catch (const Error& e) {
       const bool own_bound = bounded && e.code() == ExitCode::time_limit && !config.deadline.expired();
       if (!config.fallback || e.code() == ExitCode::unsupported_topology ||
@@ -130,9 +134,9 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
     try {
       notes.push_back("TetGen failed with one facet per triangle (" + tetgen_error +
                       "); tetrahedralised with the flat faces merged");
-      return finish(
-          run_isolated([&] { return tetrahedralize_in_process(work, merged); }, "TetGen", config.deadline),
-          "TetGen (flat faces merged)", false);
+      return finish(run_isolated([&] { return tetrahedralize_in_process(work, merged, &flat_faces); },
+                                 "TetGen", config.deadline),
+                    "TetGen (flat faces merged)", false);
     } catch (const Error& e) {
       if (e.code() == ExitCode::time_limit) throw;
       notes.pop_back();
@@ -145,9 +149,9 @@ TetMesh tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeConfig& c
   std::string safer_error;
   try {
     notes.push_back("TetGen failed (" + tetgen_error + "); retried with -Y, radius-edge 2.0");
-    return finish(
-        run_isolated([&] { return tetrahedralize_in_process(work, safer); }, "TetGen", config.deadline),
-        "TetGen (-Y q2.0 retry)", false);
+    return finish(run_isolated([&] { return tetrahedralize_in_process(work, safer, &flat_faces); }, "TetGen",
+                               config.deadline),
+                  "TetGen (-Y q2.0 retry)", false);
   } catch (const Error& e) {
     if (e.code() == ExitCode::time_limit) throw;
     safer_error = e.what();
