@@ -169,6 +169,21 @@ SurfaceMesh y_shape(double cell) {
                        0.1, cell);
 }
 
+double star_arm_length(int k) {
+  static const double len[5] = {1.6, 1.9, 1.7, 2.0, 1.8};
+  return len[((k % 5) + 5) % 5];
+}
+
+SurfaceMesh star_shape(double cell) {
+  std::vector<Capsule> c;
+  for (int k = 0; k < 5; ++k) {
+    const double phi = 2 * M_PI * k / 5;
+    c.push_back({Vec3::Zero(), star_arm_length(k) * Vec3(std::cos(phi), std::sin(phi), 0), 0.3});
+  }
+  c.push_back({Vec3::Zero(), Vec3::Zero(), 0.6});
+  return capsule_union(c, 0.06, cell);
+}
+
 SurfaceMesh hand_shape(double cell) {
   std::vector<Capsule> c;
   // Palm: three parallel capsules, blended into a slab about 2.2 wide and 0.9 thick.

@@ -27,6 +27,12 @@ SurfaceMesh capsule_union(const std::vector<Capsule>& capsules, double blend, do
 // expected split saddle of a bottom-to-tips sweep) is near (0, 0, 0.7).
 SurfaceMesh y_shape(double cell = 0.08);
 
+// Five-armed star in the plane z = 0: a round hub (radius 0.6) and five arms
+// (radius 0.3) at 72 degrees, arm k along angle 2 pi k / 5 to length
+// star_arm_length(k) = 1.6, 1.9, 1.7, 2.0, 1.8 from the origin.
+SurfaceMesh star_shape(double cell = 0.07);
+double star_arm_length(int k);
+
 // Hand-like shape: a palm (flattened chain of capsules along z, z in [0, 2]),
 // four fingers up from the palm top and a thumb to the side.
 SurfaceMesh hand_shape(double cell = 0.08);

@@ -67,6 +67,19 @@ std::vector<RobustShape> branching_shapes() {
                      "max": [{"ball": {"center": [1.4, 0, 1.4], "radius": 0.45}},
                              {"ball": {"center": [0, 0, 1.6], "radius": 0.45}},
                              {"ball": {"center": [-1.4, 0, 1.4], "radius": 0.45}}]})"});
+  {
+    // Arm 0 (along +x) to the four others: a 4-way split at the hub.
+    std::ostringstream cfg;
+    cfg << R"({"description": "arm 0 (+x) to the other four arms' tips", "min": [{"ball": {"center": [)"
+        << star_arm_length(0) << R"(, 0, 0], "radius": 0.35}}], "max": [)";
+    for (int k = 1; k < 5; ++k) {
+      const double phi = 2 * kPi * k / 5, r = star_arm_length(k);
+      cfg << (k > 1 ? ", " : "") << R"({"ball": {"center": [)" << r * std::cos(phi) << ", "
+          << r * std::sin(phi) << R"(, 0], "radius": 0.35}})";
+    }
+    cfg << "]}";
+    out.push_back({"star", star_shape(0.07), cfg.str()});
+  }
   out.push_back({"ring", torus(3.0, 1.0, 24),
                  R"({"min": [{"halfspace": {"normal": [1, 0, 0], "offset": -3.7}}],
                      "max": [{"halfspace": {"normal": [-1, 0, 0], "offset": -3.7}}]})"});

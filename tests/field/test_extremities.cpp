@@ -101,6 +101,28 @@ TEST(Extremities, HandHasWristFingersAndThumb) {
   for (const Extremity& x : e.tips) EXPECT_LT(x.radius, 0.55);
 }
 
+TEST(Extremities, FiveArmedStarHasItsFiveTips) {
+  // Five arms of unequal length in a plane, 72 degrees apart, from a round hub.
+  std::vector<ArmEnd> ends;
+  for (int k = 0; k < 5; ++k) {
+    const double phi = 2 * M_PI * k / 5;
+    ends.push_back({Vec3::Zero(), shapes::star_arm_length(k) * Vec3(std::cos(phi), std::sin(phi), 0), 0.3});
+  }
+  expect_tips(find_extremities(shapes::star_shape()), ends);
+}
+
+TEST(Extremities, UTubeHasItsTwoLegEnds) {
+  // Legs along y from y = 0 to the bend at y = 3, at x = -2 and x = 2 (flat ends).
+  const SurfaceMesh u = shapes::u_tube(2.0, 0.8, 3.0);
+  const Extremities e = find_extremities(u);
+  ASSERT_EQ(e.tips.size(), 2u);
+  for (const Extremity& x : e.tips) {
+    EXPECT_LT(x.tip.y(), 0.8) << "an extremity off the leg ends: " << x.tip.transpose();
+    EXPECT_NEAR(std::abs(x.tip.x()), 2.0, 0.81);
+  }
+  EXPECT_LT(e.tips[0].tip.x() * e.tips[1].tip.x(), 0) << "not one per leg";
+}
+
 TEST(Extremities, CylinderAndBoxHaveExactlyTwo) {
   for (const SurfaceMesh& s : {shapes::cylinder(1.0, 4.0, 32), shapes::box(Vec3::Zero(), Vec3(3, 1, 1), 6),
                                shapes::box(Vec3::Zero(), Vec3(1, 1, 1), 8)}) {

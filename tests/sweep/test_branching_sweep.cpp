@@ -21,6 +21,7 @@
 #include "quality/block_conflicts.h"
 #include "quality/hex_faces.h"
 #include "report/run_report.h"
+#include "shapes/branching.h"
 #include "shapes/robust_shapes.h"
 #include "sweep/automatic_candidates.h"
 #include "sweep/hexmesh_pipeline.h"
@@ -48,7 +49,8 @@ Checked run(const std::string& name, const std::string& bifurcation = "basic") {
   Checked c;
   c.r = run_hexmesh_pipeline(it->surface, name, config);
   const HexMesh& m = c.r.hex.mesh;
-  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                      {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   std::map<std::array<int, 4>, std::vector<int>> owner;
   for (int h = 0; h < m.H.rows(); ++h)
     for (const auto& f : faces) {
@@ -71,14 +73,15 @@ Checked run(const std::string& name, const std::string& bifurcation = "basic") {
     ++c.boundary_faces;
     Vec3 centre = Vec3::Zero();
     for (int v : key) centre += m.V.row(v).transpose() / 4.0;
-    c.worst_boundary_distance = std::max(c.worst_boundary_distance, projector.closest(centre).distance / diag);
+    c.worst_boundary_distance =
+        std::max(c.worst_boundary_distance, projector.closest(centre).distance / diag);
   }
   for (int h = 0; h < m.H.rows(); ++h) c.components += find(h) == h;
   const auto& q = c.r.hex.quality;
   std::cout << name << ": " << m.H.rows() << " hexes, " << describe(c.r.branching->structure) << ", SJ min "
             << q.min << " mean " << q.mean << ", inverted " << q.inverted << ", volume error "
-            << 100 * c.r.hex.fidelity.volume_error << "%, worst boundary face " << 100 * c.worst_boundary_distance
-            << "% of the diagonal off the surface\n";
+            << 100 * c.r.hex.fidelity.volume_error << "%, worst boundary face "
+            << 100 * c.worst_boundary_distance << "% of the diagonal off the surface\n";
   return c;
 }
 
@@ -94,7 +97,9 @@ std::map<int, int> boundary_valences(const HexMesh& m) {
   return histogram;
 }
 
-int count_patch(const HexStageResult& h, int patch) { return int((h.sweep.hex_patch.array() == patch).count()); }
+int count_patch(const HexStageResult& h, int patch) {
+  return int((h.sweep.hex_patch.array() == patch).count());
+}
 
 void expect_clean(const Checked& c, double min_sj) {
   const HexStageResult& h = c.r.hex;
@@ -129,7 +134,8 @@ TEST(BranchingSweep, YSplitsIntoTwoBranches) {
   // crotch (paper Fig. 8b, left), cap corners of valence 3, the rest regular.
   const auto v = boundary_valences(c.r.hex.mesh);
   EXPECT_EQ(v.count(6) ? v.at(6) : 0, 2);
-  for (const auto& [n, count] : v) EXPECT_TRUE(n == 3 || n == 4 || n == 6) << count << " boundary vertices of valence " << n;
+  for (const auto& [n, count] : v)
+    EXPECT_TRUE(n == 3 || n == 4 || n == 6) << count << " boundary vertices of valence " << n;
 }
 
 // Paper §5, Fig. 8: the basic junction leaves one valence-6 node on each side
@@ -144,7 +150,8 @@ TEST(BranchingSweep, Valence5JunctionSplitsEachValence6NodeIntoTwo) {
   const auto v = boundary_valences(c.r.hex.mesh);
   EXPECT_EQ(v.count(6), 0u);
   EXPECT_EQ(v.count(5) ? v.at(5) : 0, 4);
-  for (const auto& [n, count] : v) EXPECT_TRUE(n >= 3 && n <= 5) << count << " boundary vertices of valence " << n;
+  for (const auto& [n, count] : v)
+    EXPECT_TRUE(n >= 3 && n <= 5) << count << " boundary vertices of valence " << n;
   // The parent keeps one column more than its children: the bridge.
   const SweepStructure& s = c.r.branching->structure;
   const auto& res = c.r.branching->resolution;
@@ -263,6 +270,41 @@ RunResult run_shape(const std::vector<shapes::RobustShape>& list, const std::str
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// `hexsweep run star.off` with no config (issue 14): the automatic search
+// finds the five arm tips, sweeps from one to the other four through one
+// 4-way split at the hub, and the run is valid: no inverted hex, the shape
+// filled, every patch certified. (Measured: 12,708 hexes, 42 patches, SJ
+// 0.299 / 0.891, volume error 1.41 %.)
+TEST(BranchingSweep, FiveArmedStarMeshesValidlyWithNoConfig) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hexsweep-star-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_surface((dir / "star.off").string(), shapes::star_shape());
+  RunConfig rc;
+  rc.input = (dir / "star.off").string();
+  rc.output_dir = (dir / "out").string();
+  const RunResult r = run_pipeline(rc, [](const std::string&) {});
+  EXPECT_TRUE(r.quality_ok) << r.quality_problem;
+  ASSERT_TRUE(r.report.hex && r.report.hex->branching && r.report.patches);
+  EXPECT_EQ(r.report.hex->inverted, 0);
+  ASSERT_TRUE(r.report.hex->volume_error);
+  EXPECT_LT(*r.report.hex->volume_error, 0.02);
+  EXPECT_EQ(certified_patch_count(*r.report.patches), r.report.patches->count);
+  ASSERT_TRUE(r.report.automatic_search);
+  EXPECT_EQ(r.report.automatic_search->winner.rfind("extremities: ", 0), 0u)
+      << r.report.automatic_search->winner;
+  // One arm is the minimum, the other four leave the hub in one 4-way split
+  // (or in 2-way ones: each adds its parts minus one, 3 in all).
+  const auto& b = *r.report.hex->branching;
+  size_t parts = 0;
+  for (const auto& e : b.events) {
+    EXPECT_EQ(e.kind, "split");
+    parts += e.above.size() - 1;
+  }
+  EXPECT_EQ(parts, 3u);
+  fs::remove_all(dir);
 }
 
 // The whole `hexsweep run` on the Y split: certified patches and a report that
