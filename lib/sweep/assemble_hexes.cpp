@@ -244,8 +244,7 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
       reason[size_t(end)] = "joins a bifurcation";
       continue;
     }
-    const SweepEnd style =
-        config.end_style[size_t(end)] != SweepEnd::automatic ? config.end_style[size_t(end)] : config.ends;
+    const SweepEnd style = config.ends;
     if (style == SweepEnd::padded) {
       padded[size_t(end)] = true;
       why << "; padded as requested";
@@ -261,6 +260,10 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
     }
     borderline[size_t(end)] = style == SweepEnd::automatic && capped &&
                               std::abs(rim[size_t(end)] - threshold) <= config.borderline_degrees;
+    if (borderline[size_t(end)] && config.switch_borderline[size_t(end)]) {
+      padded[size_t(end)] = !padded[size_t(end)];
+      why << "; borderline, " << (padded[size_t(end)] ? "padded" : "capped") << " to try the other style";
+    }
     reason[size_t(end)] = why.str();
   }
   if (config.ends == SweepEnd::automatic)

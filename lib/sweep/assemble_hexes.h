@@ -31,9 +31,11 @@ struct AssembleConfig {
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
   SweepEnd ends = SweepEnd::automatic;  // both ends
-  // Per (min, max) end: a style other than automatic overrides `ends` there
-  // (run_hexmesh_pipeline tries the other style of a borderline end this way).
-  std::array<SweepEnd, 2> end_style = {SweepEnd::automatic, SweepEnd::automatic};
+  // Per (min, max) end: an automatic end whose decision is borderline
+  // (SweepHexes::borderline) takes the other style. run_hexmesh_pipeline's
+  // retry of a borderline end sets it, so that on a branching sweep only the
+  // borderline branch ends switch and every other end keeps its own choice.
+  std::array<bool, 2> switch_borderline = {false, false};
   // Branching sweeps only; run_hexmesh_pipeline sets it from SweepConfig::bifurcation.
   BifurcationStyle bifurcation = BifurcationStyle::basic;
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where

@@ -352,12 +352,12 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
         const double seconds_first = hex_stage_seconds(r.hex);
         if (!borderline[size_t(end)] || invalid_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
           continue;
-        HexStageConfig other = hc;
-        for (int e = 0; e < 2; ++e)
-          other.assemble.end_style[size_t(e)] =
-              r.hex.sweep.padded[size_t(e)] ? SweepEnd::padded : SweepEnd::cap;
+        // The mesh as kept so far, with this side's borderline ends switched
+        // (on a branching sweep each branch end decides on its own: only the
+        // borderline ones switch; forcing the whole side capped every end).
+        HexStageConfig other = kept_config;
+        other.assemble.switch_borderline[size_t(end)] = true;
         const bool was_padded = r.hex.sweep.padded[size_t(end)];
-        other.assemble.end_style[size_t(end)] = was_padded ? SweepEnd::cap : SweepEnd::padded;
         HexStageResult alt;
         try {
           if (branching) {
@@ -383,10 +383,16 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
                              : std::string());
         };
         std::ostringstream note;
-        note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
-             << count(r.hex) << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
-             << (was_padded ? "capped" : "padded") << " " << count(alt) << " (" << alt.quality.min
-             << "): kept " << ((better != was_padded) ? "padded" : "capped");
+        if (branching)
+          note << (end == 0 ? "min" : "max") << " ends: as decided they left " << count(r.hex)
+               << " hexes (min scaled Jacobian " << r.hex.quality.min
+               << "), with the borderline ones switched " << count(alt) << " (" << alt.quality.min
+               << "): kept " << (better ? "the borderline ones switched" : "them as decided");
+        else
+          note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
+               << count(r.hex) << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
+               << (was_padded ? "capped" : "padded") << " " << count(alt) << " (" << alt.quality.min
+               << "): kept " << ((better != was_padded) ? "padded" : "capped");
         if (better) {
           alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
           r.hex = std::move(alt);

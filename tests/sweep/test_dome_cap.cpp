@@ -43,8 +43,9 @@ SurfaceMesh capsule(double r, double length, int around = 48, int quarter = 12, 
   for (int i = 0; i < nr; ++i)
     for (int j = 0; j < around; ++j) {
       const double t = 2 * pi * j / around;
-      m.V.row(1 + i * around + j) = Vec3(profile[size_t(i)].x() * std::cos(t), profile[size_t(i)].x() * std::sin(t),
-                                         profile[size_t(i)].z()).transpose();
+      m.V.row(1 + i * around + j) = Vec3(profile[size_t(i)].x() * std::cos(t),
+                                         profile[size_t(i)].x() * std::sin(t), profile[size_t(i)].z())
+                                        .transpose();
     }
   const int top = 1 + nr * around;
   m.V.row(top) = Vec3(0, 0, length + r).transpose();
@@ -82,11 +83,11 @@ HexmeshPipelineResult sweep_capsule(SweepEnd ends) {
 }
 
 void print(const char* what, const HexStageResult& h) {
-  std::cout << what << ": " << h.mesh.H.rows() << " hexes (n_w " << h.sweep.n_w << "), SJ min " << h.quality.min
-            << " mean " << h.quality.mean << ", inverted " << h.quality.inverted << " (assembled "
-            << h.optimization.initial_min_quality << ", " << h.optimization.initial_inverted
-            << " inverted), rim angles " << h.sweep.rim_angle[0] << " / " << h.sweep.rim_angle[1] << ", blocks "
-            << h.base_complex.blocks.size() << "\n";
+  std::cout << what << ": " << h.mesh.H.rows() << " hexes (n_w " << h.sweep.n_w << "), SJ min "
+            << h.quality.min << " mean " << h.quality.mean << ", inverted " << h.quality.inverted
+            << " (assembled " << h.optimization.initial_min_quality << ", " << h.optimization.initial_inverted
+            << " inverted), rim angles " << h.sweep.rim_angle[0] << " / " << h.sweep.rim_angle[1]
+            << ", blocks " << h.base_complex.blocks.size() << "\n";
 }
 
 TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
@@ -138,6 +139,30 @@ TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
   EXPECT_EQ(tried.hex.sweep.end_reason[0].find("tried"), std::string::npos) << tried.hex.sweep.end_reason[0];
   EXPECT_NE(tried.hex.sweep.end_reason[1].find("kept padded"), std::string::npos)
       << tried.hex.sweep.end_reason[1];
+}
+
+// The retry's switch (AssembleConfig::switch_borderline) turns only ends
+// whose automatic decision is borderline; any other end keeps its own
+// decision and reason (on a branching sweep every branch end decides on its
+// own, so forcing a whole side capped ends that were clearly smooth).
+TEST(DomeCap, SwitchTurnsOnlyBorderlineEnds) {
+  auto run = [](double borderline_degrees) {
+    return sweep_capsule([borderline_degrees](HexmeshPipelineConfig& c) {
+      c.hex.optimize_mesh = false;
+      c.hex.assemble.padding_angle = 179;
+      c.hex.assemble.borderline_degrees = borderline_degrees;
+      c.hex.assemble.switch_borderline = {true, true};
+    });
+  };
+  const HexmeshPipelineResult none = run(0);  // no end borderline: nothing switches
+  EXPECT_FALSE(none.hex.sweep.padded[0] || none.hex.sweep.padded[1]);
+  const HexmeshPipelineResult both = run(20);  // both borderline (rim about 163 against 178)
+  EXPECT_TRUE(both.hex.sweep.padded[0] && both.hex.sweep.padded[1]);
+  for (const HexmeshPipelineResult* r : {&none, &both})
+    for (const std::string& why : r->hex.sweep.end_reason) {
+      EXPECT_EQ(why.find("as requested"), std::string::npos) << why;
+      EXPECT_EQ(why.find("to try the other style") != std::string::npos, r == &both) << why;
+    }
 }
 
 }  // namespace
