@@ -110,18 +110,23 @@ TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
   EXPECT_LT(capped.quality.min, padded.quality.min - 0.2);
 }
 
+// The capsule without the optimiser, both ends read as creases (threshold
+// 178 against rim angles of about 163), borderline within
+// `borderline_degrees` of it; `switch_ends`: both ends' switch set.
+HexmeshPipelineResult borderline_capsule(double borderline_degrees, bool switch_ends = false) {
+  return sweep_capsule([=](HexmeshPipelineConfig& c) {
+    c.hex.optimize_mesh = false;
+    c.hex.assemble.padding_angle = 179;
+    c.hex.assemble.borderline_degrees = borderline_degrees;
+    c.hex.assemble.switch_borderline = {switch_ends, switch_ends};
+  });
+}
+
 TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
-  // Both ends read as creases (threshold 178 against rim angles of about
-  // 163) and close to the threshold (borderline within 20 degrees). Without
-  // the optimiser the capped domes keep their folded rim hexes; padding them
-  // leaves none, so the pipeline keeps padded ends and says why.
-  auto run = [](double borderline_degrees) {
-    return sweep_capsule([borderline_degrees](HexmeshPipelineConfig& c) {
-      c.hex.optimize_mesh = false;
-      c.hex.assemble.padding_angle = 179;
-      c.hex.assemble.borderline_degrees = borderline_degrees;
-    });
-  };
+  // Both ends close to the threshold (borderline within 20 degrees). The
+  // capped domes keep their folded rim hexes; padding them leaves none, so
+  // the pipeline keeps padded ends and says why.
+  auto run = [](double borderline_degrees) { return borderline_capsule(borderline_degrees); };
   const HexmeshPipelineResult plain = run(0);
   EXPECT_FALSE(plain.hex.sweep.padded[0] || plain.hex.sweep.padded[1]);
   EXPECT_FALSE(plain.hex.sweep.borderline[0] || plain.hex.sweep.borderline[1]);
@@ -146,14 +151,7 @@ TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
 // decision and reason (on a branching sweep every branch end decides on its
 // own, so forcing a whole side capped ends that were clearly smooth).
 TEST(DomeCap, SwitchTurnsOnlyBorderlineEnds) {
-  auto run = [](double borderline_degrees) {
-    return sweep_capsule([borderline_degrees](HexmeshPipelineConfig& c) {
-      c.hex.optimize_mesh = false;
-      c.hex.assemble.padding_angle = 179;
-      c.hex.assemble.borderline_degrees = borderline_degrees;
-      c.hex.assemble.switch_borderline = {true, true};
-    });
-  };
+  auto run = [](double borderline_degrees) { return borderline_capsule(borderline_degrees, true); };
   const HexmeshPipelineResult none = run(0);  // no end borderline: nothing switches
   EXPECT_FALSE(none.hex.sweep.padded[0] || none.hex.sweep.padded[1]);
   const HexmeshPipelineResult both = run(20);  // both borderline (rim about 163 against 178)
