@@ -138,6 +138,7 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
     }
     return best;
   };
+  std::vector<int> corner_group(static_cast<size_t>(m.V.rows()), -1);
   for (int f = 0, b = 0; f < out.numberoftrifaces; ++f) {
     const int marker = out.trifacemarkerlist[f];
     if (marker <= 0) continue;
@@ -152,13 +153,16 @@ TetMesh tetrahedralize_in_process(const SurfaceMesh& surface, const Tetrahedrali
     if (n_in.dot(n_out) < 0) std::swap(face[1], face[2]);
     m.boundary_faces.row(b) = face;
     m.boundary_face_triangle[b] = tri;
-    // Each face files its corners (the last face at a corner wins, as before
-    // the flat faces could be merged).
-    for (int k = 0; k < 3; ++k)
-      m.vertex_surface_triangle[face[k]] =
-          group_triangles[size_t(g)].size() == 1 ? tri : triangle_in_group(g, m.V.row(face[k]).transpose());
+    // Each face files its corners under its flat face (the last face at a
+    // corner wins, as before the flat faces could be merged).
+    for (int k = 0; k < 3; ++k) corner_group[size_t(face[k])] = g;
     ++b;
   }
+  // A corner's triangle within its flat face, found once per vertex (not
+  // once per face around it).
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    if (corner_group[size_t(v)] >= 0)
+      m.vertex_surface_triangle[v] = triangle_in_group(corner_group[size_t(v)], m.V.row(v).transpose());
   // TetGen keeps input points first and in order (no -j/-M merging of duplicates
   // happens on a validated surface), so input vertex i is output vertex i.
   m.input_vertex = Eigen::VectorXi::LinSpaced(nv, 0, nv - 1);
