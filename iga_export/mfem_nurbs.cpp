@@ -142,6 +142,11 @@ void write_mfem_nurbs_file(const std::string& path, const Multipatch& mp) {
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
+void write_mfem_nurbs_file(const std::string& path, const Multipatch& mp, const std::string& text) {
+  iga::check_multipatch_for_output(path, mp);
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
 namespace {
 
 KnotVector read_mfem_knot_vector(iga::TextScanner& in) {

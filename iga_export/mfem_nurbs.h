@@ -14,6 +14,9 @@ namespace hexsweep {
 // (degree, count) differ or whose directions cannot be made consistent.
 std::string mfem_nurbs_string(const Multipatch& multipatch, const std::string& path_for_errors = "mfem");
 void write_mfem_nurbs_file(const std::string& path, const Multipatch& multipatch);
+// The same with the text already built (mfem_nurbs_string of `multipatch`):
+// the caller that checked it first does not build it twice.
+void write_mfem_nurbs_file(const std::string& path, const Multipatch& multipatch, const std::string& text);
 
 // Reads the `patches` form (controlpoints, controlpoints_homogeneous or
 // controlpoints_cartesian) and MFEM's global form (`knotvectors`, `weights`,

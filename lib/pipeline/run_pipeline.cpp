@@ -13,12 +13,10 @@
 #include "field/sweep_config_json.h"
 #include "iga_export/mfem_nurbs.h"
 #include "iga_export/multipatch_io.h"
-#include "iga_export/volume_check.h"
 #include "io/read_surface.h"
 #include "io/volume_mesh_io.h"
 #include "io/vtk_writer.h"
 #include "io/write_surface.h"
-#include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "pipeline/base_complex_polydata.h"
 #include "pipeline/builtin_example.h"
@@ -566,10 +564,7 @@ RunResult run_stages(const RunConfig& rc, const std::function<void(const std::st
     for (const char* iga : {"patches.xml", "patches_geopdes.txt", "patches.vtu", "patches.h5"})
       tasks.run(file([&, iga] { write_multipatch(out.path(iga), mp, encoding); }));
     if (!mfem_skipped)
-      tasks.run(file([&] {
-        iga::check_multipatch_for_output(out.path("patches.mfem"), mp);
-        write_file_atomically(out.path("patches.mfem"), [&](std::ostream& o) { o << mfem_text; });
-      }));
+      tasks.run(file([&] { write_mfem_nurbs_file(out.path("patches.mfem"), mp, mfem_text); }));
     // The sweep design as a config: `-c sweep.json` reproduces this run's constraints.
     tasks.run(
         file([&] { write_sweep_config(out.path("sweep.json"), r.sweep_used, sweep_description(r, name)); }));
