@@ -181,6 +181,11 @@ SweepHexes assemble_hexes(const SweepGraph& graph, const SurfaceProjector* proje
   return assemble_chain(std::move(chain), projector, config);
 }
 
+std::array<int, 2> sweep_end_zone_span(int n_w, int side) {
+  const int zone = std::max(2, n_w / 8);
+  return side == 0 ? std::array<int, 2>{0, zone - 1} : std::array<int, 2>{n_w - zone, n_w - 1};
+}
+
 SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector* projector,
                           const AssembleConfig& config, std::array<bool, 2> open_end) {
   // Ends carried onto the surface: asked for, and not continued by a junction.
@@ -260,9 +265,10 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
     }
     borderline[size_t(end)] = style == SweepEnd::automatic && capped &&
                               std::abs(rim[size_t(end)] - threshold) <= config.borderline_degrees;
-    if (borderline[size_t(end)] && config.switch_borderline[size_t(end)]) {
+    const bool switched = !config.switch_ends.empty() && config.switch_ends.front()[size_t(end)];
+    if (style == SweepEnd::automatic && capped && switched) {
       padded[size_t(end)] = !padded[size_t(end)];
-      why << "; borderline, " << (padded[size_t(end)] ? "padded" : "capped") << " to try the other style";
+      why << "; " << (padded[size_t(end)] ? "padded" : "capped") << " instead, to try the other style";
     }
     reason[size_t(end)] = why.str();
   }
@@ -284,6 +290,11 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   out.corner_vertices = std::move(corners);
   out.rim_angle = rim;
   out.end_reason = reason;
+  for (int end = 0; end < 2; ++end)
+    if (!open_end[size_t(end)]) {
+      const std::array<int, 2> span = sweep_end_zone_span(out.n_w, end);
+      out.end_zones.push_back({end, 0, span[0], span[1], padded[size_t(end)], rim[size_t(end)]});
+    }
   out.borderline = borderline;
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];

@@ -31,17 +31,32 @@ struct AssembleConfig {
   bool cap_max = true;      // carry the last layout onto the surface beyond it
   int layout_smoothing = 30;  // in-slice Laplacian sweeps per layer (smooth_layout.h); 0: off
   SweepEnd ends = SweepEnd::automatic;  // both ends
-  // Per (min, max) end: an automatic end whose decision is borderline
-  // (SweepHexes::borderline) takes the other style. run_hexmesh_pipeline's
-  // retry of a borderline end sets it, so that on a branching sweep only the
-  // borderline branch ends switch and every other end keeps its own choice.
-  std::array<bool, 2> switch_borderline = {false, false};
+  // Per branch (a chain is branch 0), per (min, max) end: an automatic end
+  // carried onto the surface takes the other style than its rim angle picks.
+  // run_hexmesh_pipeline's retry of the ends that keep hexes no patch can take
+  // sets it, so only those ends switch and every other end keeps its choice.
+  // Branches beyond the vector's size switch nothing.
+  std::vector<std::array<bool, 2>> switch_ends;
   // Branching sweeps only; run_hexmesh_pipeline sets it from SweepConfig::bifurcation.
   BifurcationStyle bifurcation = BifurcationStyle::basic;
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where
                                  // end_rim_angle (two cells) exceeds 180 - 2 (180 - padding_angle)
   double borderline_degrees = 15.0;  // SweepHexes::borderline
 };
+
+// A free end of the sweep (a min or max it starts or stops at; not an end that
+// joins a bifurcation or closes across a cut) and the hex layers near it.
+struct SweepEndZone {
+  int side = 0;                         // 0: a min end, 1: a max end
+  int branch = 0;                       // the branch it ends (a chain: 0)
+  int first_layer = 0, last_layer = 0;  // hex layers near the end, inclusive (sweep_end_zone_span)
+  bool padded = false;
+  double rim_angle = 0;  // end_rim_angle, degrees
+};
+
+// The layers near a sweep end of a branch of n_w layers: an eighth of it, at
+// least 2, the band an end's style can spoil. side 0: from layer 0, 1: up to n_w - 1.
+std::array<int, 2> sweep_end_zone_span(int n_w, int side);
 
 struct SweepHexes {
   HexMesh mesh;
@@ -62,6 +77,8 @@ struct SweepHexes {
   // The automatic choice at this end was close: the rim angle within
   // borderline_degrees of the threshold (in a branching sweep: at any branch).
   std::array<bool, 2> borderline = {false, false};
+  // Every free end, in branch order (min before max); layers as in hex_layer.
+  std::vector<SweepEndZone> end_zones;
   // The base complex's corners on the end rims (boundary corners p_c of the
   // first and last body layer): the optimiser keeps them.
   std::vector<int> corner_vertices;

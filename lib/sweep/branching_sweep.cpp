@@ -468,8 +468,12 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       const SweepClosure& c = out.summary.closures[size_t(closure_at_end[size_t(b)])];
       append_closing_layout(chain, rotate_layout(out.layouts[size_t(c.to)].front(), c.rotation), ac);
     }
+    // This branch's switched ends only (assemble_chain reads the first entry).
+    AssembleConfig acb = ac;
+    acb.switch_ends.assign(1, size_t(b) < assemble.switch_ends.size() ? assemble.switch_ends[size_t(b)]
+                                                                      : std::array<bool, 2>{false, false});
     try {
-      parts[size_t(b)] = assemble_chain(std::move(chain), &projector, ac, {open_at(b, 0), open_at(b, 1)});
+      parts[size_t(b)] = assemble_chain(std::move(chain), &projector, acb, {open_at(b, 0), open_at(b, 1)});
     } catch (const Error& err) {
       throw TopologyError(branch_name(b) + ": " + err.what());
     }
@@ -494,6 +498,12 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       layer.push_back(s.hex_layer[e] + total_layers);
     }
     for (int v : s.corner_vertices) R.corner_vertices.push_back(v + vertex_offset[size_t(b)]);
+    for (SweepEndZone z : s.end_zones) {
+      z.branch = b;
+      z.first_layer += total_layers;
+      z.last_layer += total_layers;
+      R.end_zones.push_back(z);
+    }
     total_layers += s.n_w;
     R.sweep_length += s.sweep_length;
     R.cap_ray_misses += s.cap_ray_misses;

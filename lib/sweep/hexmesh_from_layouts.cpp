@@ -18,9 +18,10 @@ std::vector<char> sweep_locked_vertices(const SweepHexes& sweep) {
   return locked;
 }
 
-bool near_sweep_end(int layer, int n_w, int end) {
-  const int zone = std::max(2, n_w / 8);
-  return end == 0 ? layer < zone : layer >= n_w - zone;
+int sweep_end_zone_of(const SweepHexes& sweep, int layer) {
+  for (size_t z = 0; z < sweep.end_zones.size(); ++z)
+    if (layer >= sweep.end_zones[z].first_layer && layer <= sweep.end_zones[z].last_layer) return int(z);
+  return -1;
 }
 
 std::string inverted_hex_summary(const HexStageResult& r) {
@@ -44,10 +45,10 @@ std::string inverted_hex_summary(const HexStageResult& r) {
     i = j + 1;
   }
   for (int l : layers) {
-    const bool lo = near_sweep_end(l, n_w, 0), hi = near_sweep_end(l, n_w, 1);
-    near_min |= lo;
-    near_max |= hi;
-    middle |= !lo && !hi;
+    const int z = sweep_end_zone_of(r.sweep, l);
+    near_min |= z >= 0 && r.sweep.end_zones[size_t(z)].side == 0;
+    near_max |= z >= 0 && r.sweep.end_zones[size_t(z)].side == 1;
+    middle |= z < 0;
   }
   s << " of " << n_w << " (";
   std::string where;

@@ -61,11 +61,11 @@ HexStageResult finish_hex_stage(SweepHexes sweep, double seconds_assemble, const
 // empty when none is.
 std::string inverted_hex_summary(const HexStageResult& result);
 
-// Whether hex layer `layer` of a sweep of n_w layers is near its min end
-// (end 0) or max end (end 1): within an eighth of the sweep, at least 2
-// layers. inverted_hex_summary's "min end" / "max end", and the layers
-// whose inverted hexes a sweep end's style can cause.
-bool near_sweep_end(int layer, int n_w, int end);
+// The free end whose layers hold hex layer `layer` (an index into
+// sweep.end_zones: the first such), or -1 (mid-sweep, a junction, or no free
+// end). inverted_hex_summary's "min end" / "max end", and the hexes a sweep
+// end's style can spoil.
+int sweep_end_zone_of(const SweepHexes& sweep, int layer);
 
 // Vertices the optimiser must keep: the boundary corners p_c of the first and
 // last layer (the base-complex corners on the cap rims; the singular curves'

@@ -326,84 +326,130 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       starting("hexes");
       r.hex = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, hc);
     }
-    // An end whose automatic cap-or-pad choice was close (rim angle near the
-    // threshold) with inverted hexes near it: the other style is tried at
-    // that end and the mesh with fewer inverted hexes (then the higher
-    // minimum scaled Jacobian) kept. The blade's tip stub (rim angle 114,
-    // threshold 120): capped 2 inverted, padded 0. Clean meshes are never
-    // remeshed.
-    const std::array<bool, 2> borderline = r.hex.sweep.borderline;
-    // Hexes near an end (near_sweep_end) that no certified patch can
-    // interpolate, inverted or folded inside: only those can come from its
-    // style (a cap on a rim where the surface does not bend leaves corners
-    // whose three edges lie on the surface, degenerate: folded inside).
-    auto invalid_near = [](const HexStageResult& h, int end) {
-      return unprovable_hexes(h, [&](Eigen::Index e) {
-        return e < h.sweep.hex_layer.size() && near_sweep_end(h.sweep.hex_layer[e], h.sweep.n_w, end);
-      });
-    };
-    // The hex-stage settings of the mesh kept (the end styles a borderline
-    // retry below may switch).
+    // Free ends (SweepEndZone) that keep hexes no certified patch can take,
+    // inverted or folded inside, in the layers near them: each such automatic
+    // end is built again in the other style (capped <-> padded) and, per end,
+    // the style that leaves fewer of them there is kept. Which style suits an
+    // end is not always what its rim angle says: CGAL's bear swept from a
+    // foot to the other feet, the head and the ears capped its min foot (rim
+    // 89 degrees, a crease by the angle) and two feet near the threshold and
+    // kept 7 folded rim hexes; padded, those ends were clean (74 / 74 patches).
+    // The blade's tip stub (rim 114, threshold 120): capped 2 inverted,
+    // padded 0. Clean meshes are never remeshed. (Not while screening
+    // automatic candidates: the full run of the winner does it.)
     HexStageConfig kept_config = hc;
-    // (Not while screening automatic candidates: the full run of the winner does it.)
-    if (r.cuts.empty() && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle)
-      for (int end = 0; end < 2; ++end) {
-        // A try takes about as long as the first build: none the time left cannot hold.
-        const double seconds_first = hex_stage_seconds(r.hex);
-        if (!borderline[size_t(end)] || invalid_near(r.hex, end) == 0 || deadline.remaining() < seconds_first)
-          continue;
-        // The mesh as kept so far, with this side's borderline ends switched
-        // (on a branching sweep each branch end decides on its own: only the
-        // borderline ones switch; forcing the whole side capped every end).
-        HexStageConfig other = kept_config;
-        other.assemble.switch_borderline[size_t(end)] = true;
-        const bool was_padded = r.hex.sweep.padded[size_t(end)];
-        HexStageResult alt;
-        try {
-          if (branching) {
-            BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, other.assemble);
-            alt =
-                finish_hex_stage(std::move(bs.hexes), bs.seconds_assemble, r.surface.mesh, projector, other);
-          } else {
-            alt = hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, other);
-          }
-        } catch (const TopologyError&) {
-          continue;  // that style cannot be built here: the first choice stands
+    const bool closed_chain = !r.cuts.empty() && !branching;
+    if (!closed_chain && hc.assemble.ends == SweepEnd::automatic && hc.optimize.untangle) {
+      auto rebuild = [&](const HexStageConfig& c) {
+        if (branching) {
+          BranchingSweep bs = branching_sweep(r.levels, r.tets, r.field.u, projector, lc, c.assemble,
+                                              sweep_cuts(r.tets, r.cuts));
+          return finish_hex_stage(std::move(bs.hexes), bs.seconds_assemble, r.surface.mesh, projector, c);
         }
-        // Fewer inverted, then fewer folded inside, then the higher minimum
-        // (the automatic search's order, automatic_candidates.h).
-        auto order = [](const HexStageResult& h) {
-          return std::make_tuple(-h.quality.inverted, -int(h.folded_inside.size()), h.quality.min);
-        };
-        const bool better = order(alt) > order(r.hex);
-        const bool any_folded = !alt.folded_inside.empty() || !r.hex.folded_inside.empty();
-        auto count = [&](const HexStageResult& h) {
-          return std::to_string(h.quality.inverted) + " inverted" +
-                 (any_folded ? " and " + std::to_string(h.folded_inside.size()) + " folded inside"
-                             : std::string());
+        return hexmesh_from_layouts(chain_graph(r.layouts), r.surface.mesh, projector, c);
+      };
+      // Hexes no patch can take in the layers of end zone z.
+      auto bad_at = [](const HexStageResult& h, size_t z) {
+        const SweepEndZone& zone = h.sweep.end_zones[z];
+        return unprovable_hexes(h, [&](Eigen::Index e) {
+          if (e >= h.sweep.hex_layer.size()) return false;
+          const int l = h.sweep.hex_layer[e];
+          return l >= zone.first_layer && l <= zone.last_layer;
+        });
+      };
+      auto same_ends = [](const HexStageResult& a, const HexStageResult& b) {
+        if (a.sweep.end_zones.size() != b.sweep.end_zones.size()) return false;
+        for (size_t z = 0; z < a.sweep.end_zones.size(); ++z)
+          if (a.sweep.end_zones[z].branch != b.sweep.end_zones[z].branch ||
+              a.sweep.end_zones[z].side != b.sweep.end_zones[z].side)
+            return false;
+        return true;
+      };
+      // Fewer inverted, then fewer folded inside, then the higher minimum
+      // (the automatic search's order, automatic_candidates.h).
+      auto order = [](const HexStageResult& h) {
+        return std::make_tuple(-h.quality.inverted, -int(h.folded_inside.size()), h.quality.min);
+      };
+      auto with_switched = [&](const std::vector<size_t>& ends) {
+        HexStageConfig c = hc;
+        for (size_t z : ends) {
+          const SweepEndZone& zone = r.hex.sweep.end_zones[z];
+          if (c.assemble.switch_ends.size() <= size_t(zone.branch))
+            c.assemble.switch_ends.resize(size_t(zone.branch) + 1, {false, false});
+          c.assemble.switch_ends[size_t(zone.branch)][size_t(zone.side)] = true;
+        }
+        return c;
+      };
+      const std::vector<SweepEndZone> zones = r.hex.sweep.end_zones;
+      std::vector<int> bad_first(zones.size());
+      std::vector<size_t> tried;
+      for (size_t z = 0; z < zones.size(); ++z)
+        if ((bad_first[z] = bad_at(r.hex, z)) > 0) tried.push_back(z);
+      // A try takes about as long as the first build: none the time left cannot hold.
+      const double seconds_first = hex_stage_seconds(r.hex);
+      if (!tried.empty() && deadline.remaining() >= seconds_first) {
+        auto end_name = [&](size_t z) {
+          const SweepEndZone& e = zones[z];
+          std::ostringstream s;
+          s.precision(3);
+          if (branching) s << "branch " << e.branch << " ";
+          s << (e.side == 0 ? "min" : "max") << " end (" << (e.padded ? "padded" : "capped") << ", rim "
+            << e.rim_angle << " deg)";
+          return s.str();
         };
         std::ostringstream note;
-        if (branching)
-          note << (end == 0 ? "min" : "max") << " ends: as decided they left " << count(r.hex)
-               << " hexes (min scaled Jacobian " << r.hex.quality.min
-               << "), with the borderline ones switched " << count(alt) << " (" << alt.quality.min
-               << "): kept " << (better ? "the borderline ones switched" : "them as decided");
-        else
-          note << (end == 0 ? "min" : "max") << " end: " << (was_padded ? "padded" : "capped") << " left "
-               << count(r.hex) << " hexes (min scaled Jacobian " << r.hex.quality.min << "), "
-               << (was_padded ? "capped" : "padded") << " " << count(alt) << " (" << alt.quality.min
-               << "): kept " << ((better != was_padded) ? "padded" : "capped");
-        if (better) {
-          alt.seconds_assemble += seconds_first;  // the stage's time includes both tries
-          r.hex = std::move(alt);
-          kept_config = other;
-        } else {
-          r.hex.seconds_assemble += hex_stage_seconds(alt);
+        note << "sweep ends with hexes no patch can take (inverted or folded inside) near them, tried in the "
+                "other style: ";
+        try {
+          const HexStageConfig switched_config = with_switched(tried);
+          HexStageResult alt = rebuild(switched_config);
+          if (!same_ends(alt, r.hex)) throw TopologyError("the other style changed the sweep's ends");
+          std::vector<size_t> better;  // ends the other style improved
+          for (size_t k = 0; k < tried.size(); ++k) {
+            const size_t z = tried[k];
+            const int bad = bad_at(alt, z);
+            note << (k ? "; " : "") << end_name(z) << " " << bad_first[z] << ", "
+                 << (zones[z].padded ? "capped " : "padded ") << bad;
+            if (bad < bad_first[z]) better.push_back(z);
+          }
+          double seconds_tries = hex_stage_seconds(alt);
+          HexStageResult best = std::move(alt);
+          HexStageConfig best_config = switched_config;
+          if (!better.empty() && better.size() < tried.size() && deadline.remaining() >= seconds_first) {
+            // Mixed: only the ends the other style helped switch.
+            const HexStageConfig mixed_config = with_switched(better);
+            HexStageResult mixed = rebuild(mixed_config);
+            seconds_tries += hex_stage_seconds(mixed);
+            note << "; with only the " << better.size()
+                 << " improved end(s) switched: " << mixed.quality.inverted << " inverted, "
+                 << mixed.folded_inside.size() << " folded inside";
+            if (same_ends(mixed, r.hex) && order(mixed) > order(best)) {
+              best = std::move(mixed);
+              best_config = mixed_config;
+            }
+          }
+          note << " (whole mesh: " << r.hex.quality.inverted << " inverted and " << r.hex.folded_inside.size()
+               << " folded inside as decided, " << best.quality.inverted << " and "
+               << best.folded_inside.size() << " with ends switched): ";
+          if (order(best) > order(r.hex)) {
+            note << "kept the ends switched";
+            best.seconds_assemble += seconds_first + seconds_tries - hex_stage_seconds(best);
+            r.hex = std::move(best);
+            kept_config = best_config;
+          } else {
+            note << "kept the ends as decided";
+            r.hex.seconds_assemble += seconds_tries;
+          }
+        } catch (const TopologyError& e) {
+          note << "cannot be built here (" << e.what() << "): kept the ends as decided";
         }
-        r.hex.sweep.end_reason[size_t(end)] += "; " + note.str();
-        r.warnings.push_back("borderline sweep end, both styles tried: " + note.str());
-        r.hex.sweep.borderline = borderline;  // of the automatic choice, whichever mesh was kept
+        for (size_t z : tried) {
+          std::string& why = r.hex.sweep.end_reason[size_t(zones[z].side)];
+          if (why.find(note.str()) == std::string::npos) why += "; " + note.str();
+        }
+        r.warnings.push_back(note.str());
       }
+    }
     // Junctions left with hexes no patch can interpolate (inverted or folded
     // inside, hex_patch 7-9): the valence-5 style (paper Fig. 8) is tried
     // and the mesh that ranks higher (candidate_rank) kept, unless the style

@@ -9,6 +9,7 @@
 // Padded ends (sweep/padded_end.h) give every rim edge a second hex.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -111,56 +112,67 @@ TEST(DomeCap, CapsuleTipToTipIsPaddedAndValid) {
 }
 
 // The capsule without the optimiser, both ends read as creases (threshold
-// 178 against rim angles of about 163), borderline within
-// `borderline_degrees` of it; `switch_ends`: both ends' switch set.
-HexmeshPipelineResult borderline_capsule(double borderline_degrees, bool switch_ends = false) {
+// 178 against rim angles of about 163), so both are capped by their rim
+// angle. `ends`: the style asked for; `switch_ends`: AssembleConfig's switch
+// of branch 0's (min, max) ends; `retry`: the pipeline may retry bad ends.
+HexmeshPipelineResult crease_read_capsule(SweepEnd ends, std::array<bool, 2> switch_ends = {false, false},
+                                          bool retry = true) {
   return sweep_capsule([=](HexmeshPipelineConfig& c) {
     c.hex.optimize_mesh = false;
+    c.hex.optimize.untangle = retry;  // the retries run only with the untangler on (not while screening)
     c.hex.assemble.padding_angle = 179;
-    c.hex.assemble.borderline_degrees = borderline_degrees;
-    c.hex.assemble.switch_borderline = {switch_ends, switch_ends};
+    c.hex.assemble.ends = ends;
+    c.hex.assemble.switch_ends = {switch_ends};
   });
 }
 
-TEST(DomeCap, BorderlineEndWithInvertedHexesTriesTheOtherStyle) {
-  // Both ends close to the threshold (borderline within 20 degrees). The
-  // capped domes keep their folded rim hexes; padding them leaves none, so
-  // the pipeline keeps padded ends and says why.
-  auto run = [](double borderline_degrees) { return borderline_capsule(borderline_degrees); };
-  const HexmeshPipelineResult plain = run(0);
-  EXPECT_FALSE(plain.hex.sweep.padded[0] || plain.hex.sweep.padded[1]);
-  EXPECT_FALSE(plain.hex.sweep.borderline[0] || plain.hex.sweep.borderline[1]);
-  ASSERT_GT(plain.hex.quality.inverted, 0);
-  // Only an end with inverted hexes near it is tried again (here the max
-  // end has all of them; the min end stays capped).
-  const HexmeshPipelineResult tried = run(20);
-  EXPECT_TRUE(tried.hex.sweep.borderline[0]);
+TEST(DomeCap, EndWithInvertedHexesTriesTheOtherStyle) {
+  // Capped as asked: the domes keep their folded rim hexes (no retry for a
+  // style that was asked for).
+  const HexmeshPipelineResult asked = crease_read_capsule(SweepEnd::cap);
+  EXPECT_FALSE(asked.hex.sweep.padded[0] || asked.hex.sweep.padded[1]);
+  ASSERT_GT(asked.hex.quality.inverted, 0);
+  // Automatic: the same caps, then each end with inverted hexes near it is
+  // built padded and kept where that leaves fewer (here the max end has all
+  // of them; the min end is not touched and stays capped).
+  const HexmeshPipelineResult tried = crease_read_capsule(SweepEnd::automatic);
   EXPECT_FALSE(tried.hex.sweep.padded[0]);
   EXPECT_TRUE(tried.hex.sweep.padded[1]);
-  EXPECT_LT(tried.hex.quality.inverted, plain.hex.quality.inverted);
+  EXPECT_LT(tried.hex.quality.inverted, asked.hex.quality.inverted);
   int notes = 0;
-  for (const std::string& w : tried.warnings) notes += w.find("both styles tried") != std::string::npos;
+  for (const std::string& w : tried.warnings)
+    notes += w.find("tried in the other style") != std::string::npos;
   EXPECT_EQ(notes, 1);
   EXPECT_EQ(tried.hex.sweep.end_reason[0].find("tried"), std::string::npos) << tried.hex.sweep.end_reason[0];
-  EXPECT_NE(tried.hex.sweep.end_reason[1].find("kept padded"), std::string::npos)
+  EXPECT_NE(tried.hex.sweep.end_reason[1].find("kept the ends switched"), std::string::npos)
       << tried.hex.sweep.end_reason[1];
+  EXPECT_NE(tried.hex.sweep.end_reason[1].find("max end (capped"), std::string::npos)
+      << tried.hex.sweep.end_reason[1];
+  // The end zones name both free ends of the chain, min first.
+  ASSERT_EQ(tried.hex.sweep.end_zones.size(), 2u);
+  EXPECT_EQ(tried.hex.sweep.end_zones[0].side, 0);
+  EXPECT_EQ(tried.hex.sweep.end_zones[0].first_layer, 0);
+  EXPECT_EQ(tried.hex.sweep.end_zones[1].side, 1);
+  EXPECT_EQ(tried.hex.sweep.end_zones[1].last_layer, tried.hex.sweep.n_w - 1);
 }
 
-// The retry's switch (AssembleConfig::switch_borderline) turns only ends
-// whose automatic decision is borderline; any other end keeps its own
-// decision and reason (on a branching sweep every branch end decides on its
-// own, so forcing a whole side capped ends that were clearly smooth).
-TEST(DomeCap, SwitchTurnsOnlyBorderlineEnds) {
-  auto run = [](double borderline_degrees) { return borderline_capsule(borderline_degrees, true); };
-  const HexmeshPipelineResult none = run(0);  // no end borderline: nothing switches
-  EXPECT_FALSE(none.hex.sweep.padded[0] || none.hex.sweep.padded[1]);
-  const HexmeshPipelineResult both = run(20);  // both borderline (rim about 163 against 178)
-  EXPECT_TRUE(both.hex.sweep.padded[0] && both.hex.sweep.padded[1]);
-  for (const HexmeshPipelineResult* r : {&none, &both})
-    for (const std::string& why : r->hex.sweep.end_reason) {
+// The switch (AssembleConfig::switch_ends) turns exactly the ends it names;
+// the other keeps its own decision and reason.
+TEST(DomeCap, SwitchTurnsOnlyTheNamedEnds) {
+  for (int end = 0; end < 2; ++end) {
+    std::array<bool, 2> sw = {end == 0, end == 1};
+    const HexmeshPipelineResult r = crease_read_capsule(SweepEnd::automatic, sw, false);
+    EXPECT_EQ(r.hex.sweep.padded[0], end == 0);
+    EXPECT_EQ(r.hex.sweep.padded[1], end == 1);
+    for (int e = 0; e < 2; ++e) {
+      const std::string& why = r.hex.sweep.end_reason[size_t(e)];
       EXPECT_EQ(why.find("as requested"), std::string::npos) << why;
-      EXPECT_EQ(why.find("to try the other style") != std::string::npos, r == &both) << why;
+      EXPECT_EQ(why.find("instead, to try the other style") != std::string::npos, e == end) << why;
     }
+  }
+  // A style asked for is never switched.
+  const HexmeshPipelineResult asked = crease_read_capsule(SweepEnd::cap, {true, true}, false);
+  EXPECT_FALSE(asked.hex.sweep.padded[0] || asked.hex.sweep.padded[1]);
 }
 
 }  // namespace
