@@ -293,7 +293,8 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
   for (int end = 0; end < 2; ++end)
     if (!open_end[size_t(end)]) {
       const std::array<int, 2> span = sweep_end_zone_span(out.n_w, end);
-      out.end_zones.push_back({end, 0, span[0], span[1], padded[size_t(end)], rim[size_t(end)]});
+      out.end_zones.push_back(
+          {end, 0, span[0], span[1], padded[size_t(end)], rim[size_t(end)], borderline[size_t(end)]});
     }
   out.borderline = borderline;
   out.sweep_length = chain_arc_length(chain).back();

@@ -51,7 +51,8 @@ struct SweepEndZone {
   int branch = 0;                       // the branch it ends (a chain: 0)
   int first_layer = 0, last_layer = 0;  // hex layers near the end, inclusive (sweep_end_zone_span)
   bool padded = false;
-  double rim_angle = 0;  // end_rim_angle, degrees
+  double rim_angle = 0;     // end_rim_angle, degrees
+  bool borderline = false;  // SweepHexes::borderline of this end
 };
 
 // The layers near a sweep end of a branch of n_w layers: an eighth of it, at

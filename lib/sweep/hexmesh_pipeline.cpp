@@ -328,7 +328,8 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
     }
     // Free ends (SweepEndZone) that keep hexes no certified patch can take,
     // inverted or folded inside, in the layers near them: each such automatic
-    // end is built again in the other style (capped <-> padded) and, per end,
+    // end is built again in the other style (capped -> padded; padded ->
+    // capped only when the choice was borderline, below) and, per end,
     // the style that leaves fewer of them there is kept. Which style suits an
     // end is not always what its rim angle says: CGAL's bear swept from a
     // foot to the other feet, the head and the ears capped its min foot (rim
@@ -383,8 +384,14 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       const std::vector<SweepEndZone> zones = r.hex.sweep.end_zones;
       std::vector<int> bad_first(zones.size());
       std::vector<size_t> tried;
+      // A capped end is always worth padding; a padded one is capped only
+      // when its rim angle was close to the threshold: a cap on an end that
+      // continues the wall smoothly folds its rim hexes by construction
+      // (the bunny's padded ear tips, rims 144 and 156 degrees: 10 and 3 such
+      // hexes, capped 44 and 31, 29 s for the try).
       for (size_t z = 0; z < zones.size(); ++z)
-        if ((bad_first[z] = bad_at(r.hex, z)) > 0) tried.push_back(z);
+        if ((bad_first[z] = bad_at(r.hex, z)) > 0 && (!zones[z].padded || zones[z].borderline))
+          tried.push_back(z);
       // A try takes about as long as the first build: none the time left cannot hold.
       const double seconds_first = hex_stage_seconds(r.hex);
       if (!tried.empty() && deadline.remaining() >= seconds_first) {
