@@ -53,11 +53,19 @@ CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const
   const SurfaceMesh& surface = projector.surface();
   const int n = topo.vertex_count;
 
-  // Mean sweep direction: used where a vertex did not move between the layouts.
+  // One direction for every ray: the end's mean sweep direction. Each
+  // vertex's own (from its neighbour layout through it) converges where the
+  // sweep narrows, and on a thin tip oblique to the level sets neighbouring
+  // rays cross before they leave the volume: the cap layout folds over the
+  // tip (the bunny's ear tips with examples/bunny.json: 9 of 39 inverted
+  // top-layer hexes had their cap face turned over; 6 inverted hexes left
+  // after the untangler, 1 with parallel rays). Parallel rays cannot cross:
+  // the cap is the end layout projected along one direction, one to one
+  // wherever the end surface is a height field over it in that direction
+  // (a flat end face, a dome).
   Vec3 mean_dir = (end.V - neighbour.V).colwise().sum().transpose();
   if (mean_dir.norm() == 0) throw TopologyError("cap: the last two slice layouts coincide");
   mean_dir.normalize();
-
   // Candidate triangles: those near the end layout (a ray leaving the volume
   // near the end of the sweep exits within a few layout diameters).
   const Vec3 lo = end.V.colwise().minCoeff().transpose(), hi = end.V.colwise().maxCoeff().transpose();
@@ -71,17 +79,11 @@ CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const
   result.layout = end;
   std::vector<double> travel(size_t(n), 0.0);
   std::vector<char> missed(size_t(n), 0);
-  auto direction = [&](int v) {
-    Vec3 d = (end.V.row(v) - neighbour.V.row(v)).transpose();
-    const double len = d.norm();
-    // A vertex that barely moved gives no direction: use the sweep's mean.
-    return len > 1e-9 * reach ? Vec3(d / len) : mean_dir;
-  };
-  // Interior vertices: first exit of the ray along the sweep direction.
+  // Interior vertices: first exit of the ray along the mean sweep direction.
   tbb::parallel_for(0, n, [&](int v) {
     if (on_boundary[size_t(v)]) return;
     const Vec3 o = end.V.row(v).transpose();
-    const Vec3 d = direction(v);
+    const Vec3& d = mean_dir;
     double best = std::numeric_limits<double>::infinity();
     for (int f : near) {
       const double t = ray_triangle(o, d, surface.V.row(surface.F(f, 0)).transpose(),
@@ -104,7 +106,7 @@ CapResult cap_layout(const SliceLayout& end, const SliceLayout& neighbour, const
   for (int k = 0; k < L; ++k) {
     const int b = topo.ring_id(nr, k), a = topo.ring_id(nr - 1, k);
     const Vec3 o = end.V.row(b).transpose();
-    const Vec3 p = projector.closest(o + travel[size_t(a)] * direction(b)).point;
+    const Vec3 p = projector.closest(o + travel[size_t(a)] * mean_dir).point;
     result.layout.V.row(b) = p.transpose();
     travel[size_t(b)] = (p - o).norm();
   }

@@ -4,10 +4,12 @@
 // itself is the level set u = u_min, and the first slice lies a little above
 // it; at a point extremum the surface beyond the last slice is a small dome.
 // Either way the end layout is carried onto "the surface beyond it": every
-// interior layout vertex travels along the sweep direction (the direction from
-// its neighbour layout through it) until the ray leaves the volume, which lands
-// on the region or the dome; boundary vertices, already on the surface, move by
-// the travel of their inner neighbour and are projected back onto the surface.
+// interior layout vertex travels along the end's mean sweep direction (the
+// mean of the vertex motions from the neighbour layout to the end layout; one
+// direction for all, so no two rays cross) until the ray leaves the volume,
+// which lands on the region or the dome; boundary vertices, already on the
+// surface, move by the travel of their inner neighbour along it and are
+// projected back onto the surface.
 // The carried layout becomes the new end of the chain, so the hex layers reach
 // the surface: thin gaps merge into the first/last layer, thick domes get as
 // many layers as arc-length resampling gives them. No gap, no sliver.
