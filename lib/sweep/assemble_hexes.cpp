@@ -296,7 +296,6 @@ SweepHexes assemble_chain(std::vector<SliceLayout> chain, const SurfaceProjector
       out.end_zones.push_back(
           {end, 0, span[0], span[1], padded[size_t(end)], rim[size_t(end)], borderline[size_t(end)]});
     }
-  out.borderline = borderline;
   out.sweep_length = chain_arc_length(chain).back();
   out.cap_travel[0] = travel[0];
   out.cap_travel[1] = travel[1];

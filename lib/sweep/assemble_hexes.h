@@ -41,7 +41,7 @@ struct AssembleConfig {
   BifurcationStyle bifurcation = BifurcationStyle::basic;
   double padding_angle = 150.0;  // degrees, as seen one cell from the rim; automatic: pad where
                                  // end_rim_angle (two cells) exceeds 180 - 2 (180 - padding_angle)
-  double borderline_degrees = 15.0;  // SweepHexes::borderline
+  double borderline_degrees = 15.0;  // SweepEndZone::borderline
 };
 
 // A free end of the sweep (a min or max it starts or stops at; not an end that
@@ -51,8 +51,12 @@ struct SweepEndZone {
   int branch = 0;                       // the branch it ends (a chain: 0)
   int first_layer = 0, last_layer = 0;  // hex layers near the end, inclusive (sweep_end_zone_span)
   bool padded = false;
-  double rim_angle = 0;     // end_rim_angle, degrees
-  bool borderline = false;  // SweepHexes::borderline of this end
+  double rim_angle = 0;  // end_rim_angle, degrees
+  // The automatic choice was close: the rim angle within borderline_degrees
+  // of the threshold.
+  bool borderline = false;
+
+  bool holds(int layer) const { return layer >= first_layer && layer <= last_layer; }
 };
 
 // The layers near a sweep end of a branch of n_w layers: an eighth of it, at
@@ -75,9 +79,6 @@ struct SweepHexes {
   std::array<bool, 2> padded = {false, false};  // (min, max) end padded
   std::array<double, 2> rim_angle = {0, 0};     // end_rim_angle of the (min, max) end, degrees
   std::array<std::string, 2> end_reason;        // why each end is capped or padded
-  // The automatic choice at this end was close: the rim angle within
-  // borderline_degrees of the threshold (in a branching sweep: at any branch).
-  std::array<bool, 2> borderline = {false, false};
   // Every free end, in branch order (min before max); layers as in hex_layer.
   std::vector<SweepEndZone> end_zones;
   // The base complex's corners on the end rims (boundary corners p_c of the

@@ -628,7 +628,6 @@ BranchingSweep branching_sweep(const std::vector<LevelSet>& levels, const TetMes
       if (open_at(b, end)) continue;
       R.padded[size_t(end)] = R.padded[size_t(end)] || s.padded[size_t(end)];
       R.rim_angle[size_t(end)] = std::max(R.rim_angle[size_t(end)], s.rim_angle[size_t(end)]);
-      R.borderline[size_t(end)] = R.borderline[size_t(end)] || s.borderline[size_t(end)];
       std::string& why = R.end_reason[size_t(end)];
       why += (why.empty() ? "" : "; ") + std::string("branch ") + std::to_string(b) + ": " +
              (s.padded[size_t(end)] ? "padded, " : "capped, ") + s.end_reason[size_t(end)];

@@ -20,7 +20,7 @@ std::vector<char> sweep_locked_vertices(const SweepHexes& sweep) {
 
 int sweep_end_zone_of(const SweepHexes& sweep, int layer) {
   for (size_t z = 0; z < sweep.end_zones.size(); ++z)
-    if (layer >= sweep.end_zones[z].first_layer && layer <= sweep.end_zones[z].last_layer) return int(z);
+    if (sweep.end_zones[z].holds(layer)) return int(z);
   return -1;
 }
 

@@ -353,9 +353,7 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       auto bad_at = [](const HexStageResult& h, size_t z) {
         const SweepEndZone& zone = h.sweep.end_zones[z];
         return unprovable_hexes(h, [&](Eigen::Index e) {
-          if (e >= h.sweep.hex_layer.size()) return false;
-          const int l = h.sweep.hex_layer[e];
-          return l >= zone.first_layer && l <= zone.last_layer;
+          return e < h.sweep.hex_layer.size() && zone.holds(h.sweep.hex_layer[e]);
         });
       };
       auto same_ends = [](const HexStageResult& a, const HexStageResult& b) {
@@ -371,17 +369,17 @@ HexmeshPipelineResult run_hexmesh_pipeline(const SurfaceMesh& input, const std::
       auto order = [](const HexStageResult& h) {
         return std::make_tuple(-h.quality.inverted, -int(h.folded_inside.size()), h.quality.min);
       };
+      const std::vector<SweepEndZone> zones = r.hex.sweep.end_zones;  // of the first build
       auto with_switched = [&](const std::vector<size_t>& ends) {
         HexStageConfig c = hc;
         for (size_t z : ends) {
-          const SweepEndZone& zone = r.hex.sweep.end_zones[z];
+          const SweepEndZone& zone = zones[z];
           if (c.assemble.switch_ends.size() <= size_t(zone.branch))
             c.assemble.switch_ends.resize(size_t(zone.branch) + 1, {false, false});
           c.assemble.switch_ends[size_t(zone.branch)][size_t(zone.side)] = true;
         }
         return c;
       };
-      const std::vector<SweepEndZone> zones = r.hex.sweep.end_zones;
       std::vector<int> bad_first(zones.size());
       std::vector<size_t> tried;
       // A capped end is always worth padding; a padded one is capped only
